@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+project(testbed VERSION 0.1.0 LANGUAGES C CXX)
+
+# The build graph is the architecture: each folder is one target and links only downward.
+#   kinematics  <- controllers
+#   sim         <- render, hal_sim
+#   hal         <- hal_mock, hal_sim
+#   scenario    (YAML schema; no robot code)
+#   tasks       <- controllers, hal, scenario (joins controllers to the HAL)
+#   app         <- tasks, hal backends, render (the testbed executable)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(TESTBED_BUILD_TESTS "Build the unit tests" ON)
+option(TESTBED_BUILD_BENCH "Build the benchmarks" ON)
+option(TESTBED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(mujoco REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+# Warnings apply to our targets only (not to third-party headers).
+add_library(testbed_warnings INTERFACE)
+target_compile_options(testbed_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(TESTBED_SANITIZE)
+  target_compile_options(testbed_warnings INTERFACE -fsanitize=address,undefined
+                                                    -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(testbed_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Where models live in the source tree; the app also looks next to the scenario file.
+set(TESTBED_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
+
+add_subdirectory(kinematics)
+add_subdirectory(controllers)
+add_subdirectory(sim)
+add_subdirectory(render)
+add_subdirectory(hal)
+add_subdirectory(scenario)
+add_subdirectory(tasks)
+add_subdirectory(app)
+
+if(TESTBED_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(TESTBED_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

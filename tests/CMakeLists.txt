@@ -1,0 +1,19 @@
+# Tests mirror the source tree: tests/<folder>/ tests the target in <folder>/.
+# testbed_add_test(NAME name SOURCES a.cc b.cc LIBS target...) builds one gtest binary and
+# registers its cases with ctest. TESTBED_MODELS_DIR and TESTBED_SOURCE_DIR are defined in each.
+function(testbed_add_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main testbed_warnings)
+  target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${T_NAME} PRIVATE TESTBED_MODELS_DIR="${TESTBED_MODELS_DIR}"
+                                               TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+file(GLOB testbed_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${testbed_test_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
