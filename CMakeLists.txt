@@ -6,7 +6,8 @@ project(testbed VERSION 0.1.0 LANGUAGES C CXX)
 #   sim         <- render, hal_sim
 #   hal         <- hal_mock, hal_sim
 #   scenario    (YAML schema; no robot code)
-#   tasks       <- controllers, hal, scenario (joins controllers to the HAL)
+#   outputs     (CSV logs, paper image; no robot code)
+#   tasks       <- controllers, hal, scenario, outputs (joins controllers to the HAL)
 #   app         <- tasks, hal backends, render (the testbed executable)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -56,6 +57,7 @@ add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(hal)
 add_subdirectory(scenario)
+add_subdirectory(outputs)
 add_subdirectory(tasks)
 add_subdirectory(app)
 

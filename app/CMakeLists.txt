@@ -1,1 +1,14 @@
-# app: filled in below
+# The testbed executable: the top layer, wiring scenarios, backends, tasks and the renderer.
+add_library(testbed_app STATIC cell.cc prepared_run.cc run_command.cc render_observer.cc
+                               progress_bar.cc metrics_json.cc)
+target_include_directories(testbed_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(testbed_app PRIVATE TESTBED_SOURCE_MODELS_DIR="${TESTBED_MODELS_DIR}")
+target_link_libraries(testbed_app PUBLIC testbed_tasks testbed_hal_sim testbed_hal_mock
+                                         testbed_render nlohmann_json::nlohmann_json
+                                  PRIVATE fmt::fmt testbed_warnings)
+
+add_executable(testbed main.cc)
+target_compile_definitions(testbed PRIVATE TESTBED_VERSION="${PROJECT_VERSION}")
+target_link_libraries(testbed PRIVATE testbed_app CLI11::CLI11 fmt::fmt testbed_warnings)
+# The binary is build/testbed (README): no bin/ subfolder.
+set_target_properties(testbed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

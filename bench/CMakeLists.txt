@@ -1,1 +1,1 @@
-# bench: filled in below
+

@@ -1,1 +1,4 @@
-# kinematics: filled in below
+# testbed_kinematics: robot kinematics on Eigen. Bottom layer: depends on nothing of ours.
+add_library(testbed_kinematics STATIC dh_chain.cc robots.cc)
+target_include_directories(testbed_kinematics PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(testbed_kinematics PUBLIC Eigen3::Eigen PRIVATE testbed_warnings)

@@ -1,1 +1,7 @@
-# tasks: filled in below
+# testbed_tasks: joins controllers to the HAL (plans, the control loop, safety, ink).
+# Sees the HAL interface only, never a backend or sim/.
+add_library(testbed_tasks STATIC tool_model.cc ink_recorder.cc motion_plan.cc safety_monitor.cc
+                                 task_runner.cc ink_metrics.cc)
+target_include_directories(testbed_tasks PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(testbed_tasks PUBLIC testbed_controllers testbed_hal testbed_scenario
+                                           testbed_outputs PRIVATE fmt::fmt testbed_warnings)

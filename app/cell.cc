@@ -1,0 +1,60 @@
+#include "app/cell.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdlib>
+
+namespace testbed::app {
+
+namespace fs = std::filesystem;
+
+fs::path models_dir() {
+  if (const char* env = std::getenv("TESTBED_MODELS_DIR"); env && *env) return env;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    for (const fs::path& candidate : {exe.parent_path() / "../models", exe.parent_path() / "models"}) {
+      if (fs::exists(candidate / "ur5_draw.xml")) return fs::weakly_canonical(candidate);
+    }
+  }
+  return TESTBED_SOURCE_MODELS_DIR;
+}
+
+fs::path resolve_model_path(const scenario::LoadedScenario& loaded) {
+  const scenario::Scenario& s = loaded.scenario;
+  if (s.model.empty()) {
+    const fs::path p = models_dir() / (s.cell + ".xml");
+    if (!fs::exists(p)) {
+      throw scenario::ScenarioError(loaded.sources.where("cell"), "cell",
+                                    fmt::format("model {} not found (set TESTBED_MODELS_DIR or "
+                                                "model:)", p.string()));
+    }
+    return p;
+  }
+  const fs::path given(s.model);
+  for (const fs::path& candidate :
+       {given.is_absolute() ? given : loaded.file.parent_path() / given, given,
+        models_dir() / given}) {
+    if (fs::exists(candidate)) return candidate;
+  }
+  throw scenario::ScenarioError(loaded.sources.where("model"), "model",
+                                fmt::format("model file '{}' not found", s.model));
+}
+
+Cell make_cell(const scenario::LoadedScenario& loaded) {
+  const scenario::Scenario& s = loaded.scenario;
+  Cell cell{s.cell == "irb120_fingerprint" ? kinematics::irb120_spec() : kinematics::ur5_spec(),
+            resolve_model_path(loaded),
+            {},
+            s.cell == "irb120_fingerprint" ? "fp_sensor_0" : "paper_center"};
+  hal::sim::SimCellSpec& spec = cell.sim_spec;
+  spec.model_path = cell.model_path;
+  spec.arm_joints = cell.robot.joint_names;
+  spec.tool_force_body = s.cell == "irb120_fingerprint" ? "probe_tip" : "pen";
+  spec.timestep_s = s.physics.timestep_s;
+  spec.control_period_s = 1.0 / s.control.rate_hz;
+  return cell;
+}
+
+}  // namespace testbed::app

@@ -1,0 +1,47 @@
+// testbed: runs scenario files headless in sim (and, with a backend change, on hardware).
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "app/run_command.h"
+
+#ifndef TESTBED_VERSION
+#define TESTBED_VERSION "0.0.0"
+#endif
+
+int main(int argc, char** argv) {
+  using namespace testbed::app;
+  CLI::App cli{"testbed: a physics-simulation testbed with a hardware-in-the-loop swap"};
+  cli.set_version_flag("--version", std::string("testbed ") + TESTBED_VERSION);
+  cli.require_subcommand(1);
+
+  RunRequest run;
+  CLI::App* run_cmd = cli.add_subcommand("run", "Run a scenario (sim: headless, with renders)");
+  run_cmd->add_option("scenario", run.scenario_file, "Scenario file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run_cmd->add_option("--out", run.out_dir, "Output folder (default: renders/<scenario name>)");
+  run_cmd->add_option("--set", run.overrides,
+                      "Override a value: key.path=value (repeatable), e.g. control.rate_hz=250");
+  run_cmd->add_flag("--no-render", run.no_render, "Skip the offscreen renders (PNG/MP4)");
+  run_cmd->add_option("--seed", run.seed, "Random seed (overrides the scenario's seed)");
+
+  std::filesystem::path validate_file;
+  std::vector<std::string> validate_overrides;
+  CLI::App* validate_cmd =
+      cli.add_subcommand("validate", "Check a scenario (and its model) without running it");
+  validate_cmd->add_option("scenario", validate_file, "Scenario file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  validate_cmd->add_option("--set", validate_overrides, "Override a value: key.path=value");
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version are "errors" with exit code 0 in CLI11; real ones become 2.
+    const int code = cli.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+  if (*run_cmd) return run_command(run);
+  if (*validate_cmd) return validate_command(validate_file, validate_overrides);
+  return kExitBadInput;
+}

@@ -1,0 +1,64 @@
+#include "app/metrics_json.h"
+
+namespace testbed::app {
+
+nlohmann::json make_metrics_json(const scenario::Scenario& s, const tasks::RunOutcome& outcome,
+                                 const tasks::RunMetrics& run, const tasks::InkMetrics& ink,
+                                 double wall_time_s) {
+  using nlohmann::json;
+  json phases = json::array();
+  for (const auto& p : run.phases) {
+    phases.push_back({{"name", p.name}, {"t_start_s", p.t_start_s}, {"t_end_s", p.t_end_s}});
+  }
+  json j{
+      {"scenario", s.name},
+      {"cell", s.cell},
+      {"seed", s.seed},
+      {"backend", s.devices.arm.backend},
+      {"outcome",
+       {{"status", tasks::to_string(outcome.status)},
+        {"message", outcome.message},
+        {"t_end_s", outcome.t_end_s}}},
+      {"run",
+       {{"cycles", run.cycles},
+        {"sim_time_s", run.t_end_s},
+        {"control_rate_hz", s.control.rate_hz},
+        {"wall_time_s", wall_time_s},
+        {"realtime_factor", wall_time_s > 0 ? run.t_end_s / wall_time_s : 0.0},
+        {"phases", phases}}},
+      {"tracking",
+       {{"draw_tip_error_max_mm", run.draw_tracking_error_max_m * 1e3},
+        {"draw_tip_error_rms_mm", run.draw_tracking_error_rms_m * 1e3},
+        {"draw_samples", run.draw_samples}}},
+      {"force",
+       {{"tool_force_max_N", run.tool_force_max_N},
+        {"tool_force_mean_drawing_N", run.tool_force_mean_drawing_N}}},
+      {"ink",
+       {{"strokes", ink.strokes},
+        {"samples", ink.samples},
+        {"length_mm", ink.length_m * 1e3},
+        {"extent_x_mm", ink.extent_x_m * 1e3},
+        {"extent_y_mm", ink.extent_y_m * 1e3},
+        {"center_on_paper_mm", {ink.center_x_m * 1e3, ink.center_y_m * 1e3}},
+        {"force_mean_N", ink.force_mean_N},
+        {"force_max_N", ink.force_max_N},
+        {"z_mean_base_mm", ink.z_mean_base_m * 1e3}}},
+  };
+  if (outcome.violation) {
+    j["outcome"]["safety_check"] = outcome.violation->check;
+  }
+  if (s.task.type == "draw_square" && ink.samples > 0) {
+    // Measured on the tip centre line (the ink samples), so the pen width is not included.
+    const double side_mm = s.task.square.side_m * 1e3;
+    j["square"] = {{"commanded_side_mm", side_mm},
+                   {"side_x_mm", ink.extent_x_m * 1e3},
+                   {"side_y_mm", ink.extent_y_m * 1e3},
+                   {"side_x_error_mm", ink.extent_x_m * 1e3 - side_mm},
+                   {"side_y_error_mm", ink.extent_y_m * 1e3 - side_mm},
+                   {"perimeter_mm", ink.length_m * 1e3},
+                   {"perimeter_error_mm", ink.length_m * 1e3 - 4 * side_mm}};
+  }
+  return j;
+}
+
+}  // namespace testbed::app

@@ -1,0 +1,15 @@
+#pragma once
+// metrics.json: the numbers a run is judged by, in SI units with the unit in each key.
+#include <nlohmann/json.hpp>
+
+#include "scenario/scenario.h"
+#include "tasks/ink_metrics.h"
+#include "tasks/task_runner.h"
+
+namespace testbed::app {
+
+nlohmann::json make_metrics_json(const scenario::Scenario& s, const tasks::RunOutcome& outcome,
+                                 const tasks::RunMetrics& run, const tasks::InkMetrics& ink,
+                                 double wall_time_s);
+
+}  // namespace testbed::app

@@ -1,0 +1,130 @@
+#include "app/prepared_run.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace testbed::app {
+
+using scenario::ScenarioError;
+
+namespace {
+
+// The arm's joints in the model's "home" keyframe: where the robot stands at the start in sim,
+// and the default home pose.
+Eigen::VectorXd keyframe_joints(const sim::World& world, const std::vector<std::string>& joints) {
+  const mjModel* m = world.model();
+  const int key = world.id(mjOBJ_KEY, "home");
+  Eigen::VectorXd q(static_cast<Eigen::Index>(joints.size()));
+  for (size_t i = 0; i < joints.size(); ++i) {
+    q[static_cast<Eigen::Index>(i)] = m->key_qpos[key * m->nq + world.joint_qpos_address(joints[i])];
+  }
+  return q;
+}
+
+void check_against_model(const PreparedRun& run, const sim::World& world, bool render) {
+  const auto& s = run.scenario();
+  const auto& src = run.loaded.sources;
+  if (render && s.outputs.render.enabled) {
+    const mjModel* m = world.model();
+    for (size_t i = 0; i < s.outputs.render.cameras.size(); ++i) {
+      const std::string& cam = s.outputs.render.cameras[i];
+      if (!world.has(mjOBJ_CAMERA, cam)) {
+        std::vector<std::string> names;
+        for (int c = 0; c < m->ncam; ++c) names.emplace_back(mj_id2name(m, mjOBJ_CAMERA, c));
+        const std::string key = fmt::format("outputs.render.cameras[{}]", i);
+        throw ScenarioError(src.where("outputs.render.cameras"), key,
+                            fmt::format("the model has no camera '{}' (it has: {})", cam,
+                                        fmt::join(names, ", ")));
+      }
+    }
+    if (s.outputs.render.width_px > m->vis.global.offwidth ||
+        s.outputs.render.height_px > m->vis.global.offheight) {
+      throw ScenarioError(src.where("outputs.render.width_px"), "outputs.render.width_px",
+                          fmt::format("{}x{} is larger than the model's offscreen buffer {}x{}",
+                                      s.outputs.render.width_px, s.outputs.render.height_px,
+                                      m->vis.global.offwidth, m->vis.global.offheight));
+    }
+  }
+  // In sim the paper of the scenario must be the paper of the model, or the pen draws on air.
+  if (s.cell == "ur5_draw" && s.task.type == "draw_square") {
+    const Eigen::Vector3d p_base_paper =
+        (world.site_pose_W("base").inverse() * world.site_pose_W("paper_center")).translation();
+    const Eigen::Vector3d p_scenario(s.paper.center_m[0], s.paper.center_m[1], s.paper.center_m[2]);
+    if ((p_base_paper - p_scenario).norm() > 1e-3) {
+      throw ScenarioError(src.where("paper.center_m"), "paper.center_m",
+                          fmt::format("[{:.4f}, {:.4f}, {:.4f}] m is not where the model's paper is "
+                                      "([{:.4f}, {:.4f}, {:.4f}] m in the base frame)",
+                                      p_scenario.x(), p_scenario.y(), p_scenario.z(),
+                                      p_base_paper.x(), p_base_paper.y(), p_base_paper.z()));
+    }
+  }
+}
+
+}  // namespace
+
+PreparedRun prepare_run(const std::filesystem::path& scenario_file,
+                        const std::vector<std::string>& overrides, bool render) {
+  scenario::LoadedScenario loaded = scenario::load_scenario(scenario_file, overrides);
+  Cell cell = make_cell(loaded);
+  PreparedRun run{std::move(loaded), std::move(cell), {}, {}, {}, {}, {}, {}};
+  const auto& s = run.scenario();
+  const auto& src = run.loaded.sources;
+  if (s.devices.arm.backend != s.devices.tool_force.backend) {
+    throw ScenarioError(src.where("devices.tool_force.backend"), "devices.tool_force.backend",
+                        fmt::format("'{}' with an arm on '{}': mixing backends in one rig comes "
+                                    "with the hardware backends", s.devices.tool_force.backend,
+                                    s.devices.arm.backend));
+  }
+
+  // The model is loaded for every backend: it holds the home keyframe and the cameras.
+  std::unique_ptr<sim::World> model_only;
+  try {
+    if (s.devices.arm.backend == "sim") {
+      run.sim = std::make_unique<hal::sim::SimBackend>(run.cell.sim_spec);
+    } else {
+      model_only = std::make_unique<sim::World>(run.cell.model_path);
+    }
+  } catch (const sim::SimError& e) {
+    throw ScenarioError(src.where(s.model.empty() ? "cell" : "model"),
+                        s.model.empty() ? "cell" : "model", e.what());
+  }
+  const sim::World& world = run.sim ? run.sim->world() : *model_only;
+  check_against_model(run, world, render);
+
+  run.tool = tasks::ToolModel::from(s.tool);
+  if (s.task.home_q_rad.empty()) {
+    run.home_q_rad = keyframe_joints(world, run.cell.robot.joint_names);
+  } else {
+    run.home_q_rad = Eigen::Map<const Eigen::VectorXd>(s.task.home_q_rad.data(), 6);
+  }
+  for (Eigen::Index i = 0; i < 6; ++i) {
+    if (run.home_q_rad[i] < run.cell.robot.q_min_rad[i] ||
+        run.home_q_rad[i] > run.cell.robot.q_max_rad[i]) {
+      throw ScenarioError(src.where("task.home_q_rad"), "task.home_q_rad",
+                          fmt::format("joint {} = {} rad is outside its limits", i,
+                                      run.home_q_rad[i]));
+    }
+  }
+  try {
+    run.plan = s.task.type == "draw_square"
+                   ? tasks::plan_draw_square(s, run.cell.robot, run.tool, run.home_q_rad)
+                   : tasks::plan_hold(s, run.home_q_rad);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(src.where("task"), "task", e.what());
+  }
+
+  if (run.sim) {
+    run.sim_rig = run.sim->make_rig();
+  } else {
+    const Eigen::VectorXd q0 = keyframe_joints(world, run.cell.robot.joint_names);
+    run.mock = hal::mock::make_mock_rig(
+        {run.cell.robot.joint_names, run.cell.robot.q_min_rad, run.cell.robot.q_max_rad,
+         run.cell.robot.max_joint_speed_rad_s},
+        q0, 1.0 / s.control.rate_hz);
+    run.mock.arm->set_tool_pose_source(
+        [chain = run.cell.robot.chain](const Eigen::VectorXd& q) { return chain.flange_pose(q); });
+  }
+  return run;
+}
+
+}  // namespace testbed::app

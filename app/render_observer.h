@@ -1,0 +1,41 @@
+#pragma once
+// Offscreen renders of a sim run: after each tick, when the next frame is due (fps of the
+// scenario, in sim time), renders every camera with the ink drawn so far and hands the frames
+// to the video recorder (MP4 + PNG frames). Sim only: it reads the MuJoCo world.
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "render/offscreen_renderer.h"
+#include "render/video_recorder.h"
+#include "scenario/scenario.h"
+#include "sim/world.h"
+#include "tasks/ink_recorder.h"
+
+namespace testbed::app {
+
+class RenderObserver {
+ public:
+  RenderObserver(const sim::World& world, const scenario::RenderConfig& config,
+                 const std::filesystem::path& out_dir, const tasks::InkRecorder* ink,
+                 double pen_width_m);
+  void on_tick(const sim::World& world);
+  void close();
+  int frames() const { return frames_; }
+  const std::vector<std::string>& cameras() const { return config_.cameras; }
+  std::filesystem::path video_path(const std::string& camera) const;
+
+ private:
+  void update_ink_segments(const sim::World& world);
+
+  scenario::RenderConfig config_;
+  render::OffscreenRenderer renderer_;
+  render::VideoRecorder recorder_;
+  const tasks::InkRecorder* ink_;
+  double pen_width_m_;
+  std::vector<render::InkSegment> segments_W_;
+  size_t ink_samples_used_ = 0;
+  int frames_ = 0;
+};
+
+}  // namespace testbed::app

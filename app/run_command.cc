@@ -1,0 +1,172 @@
+#include "app/run_command.h"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <fstream>
+
+#include "app/metrics_json.h"
+#include "app/prepared_run.h"
+#include "app/progress_bar.h"
+#include "app/render_observer.h"
+#include "outputs/paper_image.h"
+#include "scenario/yaml_writer.h"
+#include "tasks/ink_metrics.h"
+#include "tasks/task_runner.h"
+
+namespace testbed::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<bool> g_stop_requested{false};
+extern "C" void request_stop(int) { g_stop_requested.store(true); }
+
+std::vector<std::string> with_seed(std::vector<std::string> overrides, std::optional<int64_t> seed) {
+  if (seed) overrides.push_back(fmt::format("seed={}", *seed));
+  return overrides;
+}
+
+void write_text(const fs::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << text;
+  if (!out) throw std::runtime_error(fmt::format("{}: cannot write", file.string()));
+}
+
+int exit_code(tasks::RunStatus s) {
+  switch (s) {
+    case tasks::RunStatus::completed: return kExitOk;
+    case tasks::RunStatus::safety_stop: return kExitSafetyStop;
+    case tasks::RunStatus::hardware_fault: return kExitHardwareFault;
+    case tasks::RunStatus::interrupted: return kExitInterrupted;
+  }
+  return kExitHardwareFault;
+}
+
+// Removes what an earlier run left in the folder, so nothing stale sits beside new outputs.
+void clear_run_outputs(const fs::path& dir, const std::vector<std::string>& cameras) {
+  for (const char* f : {"scenario.resolved.yaml", "log.csv", "ink.csv", "metrics.json",
+                        "paper.png"}) {
+    fs::remove(dir / f);
+  }
+  for (const auto& c : cameras) fs::remove(dir / (c + ".mp4"));
+  fs::remove_all(dir / "frames");
+}
+
+}  // namespace
+
+int validate_command(const fs::path& scenario_file, const std::vector<std::string>& overrides) {
+  try {
+    const PreparedRun run = prepare_run(scenario_file, overrides, /*render=*/true);
+    fmt::print("{}: ok ({} cell, {} task, {} phases, about {:.1f} s of motion)\n",
+               scenario_file.string(), run.scenario().cell, run.scenario().task.type,
+               run.plan.phases.size(), run.plan.expected_duration_s);
+    return kExitOk;
+  } catch (const scenario::ScenarioError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitBadInput;
+  }
+}
+
+int run_command(const RunRequest& request) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  std::optional<PreparedRun> prepared;
+  try {
+    prepared.emplace(prepare_run(request.scenario_file, with_seed(request.overrides, request.seed),
+                                 !request.no_render));
+  } catch (const scenario::ScenarioError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitBadInput;
+  }
+  PreparedRun& run = *prepared;
+  const scenario::Scenario& s = run.scenario();
+  const fs::path out_dir = !request.out_dir.empty()   ? fs::path(request.out_dir)
+                           : !s.outputs.dir.empty() ? fs::path(s.outputs.dir)
+                                                    : fs::path("renders") / s.name;
+  const bool render = s.outputs.render.enabled && !request.no_render && run.sim;
+
+  try {
+    fs::create_directories(out_dir);
+    clear_run_outputs(out_dir, s.outputs.render.cameras);
+    write_text(out_dir / "scenario.resolved.yaml", scenario::to_yaml(s));
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: output folder {}: {}\n", out_dir.string(), e.what());
+    return kExitBadInput;
+  }
+
+  const bool drawing = s.cell == "ur5_draw";
+  tasks::InkRecorder ink(s.paper, drawing ? out_dir / "ink.csv" : fs::path());
+  std::unique_ptr<RenderObserver> renderer;
+  if (render) {
+    try {
+      renderer = std::make_unique<RenderObserver>(run.sim->world(), s.outputs.render, out_dir,
+                                                  drawing ? &ink : nullptr, 0.0008);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "error: renderer: {}\n", e.what());
+      return kExitHardwareFault;
+    }
+    RenderObserver* r = renderer.get();
+    run.sim->add_observer([r](const sim::World& w) { r->on_tick(w); });
+  }
+
+  const tasks::SafetyMonitor safety(s.safety, run.cell.robot,
+                                    drawing ? s.paper.center_m[2] : -1e9, s.tool.travel_m);
+  controllers::DifferentialIkParams ik{s.controller.position_gain_1_s,
+                                       s.controller.rotation_gain_1_s, s.controller.damping_m,
+                                       run.cell.robot.max_joint_speed_rad_s *
+                                           s.safety.speed_limit_fraction};
+  tasks::TaskRunner runner(run.rig(), run.cell.robot, run.tool, ik, safety, &ink);
+
+  ProgressBar progress;
+  tasks::RunOptions options;
+  options.duration_cap_s = s.duration_s;
+  options.log_every_n_cycles = s.outputs.log_every_n_cycles;
+  options.log_csv = out_dir / "log.csv";
+  options.stop_requested = &g_stop_requested;
+  options.progress = [&progress](double t, double end) { progress.update(t, end); };
+  g_stop_requested.store(false);
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+
+  tasks::RunOutcome outcome;
+  try {
+    outcome = runner.run(run.plan, options);
+  } catch (const std::exception& e) {
+    // Anything unexpected (a renderer failure, a full disk) still ends with a safe stop.
+    run.rig().stop();
+    outcome = {tasks::RunStatus::hardware_fault, e.what(), run.rig().clock().time_s(), {}};
+  }
+  progress.finish();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  if (renderer) renderer->close();
+
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const tasks::InkMetrics ink_metrics = tasks::measure_ink(ink);
+  write_text(out_dir / "metrics.json",
+             make_metrics_json(s, outcome, runner.metrics(), ink_metrics, wall_s).dump(2) + "\n");
+  if (drawing) {
+    outputs::write_png(out_dir / "paper.png",
+                       outputs::draw_paper(ink.paper_geometry(), ink.strokes_on_paper(),
+                                           {4.0, 0.8, 50.0, s.name}));
+  }
+
+  fmt::print("{}: {} after {:.2f} s sim time ({} cycles, {:.1f} s wall)\n", s.name,
+             tasks::to_string(outcome.status), outcome.t_end_s, runner.metrics().cycles, wall_s);
+  if (outcome.status != tasks::RunStatus::completed) fmt::print(stderr, "{}\n", outcome.message);
+  fmt::print("outputs in {}/: scenario.resolved.yaml log.csv metrics.json", out_dir.string());
+  if (drawing) fmt::print(" ink.csv paper.png");
+  if (renderer) {
+    for (const auto& c : renderer->cameras()) fmt::print(" {}.mp4", c);
+    if (s.outputs.render.png_frames) fmt::print(" frames/");
+    fmt::print(" ({} frames per camera)", renderer->frames());
+  }
+  fmt::print("\n");
+  return exit_code(outcome.status);
+}
+
+}  // namespace testbed::app

@@ -1,0 +1,32 @@
+#pragma once
+// The `testbed run` and `testbed validate` commands.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace testbed::app {
+
+// Exit codes of the testbed (README, "Exit codes").
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitBadInput = 2,
+  kExitSafetyStop = 3,
+  kExitHardwareFault = 4,
+  kExitInterrupted = 130,  // Ctrl-C / SIGTERM: the shell's convention
+};
+
+struct RunRequest {
+  std::filesystem::path scenario_file;
+  std::vector<std::string> overrides;  // --set key.path=value
+  std::string out_dir;                 // --out; empty: the scenario's outputs.dir
+  bool no_render = false;
+  std::optional<int64_t> seed;
+};
+
+int run_command(const RunRequest& request);
+int validate_command(const std::filesystem::path& scenario_file,
+                     const std::vector<std::string>& overrides);
+
+}  // namespace testbed::app

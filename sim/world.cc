@@ -1,0 +1,162 @@
+#include "sim/world.h"
+
+#include <array>
+#include <fmt/format.h>
+
+namespace testbed::sim {
+namespace {
+
+// MuJoCo's default error handler calls exit(); ours throws so the run can flush its logs and
+// command a safe stop before it ends.
+void throw_on_mujoco_error(const char* msg) { throw SimError(fmt::format("MuJoCo error: {}", msg)); }
+
+struct InstallErrorHandler {
+  InstallErrorHandler() { mju_user_error = throw_on_mujoco_error; }
+};
+const InstallErrorHandler kInstallErrorHandler;
+
+const char* warning_name(int i) {
+  switch (i) {
+    case mjWARN_INERTIA: return "bad inertia";
+    case mjWARN_CONTACTFULL: return "too many contacts (raise nconmax)";
+    case mjWARN_CNSTRFULL: return "constraint buffer full (raise njmax)";
+    case mjWARN_VGEOMFULL: return "visual geom buffer full";
+    case mjWARN_BADQPOS: return "bad qpos (NaN or huge)";
+    case mjWARN_BADQVEL: return "bad qvel (NaN or huge): unstable simulation";
+    case mjWARN_BADQACC: return "bad qacc (NaN or huge): unstable simulation";
+    case mjWARN_BADCTRL: return "bad ctrl (NaN or huge)";
+    default: return "warning";
+  }
+}
+
+}  // namespace
+
+ModelPtr load_model(const std::filesystem::path& mjcf_path) {
+  if (!std::filesystem::exists(mjcf_path)) {
+    throw SimError(fmt::format("{}: model file not found", mjcf_path.string()));
+  }
+  std::array<char, 1024> error{};
+  ModelPtr model(mj_loadXML(mjcf_path.c_str(), nullptr, error.data(), error.size()));
+  if (!model) throw SimError(fmt::format("{}: {}", mjcf_path.string(), error.data()));
+  return model;
+}
+
+World::World(const std::filesystem::path& mjcf_path) : World(load_model(mjcf_path)) {
+  source_ = mjcf_path.string();
+}
+
+World::World(ModelPtr model) : model_(std::move(model)), source_("<model>") {
+  if (!model_) throw SimError("World: null model");
+  data_.reset(mj_makeData(model_.get()));
+  if (!data_) throw SimError("World: mj_makeData failed");
+  warning_count_seen_.assign(mjNWARNING, 0);
+  forward();
+}
+
+void World::reset() {
+  mj_resetData(model_.get(), data_.get());
+  warning_count_seen_.assign(mjNWARNING, 0);
+  forward();
+}
+
+void World::reset_to_keyframe(const std::string& key_name) {
+  const int key = id(mjOBJ_KEY, key_name);
+  mj_resetDataKeyframe(model_.get(), data_.get(), key);
+  warning_count_seen_.assign(mjNWARNING, 0);
+  forward();
+}
+
+void World::step() {
+  mj_step(model_.get(), data_.get());
+  check_warnings();
+}
+void World::step1() { mj_step1(model_.get(), data_.get()); }
+void World::step2() {
+  mj_step2(model_.get(), data_.get());
+  check_warnings();
+}
+void World::forward() {
+  mj_forward(model_.get(), data_.get());
+  check_warnings();
+}
+
+void World::check_warnings() {
+  for (int i = 0; i < mjNWARNING; ++i) {
+    const int n = data_->warning[i].number;
+    if (n > warning_count_seen_[static_cast<size_t>(i)]) {
+      warning_count_seen_[static_cast<size_t>(i)] = n;
+      throw SimError(fmt::format("{}: MuJoCo warning at t={:.4f} s: {} (info {})", source_,
+                                 data_->time, warning_name(i), data_->warning[i].lastinfo));
+    }
+  }
+}
+
+bool World::has(mjtObj type, const std::string& name) const {
+  return mj_name2id(model_.get(), type, name.c_str()) >= 0;
+}
+
+int World::id(mjtObj type, const std::string& name) const {
+  const int i = mj_name2id(model_.get(), type, name.c_str());
+  if (i < 0) {
+    throw SimError(fmt::format("{}: no {} named '{}'", source_, mju_type2Str(type), name));
+  }
+  return i;
+}
+
+int World::joint_qpos_address(const std::string& joint_name) const {
+  return model_->jnt_qposadr[id(mjOBJ_JOINT, joint_name)];
+}
+
+int World::joint_dof_address(const std::string& joint_name) const {
+  return model_->jnt_dofadr[id(mjOBJ_JOINT, joint_name)];
+}
+
+std::vector<double> World::custom_numeric(const std::string& name) const {
+  const int i = id(mjOBJ_NUMERIC, name);
+  const int adr = model_->numeric_adr[i];
+  return std::vector<double>(model_->numeric_data + adr,
+                             model_->numeric_data + adr + model_->numeric_size[i]);
+}
+
+Eigen::Isometry3d World::site_pose_W(const std::string& site_name) const {
+  return site_pose_W(id(mjOBJ_SITE, site_name));
+}
+
+Eigen::Isometry3d World::site_pose_W(int site_id) const {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  const mjtNum* p = data_->site_xpos + 3 * site_id;
+  const mjtNum* R = data_->site_xmat + 9 * site_id;
+  X.translation() << p[0], p[1], p[2];
+  X.linear() << R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8];
+  return X;
+}
+
+double World::contact_normal_force_N(int body_a, int body_b) const {
+  double total = 0.0;
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    const int b1 = model_->geom_bodyid[c.geom1];
+    const int b2 = model_->geom_bodyid[c.geom2];
+    if ((b1 == body_a && b2 == body_b) || (b1 == body_b && b2 == body_a)) {
+      mjtNum f[6];
+      mj_contactForce(model_.get(), data_.get(), i, f);
+      total += f[0];
+    }
+  }
+  return total;
+}
+
+double World::contact_normal_force_on_body_N(int body) const {
+  double total = 0.0;
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    if (model_->geom_bodyid[c.geom1] == body || model_->geom_bodyid[c.geom2] == body) {
+      mjtNum f[6];
+      mj_contactForce(model_.get(), data_.get(), i, f);
+      total += f[0];
+    }
+  }
+  return total;
+}
+
+}  // namespace testbed::sim

@@ -1,0 +1,50 @@
+#pragma once
+// Records where the pen puts ink: every sample where the tip presses on the paper (contact
+// force above a threshold), as ink.csv (stroke,t,x,y,z,force; robot base frame, m, s, N), and
+// the strokes for the paper image and the renderer.
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "outputs/csv_writer.h"
+#include "outputs/paper_image.h"
+#include "scenario/scenario.h"
+
+namespace testbed::tasks {
+
+struct InkSample {
+  int stroke;
+  double t_s;
+  Eigen::Vector3d p_base_m;
+  double force_N;
+};
+
+class InkRecorder {
+ public:
+  // csv may be empty: then nothing is written (tests, or no ink output wanted).
+  InkRecorder(const scenario::PaperConfig& paper, const std::filesystem::path& csv,
+              double contact_threshold_N = 0.05);
+
+  void add(double t_s, const Eigen::Vector3d& p_tip_base_m, double contact_force_N);
+  void flush();
+
+  const std::vector<InkSample>& samples() const { return samples_; }
+  int stroke_count() const { return stroke_ + 1; }
+  // Strokes in the paper frame (origin at the sheet's centre, x along the paper).
+  std::vector<outputs::Stroke> strokes_on_paper() const;
+  // Paper-frame point of a base-frame point.
+  Eigen::Vector2d to_paper(const Eigen::Vector3d& p_base_m) const;
+  outputs::PaperGeometry paper_geometry() const;
+
+ private:
+  Eigen::Isometry3d X_base_paper_;
+  outputs::PaperGeometry geometry_;
+  double threshold_N_;
+  std::unique_ptr<outputs::CsvWriter> csv_;
+  std::vector<InkSample> samples_;
+  int stroke_ = -1;
+  bool pressing_ = false;
+};
+
+}  // namespace testbed::tasks

@@ -1,0 +1,39 @@
+#pragma once
+// A task as a sequence of phases: joint-space moves, Cartesian tool paths, holds. Built from
+// the scenario before anything moves, so bad geometry is an error before motion.
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "controllers/cartesian_path.h"
+#include "kinematics/robots.h"
+#include "scenario/scenario.h"
+#include "tasks/tool_model.h"
+
+namespace testbed::tasks {
+
+struct Phase {
+  enum class Kind { joint_move, tool_path, hold };
+  std::string name;
+  Kind kind = Kind::hold;
+  Eigen::VectorXd q_goal_rad;                          // joint_move
+  std::vector<controllers::PathWaypoint> waypoints;  // tool_path (waypoints[0] = start)
+  double hold_s = 0.0;                                 // hold
+};
+
+struct MotionPlan {
+  std::vector<Phase> phases;
+  double expected_duration_s = 0.0;  // for progress display; the run may take a bit longer
+};
+
+// The square of the demo: home, down onto the paper, four sides, up, home.
+MotionPlan plan_draw_square(const scenario::Scenario& s, const kinematics::RobotSpec& robot,
+                            const ToolModel& tool, const Eigen::VectorXd& home_q_rad);
+
+// Move home and hold there.
+MotionPlan plan_hold(const scenario::Scenario& s, const Eigen::VectorXd& home_q_rad);
+
+// Pose of the paper frame (origin at the sheet's centre, z up) in the base frame.
+Eigen::Isometry3d paper_pose_base(const scenario::PaperConfig& paper);
+
+}  // namespace testbed::tasks

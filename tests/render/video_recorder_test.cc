@@ -1,0 +1,138 @@
+#include "render/video_recorder.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <stdexcept>
+#include <string>
+
+namespace testbed::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kWidth = 320;
+constexpr int kHeight = 240;
+
+class VideoRecorderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("testbed_render_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path dir_;
+};
+
+// A moving bright square, so the encoder has real content and frames differ.
+cv::Mat test_frame(int i) {
+  cv::Mat img(kHeight, kWidth, CV_8UC3, cv::Scalar(40, 90, 30));
+  cv::rectangle(img, cv::Rect(5 * i, 60, 40, 40), cv::Scalar(255, 255, 255), cv::FILLED);
+  return img;
+}
+
+int decoded_frames(const fs::path& mp4, cv::Size* size) {
+  cv::VideoCapture cap(mp4.string(), cv::CAP_FFMPEG);
+  if (!cap.isOpened()) {
+    return -1;
+  }
+  int n = 0;
+  cv::Mat frame;
+  while (cap.read(frame)) {
+    *size = frame.size();
+    ++n;
+  }
+  return n;
+}
+
+int count_files(const fs::path& dir) {
+  int n = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    n += entry.is_regular_file() && entry.path().extension() == ".png" ? 1 : 0;
+  }
+  return n;
+}
+
+TEST_F(VideoRecorderTest, WritesDecodableMp4AndPngFramesPerCamera) {
+  constexpr int kFrames = 30;
+  {
+    VideoRecorder rec(dir_, {"top", "side"}, 30.0, kWidth, kHeight, /*write_png_frames=*/true);
+    for (int i = 0; i < kFrames; ++i) {
+      rec.add_frame("top", test_frame(i));
+      if (i % 2 == 0) {
+        rec.add_frame("side", test_frame(i));
+      }
+    }
+    EXPECT_EQ(rec.frames_written("top"), kFrames);
+    EXPECT_EQ(rec.frames_written("side"), kFrames / 2);
+    rec.close();
+    EXPECT_FALSE(rec.is_open());
+  }
+  cv::Size size;
+  EXPECT_EQ(decoded_frames(dir_ / "top.mp4", &size), kFrames);
+  EXPECT_EQ(size, cv::Size(kWidth, kHeight));
+  EXPECT_EQ(decoded_frames(dir_ / "side.mp4", &size), kFrames / 2);
+  EXPECT_EQ(count_files(dir_ / "frames" / "top"), kFrames);
+  EXPECT_EQ(count_files(dir_ / "frames" / "side"), kFrames / 2);
+  EXPECT_TRUE(fs::exists(dir_ / "frames" / "top" / "frame_000000.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "frames" / "top" / "frame_000029.png"));
+  const cv::Mat png = cv::imread((dir_ / "frames" / "top" / "frame_000007.png").string());
+  EXPECT_EQ(cv::norm(png, test_frame(7), cv::NORM_INF), 0.0) << "PNG must be lossless";
+}
+
+TEST_F(VideoRecorderTest, AbortByExceptionStillLeavesPlayableFile) {
+  try {
+    VideoRecorder rec(dir_, {"top"}, 30.0, kWidth, kHeight, false);
+    for (int i = 0; i < 10; ++i) {
+      rec.add_frame("top", test_frame(i));
+    }
+    throw std::runtime_error("simulated crash mid-run");
+  } catch (const std::runtime_error&) {
+  }
+  cv::Size size;
+  EXPECT_EQ(decoded_frames(dir_ / "top.mp4", &size), 10);
+  EXPECT_FALSE(fs::exists(dir_ / "frames"));
+}
+
+TEST_F(VideoRecorderTest, RejectsBadFramesAndUnknownCameras) {
+  VideoRecorder rec(dir_, {"top"}, 30.0, kWidth, kHeight, false);
+  EXPECT_THROW(rec.add_frame("nope", test_frame(0)), std::runtime_error);
+  EXPECT_THROW(rec.frames_written("nope"), std::runtime_error);
+  EXPECT_THROW(rec.add_frame("top", cv::Mat(10, 10, CV_8UC3)), std::runtime_error);
+  cv::Mat gray;
+  cv::cvtColor(test_frame(0), gray, cv::COLOR_BGR2GRAY);
+  EXPECT_THROW(rec.add_frame("top", gray), std::runtime_error);
+  rec.close();
+  rec.close();  // idempotent
+  EXPECT_THROW(rec.add_frame("top", test_frame(0)), std::runtime_error);
+}
+
+TEST_F(VideoRecorderTest, UnopenableWriterNamesPathAndFourcc) {
+  fs::create_directories(dir_ / "top.mp4");  // a directory where the file should go
+  try {
+    VideoRecorder rec(dir_, {"top"}, 30.0, kWidth, kHeight, false);
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("top.mp4"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("avc1"), std::string::npos) << msg;
+  }
+}
+
+TEST_F(VideoRecorderTest, RejectsOddSizesAndBadNames) {
+  EXPECT_THROW(VideoRecorder(dir_, {"top"}, 30.0, 321, 240, false), std::runtime_error);
+  EXPECT_THROW(VideoRecorder(dir_, {"a/b"}, 30.0, kWidth, kHeight, false), std::runtime_error);
+  EXPECT_THROW(VideoRecorder(dir_, {"top", "top"}, 30.0, kWidth, kHeight, false),
+               std::runtime_error);
+  EXPECT_THROW(VideoRecorder(dir_, {"top"}, 0.0, kWidth, kHeight, false), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace testbed::render
