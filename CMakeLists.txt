@@ -53,6 +53,7 @@ set(TESTBED_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
 
 add_subdirectory(kinematics)
 add_subdirectory(controllers)
+add_subdirectory(sysid)
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(hal)

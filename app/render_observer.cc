@@ -1,5 +1,9 @@
 #include "app/render_observer.h"
 
+#include <fmt/format.h>
+
+#include "outputs/paper_image.h"
+
 namespace testbed::app {
 
 RenderObserver::RenderObserver(const sim::World& world, const scenario::RenderConfig& config,
@@ -7,10 +11,15 @@ RenderObserver::RenderObserver(const sim::World& world, const scenario::RenderCo
                                const tasks::InkRecorder* ink, double pen_width_m)
     : config_(config),
       renderer_(world.model(), config.width_px, config.height_px),
-      recorder_(out_dir, config.cameras, config.fps, config.width_px, config.height_px,
-                config.png_frames),
+      // PNG stills are written here at their own rate, not by the recorder at the video rate.
+      recorder_(out_dir, config.cameras, config.fps, config.width_px, config.height_px, false),
       ink_(ink),
-      pen_width_m_(pen_width_m) {}
+      pen_width_m_(pen_width_m),
+      frames_dir_(out_dir / "frames") {
+  if (config_.png_frames) {
+    for (const auto& camera : config_.cameras) std::filesystem::create_directories(frames_dir_ / camera);
+  }
+}
 
 void RenderObserver::update_ink_segments(const sim::World& world) {
   if (!ink_) return;
@@ -29,9 +38,16 @@ void RenderObserver::on_tick(const sim::World& world) {
   // Frame k is due at k / fps seconds of sim time.
   if (world.time_s() + 1e-9 < frames_ / config_.fps) return;
   update_ink_segments(world);
+  // PNG still k is due at k / png_fps seconds; it reuses the video frame rendered now.
+  const bool png_due = config_.png_frames && world.time_s() + 1e-9 >= png_frames_ / config_.png_fps;
   for (const auto& camera : config_.cameras) {
-    recorder_.add_frame(camera, renderer_.render(world.data(), camera, segments_W_));
+    const cv::Mat frame = renderer_.render(world.data(), camera, segments_W_);
+    recorder_.add_frame(camera, frame);
+    if (png_due) {
+      outputs::write_png(frames_dir_ / camera / fmt::format("frame_{:06d}.png", png_frames_), frame);
+    }
   }
+  if (png_due) ++png_frames_;
   ++frames_;
 }
 

@@ -22,6 +22,7 @@ class RenderObserver {
   void on_tick(const sim::World& world);
   void close();
   int frames() const { return frames_; }
+  int png_frames() const { return png_frames_; }
   const std::vector<std::string>& cameras() const { return config_.cameras; }
   std::filesystem::path video_path(const std::string& camera) const;
 
@@ -36,6 +37,8 @@ class RenderObserver {
   std::vector<render::InkSegment> segments_W_;
   size_t ink_samples_used_ = 0;
   int frames_ = 0;
+  int png_frames_ = 0;
+  std::filesystem::path frames_dir_;
 };
 
 }  // namespace testbed::app

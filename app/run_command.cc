@@ -162,8 +162,9 @@ int run_command(const RunRequest& request) {
   if (drawing) fmt::print(" ink.csv paper.png");
   if (renderer) {
     for (const auto& c : renderer->cameras()) fmt::print(" {}.mp4", c);
-    if (s.outputs.render.png_frames) fmt::print(" frames/");
-    fmt::print(" ({} frames per camera)", renderer->frames());
+    fmt::print(" ({} video frames per camera", renderer->frames());
+    if (s.outputs.render.png_frames) fmt::print(", {} PNG stills each in frames/", renderer->png_frames());
+    fmt::print(")");
   }
   fmt::print("\n");
   return exit_code(outcome.status);

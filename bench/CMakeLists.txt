@@ -1,1 +1,14 @@
+# Benchmarks (Google Benchmark). Each prints its figures as ratios against a baseline measured in
+# the same run. `make bench` runs them all.
+function(testbed_add_bench name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE TESTBED_MODELS_DIR="${TESTBED_MODELS_DIR}")
+  target_link_libraries(${name} PRIVATE benchmark::benchmark testbed_warnings)
+endfunction()
 
+testbed_add_bench(sim_bench sim_bench.cc)
+target_link_libraries(sim_bench PRIVATE testbed_hal_sim testbed_outputs testbed_kinematics)
+
+testbed_add_bench(render_bench render_bench.cc)
+target_link_libraries(render_bench PRIVATE testbed_render)

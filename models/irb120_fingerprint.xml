@@ -88,31 +88,31 @@
       <site name="base" pos="0 0 0" size="0.01" rgba="1 0 0 1"/>
       <body name="link_1" pos="0 0 0">
         <inertial pos="9.77e-05 -0.00012 0.23841" mass="3.067" fullinertia="0.0142175 0.0144041 0.0104533 -1.28579e-05 -2.31364e-05 1.93404e-05"/>
-        <joint name="joint_1" class="arm" range="-2.8797932657906435 2.8797932657906435" damping="95"/>
+        <joint name="joint_1" class="arm" range="-2.8797932657906435 2.8797932657906435" damping="0.5"/>
         <geom class="visual" type="cylinder" size="0.075" fromto="0 0 0.1 0 0 0.25" material="abb_orange"/>
         <geom class="visual" type="cylinder" size="0.065" fromto="0 -0.085 0.29 0 0.085 0.29" material="abb_orange"/>
         <body name="link_2" pos="0 0 0.29" quat="0.5 -0.5 -0.5 -0.5">
           <inertial pos="0.10124 0.00078 -0.00212" mass="3.909" fullinertia="0.0259548 0.0603111 0.041569 5.72407e-05 -0.00050497 9.83431e-06"/>
-          <joint name="joint_2" class="arm" range="-1.9198621771937625 1.9198621771937625" damping="120"/>
+          <joint name="joint_2" class="arm" range="-1.9198621771937625 1.9198621771937625" damping="0.5"/>
           <geom class="visual" type="capsule" size="0.045" fromto="0 0 0.11 0.27 0 0.11" material="abb_orange"/>
           <geom class="visual" type="cylinder" size="0.05" fromto="0 0 0.085 0 0 0.135" material="abb_grey"/>
           <body name="link_3" pos="0.27 0 0" quat="1 0 0 0">
             <inertial pos="0.05791 0.02281 0.00106" mass="2.944" fullinertia="0.0126984 0.00835606 0.016713 0.00142884 -0.000182227 -8.01545e-05"/>
-            <joint name="joint_3" class="arm" range="-1.9198621771937625 1.2217304763960306" damping="75"/>
+            <joint name="joint_3" class="arm" range="-1.9198621771937625 1.2217304763960306" damping="0.5"/>
             <geom class="visual" type="cylinder" size="0.05" fromto="0 0 -0.06 0 0 0.085" material="abb_orange"/>
             <geom class="visual" type="capsule" size="0.045" fromto="0 0 0 0.07 0 0" material="abb_orange"/>
             <geom class="visual" type="cylinder" size="0.05" fromto="0.07 0 0 0.07 0.09 0" material="abb_orange"/>
             <body name="link_4" pos="0.07 0 0" quat="0.7071067811865476 -0.7071067811865476 0 0">
               <inertial pos="0.00041 -0.00015 0.2247" mass="1.328" fullinertia="0.0052535 0.00401346 0.00284661 -1.31336e-05 -1.6435e-05 2.12765e-05"/>
-              <joint name="joint_4" class="arm" range="-2.792526803190927 2.792526803190927" damping="20"/>
+              <joint name="joint_4" class="arm" range="-2.792526803190927 2.792526803190927" damping="0.1"/>
               <geom class="visual" type="capsule" size="0.04" fromto="0 0 0.09 0 0 0.26" material="abb_orange"/>
               <body name="link_5" pos="0 0 0.302" quat="0.7071067811865476 0.7071067811865476 0 0">
                 <inertial pos="6.22e-05 -0.00109 3.68e-05" mass="0.546" fullinertia="0.000815468 0.000404891 0.000892825 8.46805e-07 -1.5179e-08 1.61943e-06"/>
-                <joint name="joint_5" class="arm" range="-2.0943951023931953 2.0943951023931953" damping="20"/>
+                <joint name="joint_5" class="arm" range="-2.0943951023931953 2.0943951023931953" damping="0.1"/>
                 <geom class="visual" type="cylinder" size="0.035" fromto="0 0 -0.04 0 0 0.04" material="abb_grey"/>
                 <body name="link_6" pos="0 0 0" quat="0.7071067811865476 -0.7071067811865476 0 0">
                   <inertial pos="-1.32e-06 0.00017 0.06494" mass="0.137" fullinertia="0.001 0.001 0.001 0 0 0"/>
-                  <joint name="joint_6" class="arm" range="-6.981317007977318 6.981317007977318" damping="20"/>
+                  <joint name="joint_6" class="arm" range="-6.981317007977318 6.981317007977318" damping="0.1"/>
                   <geom class="visual" type="cylinder" size="0.03" fromto="0 0 0.03 0 0 0.072" material="abb_dark"/>
                   <site name="tool0" pos="0 0 0.072" size="0.006" rgba="0 0 1 1"/>
                   <!-- ABB / ROS-Industrial tool0 orientation: DH frame 6 rotated by pi about tool z (x points down at the calibration pose) -->
@@ -156,14 +156,18 @@
 
   </worldbody>
 
-  <!-- position servos: torque = kp (ctrl - q) - damping*qdot (damping is the joint damping = kv) -->
+  <!-- PD servos: torque = clamp(kp (ctrl - q) - kv qdot, forcerange). The servo damping kv is in the
+       actuator (biasprm), not the joint, so the torque limit bounds it too: with kv as joint damping the
+       passive term is unlimited and a fast move saturates the motor (the wrist could not pass 0.6 rad/s).
+       Joint damping is only the joints' viscous friction. The sim backend puts velocity feed-forward in
+       ctrl (q* + kv/kp qd*) and gravity compensation in qfrc_applied. -->
   <actuator>
-    <position name="joint_1" joint="joint_1" kp="5000" ctrlrange="-2.8797932657906435 2.8797932657906435" forcerange="-100 100"/>
-    <position name="joint_2" joint="joint_2" kp="5000" ctrlrange="-1.9198621771937625 1.9198621771937625" forcerange="-100 100"/>
-    <position name="joint_3" joint="joint_3" kp="5000" ctrlrange="-1.9198621771937625 1.2217304763960306" forcerange="-100 100"/>
-    <position name="joint_4" joint="joint_4" kp="1000" ctrlrange="-2.792526803190927 2.792526803190927" forcerange="-30 30"/>
-    <position name="joint_5" joint="joint_5" kp="1000" ctrlrange="-2.0943951023931953 2.0943951023931953" forcerange="-30 30"/>
-    <position name="joint_6" joint="joint_6" kp="1000" ctrlrange="-6.981317007977318 6.981317007977318" forcerange="-30 30"/>
+    <general name="joint_1" joint="joint_1" gaintype="fixed" gainprm="5000" biastype="affine" biasprm="0 -5000 -95" ctrlrange="-2.8797932657906435 2.8797932657906435" forcerange="-100 100"/>
+    <general name="joint_2" joint="joint_2" gaintype="fixed" gainprm="5000" biastype="affine" biasprm="0 -5000 -120" ctrlrange="-1.9198621771937625 1.9198621771937625" forcerange="-100 100"/>
+    <general name="joint_3" joint="joint_3" gaintype="fixed" gainprm="5000" biastype="affine" biasprm="0 -5000 -75" ctrlrange="-1.9198621771937625 1.2217304763960306" forcerange="-100 100"/>
+    <general name="joint_4" joint="joint_4" gaintype="fixed" gainprm="1000" biastype="affine" biasprm="0 -1000 -20" ctrlrange="-2.792526803190927 2.792526803190927" forcerange="-30 30"/>
+    <general name="joint_5" joint="joint_5" gaintype="fixed" gainprm="1000" biastype="affine" biasprm="0 -1000 -20" ctrlrange="-2.0943951023931953 2.0943951023931953" forcerange="-30 30"/>
+    <general name="joint_6" joint="joint_6" gaintype="fixed" gainprm="1000" biastype="affine" biasprm="0 -1000 -20" ctrlrange="-6.981317007977318 6.981317007977318" forcerange="-30 30"/>
   </actuator>
 
   <keyframe>

@@ -82,31 +82,31 @@
       <site name="base" pos="0 0 0" size="0.01" rgba="1 0 0 1"/>
       <body name="shoulder_link" pos="0 0 0">
         <inertial pos="0 -0.0019300000000000016 0.063549" quat="0.7071067811865476 0.7071067811865476 0 0" mass="3.7" diaginertia="0.0102675 0.00666 0.0102675"/>
-        <joint name="shoulder_pan_joint" class="arm" range="-6.283185307179586 6.283185307179586" damping="270"/>
+        <joint name="shoulder_pan_joint" class="arm" range="-6.283185307179586 6.283185307179586" damping="1.0"/>
         <geom class="visual" type="cylinder" size="0.06" fromto="0 0 0.06 0 0 0.089159" material="ur_grey"/>
         <geom class="visual" type="cylinder" size="0.06" fromto="0 0.065 0.089159 0 -0.075 0.089159" material="ur_blue"/>
         <body name="upper_arm_link" pos="0 0 0.089159" quat="0.7071067811865476 0.7071067811865476 0 0">
           <inertial pos="-0.2125 0 0.11336" quat="1 0 0 0" mass="8.393" diaginertia="0.0151074 0.133886 0.133886"/>
-          <joint name="shoulder_lift_joint" class="arm" range="-6.283185307179586 6.283185307179586" damping="330"/>
+          <joint name="shoulder_lift_joint" class="arm" range="-6.283185307179586 6.283185307179586" damping="1.0"/>
           <geom class="visual" type="cylinder" size="0.06" fromto="0 0 0.075 0 0 0.18" material="ur_blue"/>
           <geom class="visual" type="capsule" size="0.045" fromto="-0.03 0 0.13585 -0.395 0 0.13585" material="ur_grey"/>
           <geom class="visual" type="cylinder" size="0.05" fromto="-0.425 0 0.18 -0.425 0 0.085" material="ur_grey"/>
           <body name="forearm_link" pos="-0.425 0 0" quat="1 0 0 0">
             <inertial pos="-0.24225 0 0.0265" quat="1 0 0 0" mass="2.33" diaginertia="0.004095 0.0311796 0.0311796"/>
-            <joint name="elbow_joint" class="arm" range="-3.141592653589793 3.141592653589793" damping="250"/>
+            <joint name="elbow_joint" class="arm" range="-3.141592653589793 3.141592653589793" damping="1.0"/>
             <geom class="visual" type="cylinder" size="0.05" fromto="0 0 0.085 0 0 -0.03" material="ur_blue"/>
             <geom class="visual" type="capsule" size="0.038" fromto="-0.025 0 0.01615 -0.365 0 0.01615" material="ur_grey"/>
             <body name="wrist_1_link" pos="-0.39225 0 0" quat="1 0 0 0">
               <inertial pos="0 -0.01634 0.10735" quat="0.7071067811865476 0.7071067811865476 0 0" mass="1.219" diaginertia="0.0025599 0.0025599 0.0021942"/>
-              <joint name="wrist_1_joint" class="arm" range="-6.283185307179586 6.283185307179586" damping="50"/>
+              <joint name="wrist_1_joint" class="arm" range="-6.283185307179586 6.283185307179586" damping="0.2"/>
               <geom class="visual" type="cylinder" size="0.045" fromto="0 0 -0.03 0 0 0.066" material="ur_blue"/>
               <body name="wrist_2_link" pos="0 0 0.10915" quat="0.7071067811865476 0.7071067811865476 0 0">
                 <inertial pos="0 0.01634 0.09285" quat="0.7071067811865476 -0.7071067811865476 0 0" mass="1.219" diaginertia="0.0025599 0.0025599 0.0021942"/>
-                <joint name="wrist_2_joint" class="arm" range="-6.283185307179586 6.283185307179586" damping="45"/>
+                <joint name="wrist_2_joint" class="arm" range="-6.283185307179586 6.283185307179586" damping="0.2"/>
                 <geom class="visual" type="cylinder" size="0.045" fromto="0 0 -0.045 0 0 0.05" material="ur_blue"/>
                 <body name="wrist_3_link" pos="0 0 0.09465" quat="0.7071067811865476 -0.7071067811865476 0 0">
                   <inertial pos="0 0 0.081141" quat="1 0 0 0" mass="0.1879" diaginertia="9.9e-05 9.9e-05 0.000132134"/>
-                  <joint name="wrist_3_joint" class="arm" range="-6.283185307179586 6.283185307179586" damping="45"/>
+                  <joint name="wrist_3_joint" class="arm" range="-6.283185307179586 6.283185307179586" damping="0.2"/>
                   <geom class="visual" type="cylinder" size="0.045" fromto="0 0 -0.04315 0 0 0.06085" material="ur_blue"/>
                   <geom class="visual" type="cylinder" size="0.032" fromto="0 0 0.06085 0 0 0.0823" material="ur_grey"/>
                   <site name="tool0" pos="0 0 0.0823" size="0.006" rgba="0 0 1 1"/>
@@ -134,14 +134,18 @@
     </body>
   </worldbody>
 
-  <!-- position servos: torque = kp (ctrl - q) - damping*qdot (damping is the joint damping = kv) -->
+  <!-- PD servos: torque = clamp(kp (ctrl - q) - kv qdot, forcerange). The servo damping kv is in the
+       actuator (biasprm), not the joint, so the torque limit bounds it too: with kv as joint damping the
+       passive term is unlimited and a fast move saturates the motor (the wrist could not pass 0.6 rad/s).
+       Joint damping is only the joints' viscous friction. The sim backend puts velocity feed-forward in
+       ctrl (q* + kv/kp qd*) and gravity compensation in qfrc_applied. -->
   <actuator>
-    <position name="shoulder_pan_joint" joint="shoulder_pan_joint" kp="20000" ctrlrange="-6.283185307179586 6.283185307179586" forcerange="-150 150"/>
-    <position name="shoulder_lift_joint" joint="shoulder_lift_joint" kp="20000" ctrlrange="-6.283185307179586 6.283185307179586" forcerange="-150 150"/>
-    <position name="elbow_joint" joint="elbow_joint" kp="20000" ctrlrange="-3.141592653589793 3.141592653589793" forcerange="-150 150"/>
-    <position name="wrist_1_joint" joint="wrist_1_joint" kp="5000" ctrlrange="-6.283185307179586 6.283185307179586" forcerange="-28 28"/>
-    <position name="wrist_2_joint" joint="wrist_2_joint" kp="5000" ctrlrange="-6.283185307179586 6.283185307179586" forcerange="-28 28"/>
-    <position name="wrist_3_joint" joint="wrist_3_joint" kp="5000" ctrlrange="-6.283185307179586 6.283185307179586" forcerange="-28 28"/>
+    <general name="shoulder_pan_joint" joint="shoulder_pan_joint" gaintype="fixed" gainprm="20000" biastype="affine" biasprm="0 -20000 -270" ctrlrange="-6.283185307179586 6.283185307179586" forcerange="-150 150"/>
+    <general name="shoulder_lift_joint" joint="shoulder_lift_joint" gaintype="fixed" gainprm="20000" biastype="affine" biasprm="0 -20000 -330" ctrlrange="-6.283185307179586 6.283185307179586" forcerange="-150 150"/>
+    <general name="elbow_joint" joint="elbow_joint" gaintype="fixed" gainprm="20000" biastype="affine" biasprm="0 -20000 -250" ctrlrange="-3.141592653589793 3.141592653589793" forcerange="-150 150"/>
+    <general name="wrist_1_joint" joint="wrist_1_joint" gaintype="fixed" gainprm="5000" biastype="affine" biasprm="0 -5000 -50" ctrlrange="-6.283185307179586 6.283185307179586" forcerange="-28 28"/>
+    <general name="wrist_2_joint" joint="wrist_2_joint" gaintype="fixed" gainprm="5000" biastype="affine" biasprm="0 -5000 -45" ctrlrange="-6.283185307179586 6.283185307179586" forcerange="-28 28"/>
+    <general name="wrist_3_joint" joint="wrist_3_joint" gaintype="fixed" gainprm="5000" biastype="affine" biasprm="0 -5000 -45" ctrlrange="-6.283185307179586 6.283185307179586" forcerange="-28 28"/>
   </actuator>
 
   <keyframe>

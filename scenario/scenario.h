@@ -147,6 +147,7 @@ struct RenderConfig {
   int height_px = 480;
   std::vector<std::string> cameras = {"overview", "tool_closeup"};
   bool png_frames = true;
+  double png_fps = 5.0;  // PNG stills for reports; the MP4 has every frame
   template <class V>
   void visit(V& v) {
     v.field("enabled", enabled);
@@ -155,6 +156,7 @@ struct RenderConfig {
     v.field("height_px", height_px, checks::at_least(16));
     v.field("cameras", cameras);
     v.field("png_frames", png_frames);
+    v.field("png_fps", png_fps, checks::in_range(0.01, 240.0));
   }
 };
 

@@ -4,7 +4,8 @@
 function(testbed_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
-  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main testbed_warnings)
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gmock GTest::gtest GTest::gtest_main
+                                            testbed_warnings)
   target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${T_NAME} PRIVATE TESTBED_MODELS_DIR="${TESTBED_MODELS_DIR}"
                                                TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -25,7 +25,14 @@ SimArm::SimArm(std::string name, std::shared_ptr<testbed::sim::World> world,
     const int j = world_->id(mjOBJ_JOINT, joint);
     qpos_adr_.push_back(m->jnt_qposadr[j]);
     dof_adr_.push_back(m->jnt_dofadr[j]);
-    actuator_id_.push_back(world_->id(mjOBJ_ACTUATOR, joint));
+    const int a = world_->id(mjOBJ_ACTUATOR, joint);
+    // The servo law above needs a PD actuator: gain kp, bias [0, -kp, -kv].
+    if (m->actuator_biastype[a] != mjBIAS_AFFINE ||
+        m->actuator_biasprm[a * mjNBIAS + 1] != -m->actuator_gainprm[a * mjNGAIN]) {
+      throw SimError(fmt::format("{}: actuator '{}' is not a PD servo (general, gainprm kp, "
+                                 "biasprm 0 -kp -kv)", world_->source(), joint));
+    }
+    actuator_id_.push_back(a);
     info_.q_min_rad[i] = m->jnt_range[2 * j];
     info_.q_max_rad[i] = m->jnt_range[2 * j + 1];
   }
@@ -96,12 +103,12 @@ void SimArm::apply_servo(double fraction) {
     const int a = actuator_id_[i];
     const int dof = dof_adr_[i];
     // Position target interpolated across the period (as servoj does), velocity feed-forward
-    // folded into the position actuator: kp (q* + kv/kp qd* - q) - kv qd = kp e + kv e_dot,
-    // where kv is the joint damping (implicit in the integrator, so stable).
+    // folded into the PD actuator (force = kp ctrl - kp q - kv qd, clamped to its force range):
+    // kp (q* + kv/kp qd* - q) - kv qd = kp e + kv e_dot.
     const double target =
         target_start_rad_[k] + fraction * (target_end_rad_[k] - target_start_rad_[k]);
     const double kp = m->actuator_gainprm[a * mjNGAIN];
-    const double kv = m->dof_damping[dof];
+    const double kv = -m->actuator_biasprm[a * mjNBIAS + 2];
     d->ctrl[a] = target + (kp > 0 ? kv / kp : 0.0) * target_qd_rad_s_[k];
     // Gravity and Coriolis compensation, as the real controller's dynamic model provides.
     d->qfrc_applied[dof] = d->qfrc_bias[dof];

@@ -1,0 +1,94 @@
+// Raw mj_step on each model vs one control cycle of the runner on the same model (the HAL's
+// tick of n physics steps with servo and gravity compensation, arm and force reads, the arm
+// write, and a log row), printed as the cycle's cost over n raw steps.
+#include <benchmark/benchmark.h>
+#include <mujoco/mujoco.h>
+
+#include <filesystem>
+#include <string>
+
+#include "bench/ratio_reporter.h"
+#include "hal/sim/sim_backend.h"
+#include "kinematics/robots.h"
+#include "outputs/csv_writer.h"
+
+namespace {
+
+constexpr double kControlPeriodS = 0.008;  // 125 Hz: 16 physics steps of 0.5 ms
+
+std::string model_path(const std::string& name) {
+  return std::string(TESTBED_MODELS_DIR) + "/" + name + ".xml";
+}
+
+testbed::hal::sim::SimCellSpec spec(const std::string& model) {
+  testbed::hal::sim::SimCellSpec s;
+  s.model_path = model_path(model);
+  s.arm_joints = model == "ur5_draw" ? testbed::kinematics::ur5_spec().joint_names
+                                     : testbed::kinematics::irb120_spec().joint_names;
+  s.tool_force_body = model == "ur5_draw" ? "pen" : "probe_tip";
+  s.control_period_s = kControlPeriodS;
+  return s;
+}
+
+void BM_RawMjStep(benchmark::State& state, const std::string& model) {
+  testbed::sim::World world(model_path(model));
+  world.reset_to_keyframe("home");
+  mjData* d = world.mutable_data();
+  const mjModel* m = world.model();
+  // Same physics as the control cycle (the arm held at home by its servos, gravity compensated
+  // with the previous step's bias forces), so both simulate the same motion.
+  for (auto _ : state) {
+    for (int i = 0; i < 6; ++i) d->qfrc_applied[i] = d->qfrc_bias[i];
+    mj_step(m, d);
+  }
+  state.counters["physics_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_ControlCycle(benchmark::State& state, const std::string& model) {
+  testbed::hal::sim::SimBackend backend(spec(model));
+  auto rig = backend.make_rig();
+  if (!rig->start()) state.SkipWithError("rig start failed");
+  const auto log_file = std::filesystem::temp_directory_path() / "testbed_bench_log.csv";
+  testbed::outputs::CsvWriter log(log_file, std::vector<std::string>(40, "c"));
+  testbed::hal::ArmState arm_state;
+  testbed::hal::ForceReading force;
+  rig->arm().read(arm_state);
+  const Eigen::VectorXd q_hold = arm_state.q_rad;
+  std::vector<double> row(40, 0.0);
+  for (auto _ : state) {
+    rig->clock().wait_for_tick();
+    rig->arm().read(arm_state);
+    rig->tool_force().read(force);
+    rig->arm().write({q_hold, Eigen::VectorXd::Zero(6)});
+    row[0] = arm_state.t_s;
+    row[1] = force.force_N.z();
+    log.row(row);
+  }
+  rig->stop();
+  state.counters["substeps"] = backend.substeps_per_tick();
+  state.counters["realtime_factor"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * kControlPeriodS, benchmark::Counter::kIsRate);
+  std::filesystem::remove(log_file);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_RawMjStep, ur5_draw, std::string("ur5_draw"));
+BENCHMARK_CAPTURE(BM_ControlCycle, ur5_draw, std::string("ur5_draw"));
+BENCHMARK_CAPTURE(BM_RawMjStep, irb120_fingerprint, std::string("irb120_fingerprint"));
+BENCHMARK_CAPTURE(BM_ControlCycle, irb120_fingerprint, std::string("irb120_fingerprint"));
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  const double steps = kControlPeriodS / 0.0005;
+  testbed::bench::RatioReporter reporter({
+      {"BM_ControlCycle/ur5_draw", "BM_RawMjStep/ur5_draw", steps,
+       "control cycle / (16 x raw mj_step): HAL + servo + logging overhead"},
+      {"BM_ControlCycle/irb120_fingerprint", "BM_RawMjStep/irb120_fingerprint", steps,
+       "control cycle / (16 x raw mj_step)"},
+  });
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,242 @@
+#include "kinematics/ur5_ik.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "kinematics/robots.h"
+
+namespace testbed::kinematics {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kHalfPi = std::numbers::pi / 2.0;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// Standard DH link transform A_i = Rz(theta) Tz(d) Tx(a) Rx(alpha), as in DhChain.
+Eigen::Isometry3d dh_link(double theta_rad, double d_m, double a_m, double alpha_rad) {
+  Eigen::Isometry3d A = Eigen::Isometry3d::Identity();
+  A.rotate(Eigen::AngleAxisd(theta_rad, Eigen::Vector3d::UnitZ()));
+  A.translate(Eigen::Vector3d(0.0, 0.0, d_m));
+  A.translate(Eigen::Vector3d(a_m, 0.0, 0.0));
+  A.rotate(Eigen::AngleAxisd(alpha_rad, Eigen::Vector3d::UnitX()));
+  return A;
+}
+
+// Snaps an acos argument onto [-1, 1]. Returns false if it is beyond the tolerance (no real
+// angle); sets `singular` if it was within the tolerance of +-1 (the two branches merge).
+bool clamp_acos_arg(double& x, bool& singular) {
+  singular = std::abs(x) > 1.0 - Ur5Ik::kSingularTol;
+  if (std::abs(x) > 1.0 + Ur5Ik::kSingularTol) return false;
+  x = std::clamp(x, -1.0, 1.0);
+  if (singular) x = std::copysign(1.0, x);
+  return true;
+}
+
+// The representation theta + 2 pi k inside [lo, hi] closest to reference; nullopt if none.
+std::optional<double> closest_representation(double theta_rad, double reference_rad, double lo,
+                                             double hi) {
+  std::optional<double> best;
+  const double k_lo = std::ceil((lo - theta_rad) / kTwoPi);
+  const double k_hi = std::floor((hi - theta_rad) / kTwoPi);
+  for (double k = k_lo; k <= k_hi; k += 1.0) {
+    const double candidate = theta_rad + kTwoPi * k;
+    if (!best || std::abs(candidate - reference_rad) < std::abs(*best - reference_rad)) {
+      best = candidate;
+    }
+  }
+  return best;
+}
+
+int branch_index(int shoulder_sign, int wrist_sign, int elbow_sign) {
+  return 4 * (shoulder_sign < 0) + 2 * (wrist_sign < 0) + (elbow_sign < 0);
+}
+
+void set_status(Ur5IkBranch& b) {
+  if (b.wrist_singular) {
+    b.status = Ur5IkStatus::kWristSingular;
+  } else if (b.shoulder_singular) {
+    b.status = Ur5IkStatus::kShoulderSingular;
+  } else if (b.elbow_singular) {
+    b.status = Ur5IkStatus::kElbowSingular;
+  } else {
+    b.status = Ur5IkStatus::kOk;
+  }
+}
+
+}  // namespace
+
+Ur5Geometry ur5_geometry_from(const PoeChain& chain) {
+  if (chain.dof() != 6) throw std::invalid_argument("ur5_geometry_from: needs 6 joints");
+  const Eigen::Vector3d kExpectedAxis[6] = {Eigen::Vector3d::UnitZ(),  -Eigen::Vector3d::UnitY(),
+                                            -Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY(),
+                                            -Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitY()};
+  // Point of each axis closest to the base origin: w x v = p - (w.p) w for v = -w x p.
+  Eigen::Vector3d p[6];
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::Vector3d v = chain.twist(i).head<3>();
+    const Eigen::Vector3d w = chain.twist(i).tail<3>();
+    if ((w - kExpectedAxis[i]).norm() > 1e-9) {
+      throw std::invalid_argument("ur5_geometry_from: joint axes are not a UR arm at DH zero");
+    }
+    p[i] = w.cross(v);
+  }
+  // At the DH zero: axis 2 at (0, ., d1), axis 3 at (a2, ., d1), axis 4 at (a2 + a3, ., d1),
+  // axis 5 at (a2 + a3, -d4, .), axis 6 at (a2 + a3, ., d1 - d5), tool0 at
+  // (a2 + a3, -d4 - d6, d1 - d5).
+  Ur5Geometry g;
+  g.d1_m = p[1].z();
+  g.a2_m = p[2].x();
+  g.a3_m = p[3].x() - p[2].x();
+  g.d4_m = -p[4].y();
+  g.d5_m = g.d1_m - p[5].z();
+  const Eigen::Vector3d p_tool0 = chain.X_base_tool_zero().translation();
+  g.d6_m = -p_tool0.y() - g.d4_m;
+  const double x_wrist = g.a2_m + g.a3_m;
+  const bool consistent = std::abs(p[1].x()) < 1e-9 && std::abs(p[2].z() - g.d1_m) < 1e-9 &&
+                          std::abs(p[3].z() - g.d1_m) < 1e-9 &&
+                          std::abs(p[4].x() - x_wrist) < 1e-9 &&
+                          std::abs(p[5].x() - x_wrist) < 1e-9 &&
+                          std::abs(p_tool0.x() - x_wrist) < 1e-9 &&
+                          std::abs(p_tool0.z() - (g.d1_m - g.d5_m)) < 1e-9 && g.d4_m > 0.0;
+  if (!consistent) {
+    throw std::invalid_argument("ur5_geometry_from: joint axes are not a UR arm at DH zero");
+  }
+  return g;
+}
+
+std::vector<Vector6d> Ur5IkResult::solutions() const {
+  std::vector<Vector6d> out;
+  for (const Ur5IkBranch& b : branches) {
+    if (!b.has_solution()) continue;
+    const bool duplicate = std::any_of(out.begin(), out.end(), [&](const Vector6d& q) {
+      return (q - b.q_rad).cwiseAbs().maxCoeff() < 1e-9;
+    });
+    if (!duplicate) out.push_back(b.q_rad);
+  }
+  return out;
+}
+
+bool Ur5IkResult::reachable() const {
+  return std::any_of(branches.begin(), branches.end(),
+                     [](const Ur5IkBranch& b) { return b.has_solution(); });
+}
+
+Ur5Ik::Ur5Ik() : geometry_(ur5_geometry_from(ur5_poe())) {
+  const RobotSpec spec = ur5_spec();
+  q_min_rad_ = spec.q_min_rad;
+  q_max_rad_ = spec.q_max_rad;
+}
+
+Ur5Ik::Ur5Ik(const Ur5Geometry& geometry, const Vector6d& q_min_rad, const Vector6d& q_max_rad)
+    : geometry_(geometry), q_min_rad_(q_min_rad), q_max_rad_(q_max_rad) {}
+
+Ur5IkResult Ur5Ik::solve(const Eigen::Isometry3d& X_base_tool0,
+                         const Vector6d& q_reference_rad) const {
+  const Ur5Geometry& g = geometry_;
+  Ur5IkResult result;
+  for (int s1 : {1, -1}) {
+    for (int s5 : {1, -1}) {
+      for (int s3 : {1, -1}) {
+        Ur5IkBranch& b = result.branches[static_cast<size_t>(branch_index(s1, s5, s3))];
+        b.shoulder_sign = s1;
+        b.wrist_sign = s5;
+        b.elbow_sign = s3;
+      }
+    }
+  }
+
+  const Eigen::Matrix3d& R = X_base_tool0.linear();
+  const Eigen::Vector3d x6 = R.col(0), y6 = R.col(1), z6 = R.col(2);
+  const Eigen::Vector3d p_base_tool0 = X_base_tool0.translation();
+
+  // theta1: the wrist point p_05 (axes 5 and 6 meet there) lies at distance d4 from the plane
+  // of axes 2-4, which contains axis 1; i.e. p_05 . z1 = d4 with z1 = (s1, -c1, 0).
+  const Eigen::Vector3d p_base_wrist = p_base_tool0 - g.d6_m * z6;
+  const double r_wrist_m = std::hypot(p_base_wrist.x(), p_base_wrist.y());
+  double shoulder_arg = r_wrist_m > 0.0 ? g.d4_m / r_wrist_m : 2.0;
+  bool shoulder_singular = false;
+  if (!clamp_acos_arg(shoulder_arg, shoulder_singular)) return result;  // all unreachable
+  const double phi = std::acos(shoulder_arg);
+  const double psi = std::atan2(p_base_wrist.y(), p_base_wrist.x());
+
+  for (int s1 : {1, -1}) {
+    const double theta1 = psi + kHalfPi + s1 * phi;
+    const Eigen::Vector3d z1(std::sin(theta1), -std::cos(theta1), 0.0);
+    // z1 seen in the flange frame is (s5 c6, -s5 s6, c5): all of theta5, theta6 from it.
+    const double a = x6.dot(z1), bb = y6.dot(z1), c = z6.dot(z1);
+    const double sin5_abs = std::hypot(a, bb);
+    const bool wrist_singular = sin5_abs < kSingularTol;
+    for (int s5 : {1, -1}) {
+      double theta5 = 0.0, theta6 = 0.0;
+      if (wrist_singular) {
+        // Axes 2, 3, 4 and 6 parallel: only theta4 +- theta6 is fixed. Report, and keep the
+        // reference's theta6 so the solution is continuous with the current joints.
+        theta5 = c > 0.0 ? 0.0 : kPi;
+        theta6 = q_reference_rad[5];
+      } else {
+        theta5 = std::atan2(s5 * sin5_abs, c);
+        theta6 = std::atan2(-s5 * bb, s5 * a);
+      }
+      // The rest is the planar 3R arm between frames 1 and 4: T_14 = A1^-1 T_06 A6^-1 A5^-1.
+      const Eigen::Isometry3d X_1_4 = dh_link(theta1, g.d1_m, 0.0, kHalfPi).inverse() *
+                                      X_base_tool0 *
+                                      dh_link(theta6, g.d6_m, 0.0, 0.0).inverse() *
+                                      dh_link(theta5, g.d5_m, 0.0, -kHalfPi).inverse();
+      const Eigen::Vector2d p_1_3 = X_1_4.translation().head<2>();  // frame 3 origin, in plane
+      double elbow_arg = (p_1_3.squaredNorm() - g.a2_m * g.a2_m - g.a3_m * g.a3_m) /
+                         (2.0 * g.a2_m * g.a3_m);
+      bool elbow_singular = false;
+      const bool elbow_reachable = clamp_acos_arg(elbow_arg, elbow_singular);
+      // Rz(theta2 + theta3 + theta4) = R_14 Rx(pi/2)^T.
+      const Eigen::Matrix3d Rz234 =
+          X_1_4.linear() * Eigen::AngleAxisd(-kHalfPi, Eigen::Vector3d::UnitX()).matrix();
+      const double theta234 = std::atan2(Rz234(1, 0), Rz234(0, 0));
+      for (int s3 : {1, -1}) {
+        Ur5IkBranch& b = result.branches[static_cast<size_t>(branch_index(s1, s5, s3))];
+        if (!elbow_reachable) {
+          b.status = Ur5IkStatus::kUnreachable;
+          continue;
+        }
+        const double theta3 = s3 * std::acos(elbow_arg);
+        const double theta2 =
+            std::atan2(p_1_3.y(), p_1_3.x()) -
+            std::atan2(g.a3_m * std::sin(theta3), g.a2_m + g.a3_m * std::cos(theta3));
+        const double theta4 = theta234 - theta2 - theta3;
+        const double raw[6] = {theta1, theta2, theta3, theta4, theta5, theta6};
+        b.shoulder_singular = shoulder_singular;
+        b.wrist_singular = wrist_singular;
+        b.theta6_from_hint = wrist_singular;
+        b.elbow_singular = elbow_singular;
+        set_status(b);
+        for (int j = 0; j < 6; ++j) {
+          const std::optional<double> q =
+              closest_representation(raw[j], q_reference_rad[j], q_min_rad_[j], q_max_rad_[j]);
+          if (!q) {
+            b.status = Ur5IkStatus::kOutsideLimits;
+            break;
+          }
+          b.q_rad[j] = *q;
+        }
+      }
+    }
+  }
+  return result;
+}
+
+std::optional<Vector6d> closest_solution(const std::vector<Vector6d>& solutions,
+                                         const Vector6d& q_current_rad) {
+  std::optional<Vector6d> best;
+  double best_distance = 0.0;
+  for (const Vector6d& q : solutions) {
+    const double distance = (q - q_current_rad).norm();
+    if (!best || distance < best_distance) {
+      best = q;
+      best_distance = distance;
+    }
+  }
+  return best;
+}
+
+}  // namespace testbed::kinematics

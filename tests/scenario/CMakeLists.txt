@@ -1,0 +1,1 @@
+testbed_add_test(NAME scenario_test SOURCES scenario_test.cc LIBS testbed_scenario)
