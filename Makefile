@@ -28,6 +28,7 @@ test: build
 bench: build
 	./$(BUILD)/bench/sim_bench
 	./$(BUILD)/bench/render_bench
+	./$(BUILD)/bench/sysid_bench
 
 format:
 	git ls-files '*.h' '*.cc' | xargs clang-format -i

@@ -147,8 +147,14 @@ int run_command(const RunRequest& request) {
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   const tasks::InkMetrics ink_metrics = tasks::measure_ink(ink);
-  write_text(out_dir / "metrics.json",
-             make_metrics_json(s, outcome, runner.metrics(), ink_metrics, wall_s).dump(2) + "\n");
+  nlohmann::json metrics = make_metrics_json(s, outcome, runner.metrics(), ink_metrics, wall_s);
+  if (renderer) {
+    metrics["render"] = {{"cameras", renderer->cameras()},
+                         {"video_frames_per_camera", renderer->frames()},
+                         {"png_stills_per_camera", renderer->png_frames()},
+                         {"fps", s.outputs.render.fps}};
+  }
+  write_text(out_dir / "metrics.json", metrics.dump(2) + "\n");
   if (drawing) {
     outputs::write_png(out_dir / "paper.png",
                        outputs::draw_paper(ink.paper_geometry(), ink.strokes_on_paper(),

@@ -12,3 +12,6 @@ target_link_libraries(sim_bench PRIVATE testbed_hal_sim testbed_outputs testbed_
 
 testbed_add_bench(render_bench render_bench.cc)
 target_link_libraries(render_bench PRIVATE testbed_render)
+
+testbed_add_bench(sysid_bench sysid_bench.cc)
+target_link_libraries(sysid_bench PRIVATE testbed_sysid)

@@ -3,7 +3,8 @@
 // velocity commands (the interface of a position-servoed arm such as UR servoj or ABB EGM).
 //
 // Per cycle, with the commanded joints q_cmd (the controller's own integrator state, so the
-// reference is exact kinematically and the servo only has to track it):
+// reference is exact kinematically and the servo only has to track it), and the reference for
+// the instant q_cmd stands for (the output is the command one period later):
 //   e   = [p_des - p(q_cmd); log(R_des R(q_cmd)^T)]          (base frame, m and rad)
 //   v   = V_des + K e                                          (feed-forward + feedback)
 //   qd  = J^T (J J^T + lambda^2 I)^-1 v                        (damped least squares)

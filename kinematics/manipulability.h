@@ -1,6 +1,8 @@
 #pragma once
-// Distance-to-singularity measures of a Jacobian (any frame: they are invariant to the frame
-// the twist is expressed in only up to the units mix of the rows, so compare like with like).
+// Distance-to-singularity measures of a Jacobian. For a 6 x 6 Jacobian |det J| (= Yoshikawa)
+// is the same for the spatial, body and geometric forms (they differ by a unit-determinant
+// adjoint); the smallest singular value is not (the adjoint mixes m and rad), so compare
+// values from the same form only.
 #include <Eigen/Core>
 
 namespace testbed::kinematics {

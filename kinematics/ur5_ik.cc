@@ -27,8 +27,8 @@ Eigen::Isometry3d dh_link(double theta_rad, double d_m, double a_m, double alpha
 // Snaps an acos argument onto [-1, 1]. Returns false if it is beyond the tolerance (no real
 // angle); sets `singular` if it was within the tolerance of +-1 (the two branches merge).
 bool clamp_acos_arg(double& x, bool& singular) {
-  singular = std::abs(x) > 1.0 - Ur5Ik::kSingularTol;
-  if (std::abs(x) > 1.0 + Ur5Ik::kSingularTol) return false;
+  singular = std::abs(x) > 1.0 - Ur5Ik::kAcosSingularTol;
+  if (std::abs(x) > 1.0 + Ur5Ik::kAcosSingularTol) return false;
   x = std::clamp(x, -1.0, 1.0);
   if (singular) x = std::copysign(1.0, x);
   return true;
@@ -167,7 +167,7 @@ Ur5IkResult Ur5Ik::solve(const Eigen::Isometry3d& X_base_tool0,
     // z1 seen in the flange frame is (s5 c6, -s5 s6, c5): all of theta5, theta6 from it.
     const double a = x6.dot(z1), bb = y6.dot(z1), c = z6.dot(z1);
     const double sin5_abs = std::hypot(a, bb);
-    const bool wrist_singular = sin5_abs < kSingularTol;
+    const bool wrist_singular = sin5_abs < kWristSingularTol;
     for (int s5 : {1, -1}) {
       double theta5 = 0.0, theta6 = 0.0;
       if (wrist_singular) {

@@ -66,9 +66,14 @@ struct Ur5IkResult {
 
 class Ur5Ik {
  public:
-  // Tolerance on |acos argument| - 1 (and on sin(theta5)) inside which a branch counts as
-  // singular and is snapped onto the singularity; pose error from the snap stays below 1e-10.
-  static constexpr double kSingularTol = 1e-10;
+  // A branch inside these bands counts as singular and is snapped onto the singularity.
+  // Shoulder and elbow: |acos argument| > 1 - kAcosSingularTol, i.e. within ~sqrt(2e-13) =
+  // 4.5e-7 rad of merging; the snap moves the pose by ~1e-13 m (second order). Wide enough for
+  // rounding at an exact singularity (~1e-15), narrow enough that a near-singular pose keeps
+  // its two distinct branches. Wrist: |sin(theta5)| < kWristSingularTol (rad); the snap moves
+  // the pose by < 1e-10 m / rad.
+  static constexpr double kAcosSingularTol = 1e-13;
+  static constexpr double kWristSingularTol = 1e-10;
 
   // Geometry and joint limits (rad); defaults: ur5_poe()'s geometry and ur5_spec()'s limits
   // (+-2 pi, elbow +-pi).

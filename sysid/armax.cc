@@ -4,8 +4,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include <Eigen/QR>
 #include <ceres/ceres.h>
+#include <Eigen/QR>
 
 #include "sysid/arx.h"
 
@@ -21,7 +21,9 @@ namespace {
 class PredictionErrorCost final : public ceres::CostFunction {
  public:
   PredictionErrorCost(const ModelOrders& orders, const IoData& data, double max_c_root_modulus)
-      : orders_(orders), data_(data), max_c_root_modulus_(max_c_root_modulus),
+      : orders_(orders),
+        data_(data),
+        max_c_root_modulus_(max_c_root_modulus),
         start_(orders.startup_samples()) {
     set_num_residuals(static_cast<int>(data.y.size()) - start_);
     mutable_parameter_block_sizes()->push_back(orders.parameter_count());
@@ -96,16 +98,15 @@ PolynomialModel ArmaxEstimator::initial_estimate(const IoData& data) const {
   if (orders_.nc == 0) return ArxEstimator(arx_orders).fit(data);
 
   // Stage 1: a long ARX whitens the output; its equation errors approximate e(t).
-  const int high_order = options_.high_order_arx > 0
-                             ? options_.high_order_arx
-                             : std::max(20, 2 * orders_.parameter_count());
+  const int high_order = options_.high_order_arx > 0 ? options_.high_order_arx
+                                                     : std::max(20, 2 * orders_.parameter_count());
   const ModelOrders long_orders{high_order, high_order, 0, orders_.nk};
   const PolynomialModel long_arx = ArxEstimator(long_orders).fit(data);
   const Eigen::VectorXd innovations = long_arx.prediction_errors(data.u, data.y);
 
   // Stage 2: y regressed on lagged y, u and the innovations (linear in a, b, c).
-  const Eigen::Index start = std::max(orders_.startup_samples(), long_orders.startup_samples() +
-                                                                     orders_.nc);
+  const Eigen::Index start =
+      std::max(orders_.startup_samples(), long_orders.startup_samples() + orders_.nc);
   const Eigen::Index rows = data.y.size() - start;
   if (rows <= orders_.parameter_count()) {
     throw std::invalid_argument("too few samples for the ARMAX orders");
@@ -124,8 +125,8 @@ PolynomialModel ArmaxEstimator::initial_estimate(const IoData& data) const {
   // Strictly inside the bound the cost enforces, so the first evaluation is accepted.
   const Eigen::VectorXd c_stable =
       stabilised_monic_polynomial(start_model.c(), 0.98 * options_.max_c_root_modulus);
-  start_model = PolynomialModel(start_model.a(), start_model.b(), c_stable, orders_.nk,
-                                data.sample_time_s);
+  start_model =
+      PolynomialModel(start_model.a(), start_model.b(), c_stable, orders_.nk, data.sample_time_s);
   start_model.set_noise_variance(mean_squared_prediction_error(start_model, data));
   return start_model;
 }

@@ -22,8 +22,8 @@ namespace testbed::sysid {
 struct RandomStepReferenceConfig {
   double low_level_n = 2.0;
   double high_level_n = 6.0;
-  int min_hold_samples = 5;    // 0.1 s at Ts = 0.02 s
-  int max_hold_samples = 50;   // 1 s
+  int min_hold_samples = 5;   // 0.1 s at Ts = 0.02 s
+  int max_hold_samples = 50;  // 1 s
   std::uint32_t seed = 1;
 };
 

@@ -5,16 +5,14 @@
 #include <stdexcept>
 #include <utility>
 
-#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
+#include <Eigen/Eigenvalues>
 
 namespace testbed::sysid {
 
 int ModelOrders::startup_samples() const { return std::max({na, nk + nb - 1, nc, 0}); }
 
-std::string ModelOrders::to_string() const {
-  return fmt::format("[{} {} {} {}]", na, nb, nc, nk);
-}
+std::string ModelOrders::to_string() const { return fmt::format("[{} {} {} {}]", na, nb, nc, nk); }
 
 std::vector<std::complex<double>> monic_polynomial_roots(const Eigen::VectorXd& p) {
   const int n = static_cast<int>(p.size()) - 1;
@@ -52,8 +50,7 @@ Eigen::VectorXd stabilised_monic_polynomial(const Eigen::VectorXd& p, double max
 
 PolynomialModel::PolynomialModel(Eigen::VectorXd a, Eigen::VectorXd b, Eigen::VectorXd c, int nk,
                                  double sample_time_s)
-    : a_(std::move(a)), b_(std::move(b)), c_(std::move(c)), nk_(nk),
-      sample_time_s_(sample_time_s) {
+    : a_(std::move(a)), b_(std::move(b)), c_(std::move(c)), nk_(nk), sample_time_s_(sample_time_s) {
   if (a_.size() < 1 || a_(0) != 1.0) throw std::invalid_argument("A must be monic: a(0) = 1");
   if (c_.size() < 1 || c_(0) != 1.0) throw std::invalid_argument("C must be monic: c(0) = 1");
   if (nk_ < 0) throw std::invalid_argument("input delay nk must be >= 0");
@@ -68,8 +65,8 @@ PolynomialModel PolynomialModel::from_parameters(const ModelOrders& orders,
   Eigen::VectorXd a(orders.na + 1), c(orders.nc + 1);
   a << 1.0, theta.head(orders.na);
   c << 1.0, theta.tail(orders.nc);
-  return PolynomialModel(std::move(a), theta.segment(orders.na, orders.nb), std::move(c),
-                         orders.nk, sample_time_s);
+  return PolynomialModel(std::move(a), theta.segment(orders.na, orders.nb), std::move(c), orders.nk,
+                         sample_time_s);
 }
 
 Eigen::VectorXd PolynomialModel::parameters() const {
@@ -84,7 +81,8 @@ ModelOrders PolynomialModel::orders() const {
           static_cast<int>(c_.size()) - 1, nk_};
 }
 
-Eigen::VectorXd PolynomialModel::simulate(const Eigen::VectorXd& u, const Eigen::VectorXd& e) const {
+Eigen::VectorXd PolynomialModel::simulate(const Eigen::VectorXd& u,
+                                          const Eigen::VectorXd& e) const {
   const bool noisy = e.size() > 0;
   if (noisy && e.size() != u.size()) throw std::invalid_argument("u and e lengths differ");
   const Eigen::Index n = u.size();

@@ -54,8 +54,7 @@ double model_fit_percent(const PolynomialModel& model, const IoData& data, int h
   return fit_percent(data.y, y_model, model.orders().startup_samples());
 }
 
-ResidualAnalysis analyse_residuals(const PolynomialModel& model, const IoData& data,
-                                   int max_lag) {
+ResidualAnalysis analyse_residuals(const PolynomialModel& model, const IoData& data, int max_lag) {
   const int start = model.orders().startup_samples();
   const Eigen::VectorXd all_eps = model.prediction_errors(data.u, data.y);
   const Eigen::Index n = all_eps.size() - start;
@@ -79,9 +78,8 @@ ResidualAnalysis analyse_residuals(const PolynomialModel& model, const IoData& d
     if (lag > 0 && std::abs(r_ee) > result.confidence_bound) ++result.autocorrelation_exceedances;
     if (std::abs(r_eu) > result.confidence_bound) ++result.crosscorrelation_exceedances;
     if (lag > 0) {
-      result.portmanteau_statistic +=
-          static_cast<double>(n) * (static_cast<double>(n) + 2.0) * r_ee * r_ee /
-          static_cast<double>(n - lag);
+      result.portmanteau_statistic += static_cast<double>(n) * (static_cast<double>(n) + 2.0) *
+                                      r_ee * r_ee / static_cast<double>(n - lag);
     }
   }
   result.allowed_exceedances = binomial_allowance(max_lag + 1, 0.01, 0.99);

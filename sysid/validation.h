@@ -16,17 +16,16 @@ double fit_percent(const Eigen::VectorXd& y_measured, const Eigen::VectorXd& y_m
 
 // Free-run simulation fit (horizon_samples <= 0) or k-step-ahead prediction fit of a model on
 // a record; the initial-condition samples are excluded.
-double model_fit_percent(const PolynomialModel& model, const IoData& data,
-                         int horizon_samples = 0);
+double model_fit_percent(const PolynomialModel& model, const IoData& data, int horizon_samples = 0);
 
 struct ResidualAnalysis {
-  int samples = 0;                          // N, residuals used
-  int max_lag = 0;                          // M
-  Eigen::VectorXd residual_autocorrelation;  // r_ee(tau), tau = 0..M, r_ee(0) = 1
+  int samples = 0;                                  // N, residuals used
+  int max_lag = 0;                                  // M
+  Eigen::VectorXd residual_autocorrelation;         // r_ee(tau), tau = 0..M, r_ee(0) = 1
   Eigen::VectorXd input_residual_crosscorrelation;  // r_eu(tau) = E e(t) u(t - tau), 0..M
-  double confidence_bound = 0.0;            // 2.58 / sqrt(N): 99 % band for a white sequence
-  int autocorrelation_exceedances = 0;      // lags 1..M outside the band
-  int crosscorrelation_exceedances = 0;     // lags 0..M outside the band
+  double confidence_bound = 0.0;         // 2.58 / sqrt(N): 99 % band for a white sequence
+  int autocorrelation_exceedances = 0;   // lags 1..M outside the band
+  int crosscorrelation_exceedances = 0;  // lags 0..M outside the band
   // Most exceedances a white sequence shows with probability >= 99 % (binomial, p = 0.01):
   // with 25 lags, 2.6 % of white sequences have 2 or more lags outside a 99 % band, so demanding
   // zero would reject good models one time in five.

@@ -77,8 +77,11 @@ MotionPlan plan_draw_square(const scenario::Scenario& s, const kinematics::Robot
   MotionPlan plan;
   Phase home{"move_home", Phase::Kind::joint_move, home_q_rad, {}, 0.0};
   Phase draw{"draw_square", Phase::Kind::tool_path, {}, wp, 0.0};
+  // The tool path ends at the home pose; a joint move then removes the IK's integration drift
+  // (micro-radians) so the run ends exactly on the home joints.
+  Phase back{"return_home", Phase::Kind::joint_move, home_q_rad, {}, 0.0};
   Phase settle{"settle", Phase::Kind::hold, {}, {}, 0.5};
-  plan.phases = {home, draw, settle};
+  plan.phases = {home, draw, back, settle};
   plan.expected_duration_s = controllers::CartesianPath(wp).duration_s() + settle.hold_s;
   return plan;
 }

@@ -140,10 +140,11 @@ RunOutcome TaskRunner::run(const MotionPlan& plan, const RunOptions& options) {
         q_cmd = sp.q_rad;
         qd_cmd = sp.qd_rad_s;
       } else if (path) {
-        const auto ref = path->at(t_phase + period);
-        const int seg = path->segment_at(t_phase + period);
+        // The IK's state is the command for now (t): it takes the reference for now and
+        // integrates it to the command for t + period.
+        const int seg = path->segment_at(t_phase);
         pen_down = seg >= 0 && path->waypoints()[static_cast<size_t>(seg) + 1].pen_down;
-        const auto out = ik->update(ref, period);
+        const auto out = ik->update(path->at(t_phase), period);
         q_cmd = out.q_cmd_rad;
         qd_cmd = out.qd_cmd_rad_s;
       } else {
