@@ -14,7 +14,8 @@ fs::path models_dir() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    for (const fs::path& candidate : {exe.parent_path() / "../models", exe.parent_path() / "models"}) {
+    for (const fs::path& candidate :
+         {exe.parent_path() / "../models", exe.parent_path() / "models"}) {
       if (fs::exists(candidate / "ur5_draw.xml")) return fs::weakly_canonical(candidate);
     }
   }
@@ -28,14 +29,14 @@ fs::path resolve_model_path(const scenario::LoadedScenario& loaded) {
     if (!fs::exists(p)) {
       throw scenario::ScenarioError(loaded.sources.where("cell"), "cell",
                                     fmt::format("model {} not found (set TESTBED_MODELS_DIR or "
-                                                "model:)", p.string()));
+                                                "model:)",
+                                                p.string()));
     }
     return p;
   }
   const fs::path given(s.model);
-  for (const fs::path& candidate :
-       {given.is_absolute() ? given : loaded.file.parent_path() / given, given,
-        models_dir() / given}) {
+  for (const fs::path& candidate : {given.is_absolute() ? given : loaded.file.parent_path() / given,
+                                    given, models_dir() / given}) {
     if (fs::exists(candidate)) return candidate;
   }
   throw scenario::ScenarioError(loaded.sources.where("model"), "model",

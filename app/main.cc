@@ -1,6 +1,6 @@
 // testbed: runs scenario files headless in sim (and, with a backend change, on hardware).
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "app/run_command.h"
 

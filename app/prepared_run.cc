@@ -16,7 +16,8 @@ Eigen::VectorXd keyframe_joints(const sim::World& world, const std::vector<std::
   const int key = world.id(mjOBJ_KEY, "home");
   Eigen::VectorXd q(static_cast<Eigen::Index>(joints.size()));
   for (size_t i = 0; i < joints.size(); ++i) {
-    q[static_cast<Eigen::Index>(i)] = m->key_qpos[key * m->nq + world.joint_qpos_address(joints[i])];
+    q[static_cast<Eigen::Index>(i)] =
+        m->key_qpos[key * m->nq + world.joint_qpos_address(joints[i])];
   }
   return q;
 }
@@ -32,9 +33,9 @@ void check_against_model(const PreparedRun& run, const sim::World& world, bool r
         std::vector<std::string> names;
         for (int c = 0; c < m->ncam; ++c) names.emplace_back(mj_id2name(m, mjOBJ_CAMERA, c));
         const std::string key = fmt::format("outputs.render.cameras[{}]", i);
-        throw ScenarioError(src.where("outputs.render.cameras"), key,
-                            fmt::format("the model has no camera '{}' (it has: {})", cam,
-                                        fmt::join(names, ", ")));
+        throw ScenarioError(
+            src.where("outputs.render.cameras"), key,
+            fmt::format("the model has no camera '{}' (it has: {})", cam, fmt::join(names, ", ")));
       }
     }
     if (s.outputs.render.width_px > m->vis.global.offwidth ||
@@ -51,11 +52,12 @@ void check_against_model(const PreparedRun& run, const sim::World& world, bool r
         (world.site_pose_W("base").inverse() * world.site_pose_W("paper_center")).translation();
     const Eigen::Vector3d p_scenario(s.paper.center_m[0], s.paper.center_m[1], s.paper.center_m[2]);
     if ((p_base_paper - p_scenario).norm() > 1e-3) {
-      throw ScenarioError(src.where("paper.center_m"), "paper.center_m",
-                          fmt::format("[{:.4f}, {:.4f}, {:.4f}] m is not where the model's paper is "
-                                      "([{:.4f}, {:.4f}, {:.4f}] m in the base frame)",
-                                      p_scenario.x(), p_scenario.y(), p_scenario.z(),
-                                      p_base_paper.x(), p_base_paper.y(), p_base_paper.z()));
+      throw ScenarioError(
+          src.where("paper.center_m"), "paper.center_m",
+          fmt::format("[{:.4f}, {:.4f}, {:.4f}] m is not where the model's paper is "
+                      "([{:.4f}, {:.4f}, {:.4f}] m in the base frame)",
+                      p_scenario.x(), p_scenario.y(), p_scenario.z(), p_base_paper.x(),
+                      p_base_paper.y(), p_base_paper.z()));
     }
   }
 }
@@ -72,8 +74,8 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
   if (s.devices.arm.backend != s.devices.tool_force.backend) {
     throw ScenarioError(src.where("devices.tool_force.backend"), "devices.tool_force.backend",
                         fmt::format("'{}' with an arm on '{}': mixing backends in one rig comes "
-                                    "with the hardware backends", s.devices.tool_force.backend,
-                                    s.devices.arm.backend));
+                                    "with the hardware backends",
+                                    s.devices.tool_force.backend, s.devices.arm.backend));
   }
 
   // The model is loaded for every backend: it holds the home keyframe and the cameras.
@@ -100,9 +102,9 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
   for (Eigen::Index i = 0; i < 6; ++i) {
     if (run.home_q_rad[i] < run.cell.robot.q_min_rad[i] ||
         run.home_q_rad[i] > run.cell.robot.q_max_rad[i]) {
-      throw ScenarioError(src.where("task.home_q_rad"), "task.home_q_rad",
-                          fmt::format("joint {} = {} rad is outside its limits", i,
-                                      run.home_q_rad[i]));
+      throw ScenarioError(
+          src.where("task.home_q_rad"), "task.home_q_rad",
+          fmt::format("joint {} = {} rad is outside its limits", i, run.home_q_rad[i]));
     }
   }
   try {
@@ -117,10 +119,10 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
     run.sim_rig = run.sim->make_rig();
   } else {
     const Eigen::VectorXd q0 = keyframe_joints(world, run.cell.robot.joint_names);
-    run.mock = hal::mock::make_mock_rig(
-        {run.cell.robot.joint_names, run.cell.robot.q_min_rad, run.cell.robot.q_max_rad,
-         run.cell.robot.max_joint_speed_rad_s},
-        q0, 1.0 / s.control.rate_hz);
+    run.mock =
+        hal::mock::make_mock_rig({run.cell.robot.joint_names, run.cell.robot.q_min_rad,
+                                  run.cell.robot.q_max_rad, run.cell.robot.max_joint_speed_rad_s},
+                                 q0, 1.0 / s.control.rate_hz);
     run.mock.arm->set_tool_pose_source(
         [chain = run.cell.robot.chain](const Eigen::VectorXd& q) { return chain.flange_pose(q); });
   }

@@ -7,8 +7,8 @@
 namespace testbed::app {
 
 RenderObserver::RenderObserver(const sim::World& world, const scenario::RenderConfig& config,
-                               const std::filesystem::path& out_dir,
-                               const tasks::InkRecorder* ink, double pen_width_m)
+                               const std::filesystem::path& out_dir, const tasks::InkRecorder* ink,
+                               double pen_width_m)
     : config_(config),
       renderer_(world.model(), config.width_px, config.height_px),
       // PNG stills are written here at their own rate, not by the recorder at the video rate.
@@ -17,7 +17,8 @@ RenderObserver::RenderObserver(const sim::World& world, const scenario::RenderCo
       pen_width_m_(pen_width_m),
       frames_dir_(out_dir / "frames") {
   if (config_.png_frames) {
-    for (const auto& camera : config_.cameras) std::filesystem::create_directories(frames_dir_ / camera);
+    for (const auto& camera : config_.cameras)
+      std::filesystem::create_directories(frames_dir_ / camera);
   }
 }
 
@@ -28,8 +29,8 @@ void RenderObserver::update_ink_segments(const sim::World& world) {
   const Eigen::Isometry3d X_W_base = world.site_pose_W("base");
   for (size_t i = std::max<size_t>(ink_samples_used_, 1); i < samples.size(); ++i) {
     if (samples[i].stroke != samples[i - 1].stroke) continue;
-    segments_W_.push_back({X_W_base * samples[i - 1].p_base_m, X_W_base * samples[i].p_base_m,
-                           pen_width_m_});
+    segments_W_.push_back(
+        {X_W_base * samples[i - 1].p_base_m, X_W_base * samples[i].p_base_m, pen_width_m_});
   }
   ink_samples_used_ = samples.size();
 }
@@ -44,7 +45,8 @@ void RenderObserver::on_tick(const sim::World& world) {
     const cv::Mat frame = renderer_.render(world.data(), camera, segments_W_);
     recorder_.add_frame(camera, frame);
     if (png_due) {
-      outputs::write_png(frames_dir_ / camera / fmt::format("frame_{:06d}.png", png_frames_), frame);
+      outputs::write_png(frames_dir_ / camera / fmt::format("frame_{:06d}.png", png_frames_),
+                         frame);
     }
   }
   if (png_due) ++png_frames_;

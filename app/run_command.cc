@@ -25,7 +25,8 @@ namespace {
 std::atomic<bool> g_stop_requested{false};
 extern "C" void request_stop(int) { g_stop_requested.store(true); }
 
-std::vector<std::string> with_seed(std::vector<std::string> overrides, std::optional<int64_t> seed) {
+std::vector<std::string> with_seed(std::vector<std::string> overrides,
+                                   std::optional<int64_t> seed) {
   if (seed) overrides.push_back(fmt::format("seed={}", *seed));
   return overrides;
 }
@@ -38,18 +39,22 @@ void write_text(const fs::path& file, const std::string& text) {
 
 int exit_code(tasks::RunStatus s) {
   switch (s) {
-    case tasks::RunStatus::completed: return kExitOk;
-    case tasks::RunStatus::safety_stop: return kExitSafetyStop;
-    case tasks::RunStatus::hardware_fault: return kExitHardwareFault;
-    case tasks::RunStatus::interrupted: return kExitInterrupted;
+    case tasks::RunStatus::completed:
+      return kExitOk;
+    case tasks::RunStatus::safety_stop:
+      return kExitSafetyStop;
+    case tasks::RunStatus::hardware_fault:
+      return kExitHardwareFault;
+    case tasks::RunStatus::interrupted:
+      return kExitInterrupted;
   }
   return kExitHardwareFault;
 }
 
 // Removes what an earlier run left in the folder, so nothing stale sits beside new outputs.
 void clear_run_outputs(const fs::path& dir, const std::vector<std::string>& cameras) {
-  for (const char* f : {"scenario.resolved.yaml", "log.csv", "ink.csv", "metrics.json",
-                        "paper.png"}) {
+  for (const char* f :
+       {"scenario.resolved.yaml", "log.csv", "ink.csv", "metrics.json", "paper.png"}) {
     fs::remove(dir / f);
   }
   for (const auto& c : cameras) fs::remove(dir / (c + ".mp4"));
@@ -83,7 +88,7 @@ int run_command(const RunRequest& request) {
   }
   PreparedRun& run = *prepared;
   const scenario::Scenario& s = run.scenario();
-  const fs::path out_dir = !request.out_dir.empty()   ? fs::path(request.out_dir)
+  const fs::path out_dir = !request.out_dir.empty() ? fs::path(request.out_dir)
                            : !s.outputs.dir.empty() ? fs::path(s.outputs.dir)
                                                     : fs::path("renders") / s.name;
   const bool render = s.outputs.render.enabled && !request.no_render && run.sim;
@@ -112,12 +117,11 @@ int run_command(const RunRequest& request) {
     run.sim->add_observer([r](const sim::World& w) { r->on_tick(w); });
   }
 
-  const tasks::SafetyMonitor safety(s.safety, run.cell.robot,
-                                    drawing ? s.paper.center_m[2] : -1e9, s.tool.travel_m);
-  controllers::DifferentialIkParams ik{s.controller.position_gain_1_s,
-                                       s.controller.rotation_gain_1_s, s.controller.damping_m,
-                                       run.cell.robot.max_joint_speed_rad_s *
-                                           s.safety.speed_limit_fraction};
+  const tasks::SafetyMonitor safety(s.safety, run.cell.robot, drawing ? s.paper.center_m[2] : -1e9,
+                                    s.tool.travel_m);
+  controllers::DifferentialIkParams ik{
+      s.controller.position_gain_1_s, s.controller.rotation_gain_1_s, s.controller.damping_m,
+      run.cell.robot.max_joint_speed_rad_s * s.safety.speed_limit_fraction};
   tasks::TaskRunner runner(run.rig(), run.cell.robot, run.tool, ik, safety, &ink);
 
   ProgressBar progress;
@@ -169,7 +173,8 @@ int run_command(const RunRequest& request) {
   if (renderer) {
     for (const auto& c : renderer->cameras()) fmt::print(" {}.mp4", c);
     fmt::print(" ({} video frames per camera", renderer->frames());
-    if (s.outputs.render.png_frames) fmt::print(", {} PNG stills each in frames/", renderer->png_frames());
+    if (s.outputs.render.png_frames)
+      fmt::print(", {} PNG stills each in frames/", renderer->png_frames());
     fmt::print(")");
   }
   fmt::print("\n");

@@ -15,3 +15,9 @@ target_link_libraries(render_bench PRIVATE testbed_render)
 
 testbed_add_bench(sysid_bench sysid_bench.cc)
 target_link_libraries(sysid_bench PRIVATE testbed_sysid)
+
+# Orocos KDL: the peer the kinematics benchmark compares against (no imported target).
+find_package(orocos_kdl REQUIRED)
+testbed_add_bench(kinematics_bench kinematics_bench.cc)
+target_include_directories(kinematics_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(kinematics_bench PRIVATE testbed_kinematics ${orocos_kdl_LIBRARIES})

@@ -122,7 +122,8 @@ struct Fixture {
       kdl_fk.JntToCart(kdl_q[static_cast<size_t>(k)], F);
       kdl_jac.JntToJac(kdl_q[static_cast<size_t>(k)], J);
       const Eigen::Isometry3d X = poses[static_cast<size_t>(k)];
-      const auto J_ours = dh.tool_jacobian(q[static_cast<size_t>(k)], Eigen::Isometry3d::Identity());
+      const auto J_ours =
+          dh.tool_jacobian(q[static_cast<size_t>(k)], Eigen::Isometry3d::Identity());
       if ((from_kdl(F).matrix() - X.matrix()).cwiseAbs().maxCoeff() > 1e-12 ||
           (J.data - J_ours).cwiseAbs().maxCoeff() > 1e-12) {
         throw std::logic_error("kinematics_bench: KDL chain differs from ur5_chain()");
@@ -286,19 +287,16 @@ void BM_Summary(benchmark::State& state) {
   KDL::Jacobian J(6);
   KDL::JntArray out(6);
   for (auto _ : state) {
-    const double fk_poe = ns_per_call(200, [&](size_t k) {
-      benchmark::DoNotOptimize(f.poe.forward(q[k]));
-    });
-    const double fk_dh = ns_per_call(200, [&](size_t k) {
-      benchmark::DoNotOptimize(f.dh.flange_pose(q[k]));
-    });
+    const double fk_poe =
+        ns_per_call(200, [&](size_t k) { benchmark::DoNotOptimize(f.poe.forward(q[k])); });
+    const double fk_dh =
+        ns_per_call(200, [&](size_t k) { benchmark::DoNotOptimize(f.dh.flange_pose(q[k])); });
     const double fk_kdl = ns_per_call(200, [&](size_t k) {
       f.kdl_fk.JntToCart(f.kdl_q[k], F);
       benchmark::DoNotOptimize(F);
     });
-    const double jac_poe = ns_per_call(200, [&](size_t k) {
-      benchmark::DoNotOptimize(f.poe.spatial_jacobian(q[k]));
-    });
+    const double jac_poe =
+        ns_per_call(200, [&](size_t k) { benchmark::DoNotOptimize(f.poe.spatial_jacobian(q[k])); });
     const double jac_dh = ns_per_call(200, [&](size_t k) {
       benchmark::DoNotOptimize(f.dh.tool_jacobian(q[k], Eigen::Isometry3d::Identity()));
     });
@@ -306,9 +304,8 @@ void BM_Summary(benchmark::State& state) {
       f.kdl_jac.JntToJac(f.kdl_q[k], J);
       benchmark::DoNotOptimize(J.data.data());
     });
-    const double ik_ours = ns_per_call(50, [&](size_t k) {
-      benchmark::DoNotOptimize(f.ik.solve(f.poses[k], f.seeds[k]));
-    });
+    const double ik_ours = ns_per_call(
+        50, [&](size_t k) { benchmark::DoNotOptimize(f.ik.solve(f.poses[k], f.seeds[k])); });
 
     // Success rates, timed on the same single pass.
     int ours_ok = 0, lma_ok = 0, nr_jl_ok = 0;
@@ -331,10 +328,8 @@ void BM_Summary(benchmark::State& state) {
       nr_rc[k] = f.kdl_nr_jl.CartToJnt(f.kdl_seeds[k], f.kdl_poses[k], nr_out[k]);
     });
     for (size_t k = 0; k < static_cast<size_t>(kCases); ++k) {
-      lma_ok += lma_rc[k] >= 0 &&
-                pose_matches(f.dh.flange_pose(lma_out[k].data), f.poses[k], 1e-6);
-      nr_jl_ok += nr_rc[k] >= 0 &&
-                  pose_matches(f.dh.flange_pose(nr_out[k].data), f.poses[k], 1e-6);
+      lma_ok += lma_rc[k] >= 0 && pose_matches(f.dh.flange_pose(lma_out[k].data), f.poses[k], 1e-6);
+      nr_jl_ok += nr_rc[k] >= 0 && pose_matches(f.dh.flange_pose(nr_out[k].data), f.poses[k], 1e-6);
     }
 
     state.counters["fk_poe_ns"] = fk_poe;

@@ -18,8 +18,7 @@ struct PathWaypoint {
 class CartesianPath {
  public:
   // waypoints[0] is the start; each further waypoint adds one segment.
-  explicit CartesianPath(std::vector<PathWaypoint> waypoints,
-                         double max_angular_speed_rad_s = 1.0);
+  explicit CartesianPath(std::vector<PathWaypoint> waypoints, double max_angular_speed_rad_s = 1.0);
 
   double duration_s() const { return segment_end_s_.empty() ? 0.0 : segment_end_s_.back(); }
   ToolReference at(double t_s) const;

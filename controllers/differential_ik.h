@@ -18,9 +18,9 @@
 namespace testbed::controllers {
 
 struct DifferentialIkParams {
-  double position_gain_1_s = 20.0;     // K for the positional error
-  double rotation_gain_1_s = 20.0;     // K for the rotational error
-  double damping = 1e-3;               // lambda of the damped least squares (m)
+  double position_gain_1_s = 20.0;        // K for the positional error
+  double rotation_gain_1_s = 20.0;        // K for the rotational error
+  double damping = 1e-3;                  // lambda of the damped least squares (m)
   Eigen::VectorXd max_joint_speed_rad_s;  // per joint, > 0
 };
 
@@ -32,9 +32,9 @@ struct DifferentialIkState {
 struct DifferentialIkOutput {
   Eigen::VectorXd q_cmd_rad;
   Eigen::VectorXd qd_cmd_rad_s;
-  double position_error_m = 0.0;   // |p_des - p(q_cmd)| before this update
-  double rotation_error_rad = 0.0; // angle of R_des R(q_cmd)^T before this update
-  double speed_scale = 1.0;        // < 1 when the speed limits clipped the step
+  double position_error_m = 0.0;    // |p_des - p(q_cmd)| before this update
+  double rotation_error_rad = 0.0;  // angle of R_des R(q_cmd)^T before this update
+  double speed_scale = 1.0;         // < 1 when the speed limits clipped the step
 };
 
 // Desired tool motion at one instant, in the robot base frame.

@@ -19,8 +19,8 @@ JointTrajectory::JointTrajectory(Eigen::VectorXd q_start_rad, Eigen::VectorXd q_
   }
   for (Eigen::Index i = 0; i < q_start_rad_.size(); ++i) {
     const double distance = std::abs(q_goal_rad_[i] - q_start_rad_[i]);
-    duration_s_ = std::max(
-        duration_s_, quintic_duration_s(distance, speed_fraction * max_joint_speed_rad_s[i]));
+    duration_s_ = std::max(duration_s_,
+                           quintic_duration_s(distance, speed_fraction * max_joint_speed_rad_s[i]));
   }
 }
 

@@ -6,8 +6,8 @@
 namespace testbed::controllers {
 
 struct Scaling {
-  double s = 0.0;     // progress, 0..1
-  double ds_dt = 0.0; // 1/s
+  double s = 0.0;      // progress, 0..1
+  double ds_dt = 0.0;  // 1/s
 };
 
 inline Scaling quintic_scaling(double t_s, double duration_s) {
@@ -15,8 +15,7 @@ inline Scaling quintic_scaling(double t_s, double duration_s) {
   if (t_s <= 0.0) return {0.0, 0.0};
   const double u = t_s / duration_s;
   const double u2 = u * u, u3 = u2 * u;
-  return {u3 * (10.0 - 15.0 * u + 6.0 * u2),
-          (30.0 * u2 - 60.0 * u3 + 30.0 * u3 * u) / duration_s};
+  return {u3 * (10.0 - 15.0 * u + 6.0 * u2), (30.0 * u2 - 60.0 * u3 + 30.0 * u3 * u) / duration_s};
 }
 
 // Duration of a quintic move of length L whose peak speed (15/8 L/T) is at most v_max.

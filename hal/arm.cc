@@ -9,9 +9,9 @@ Result Arm::check_command(const ArmCommand& command, const Eigen::VectorXd& q_pr
   const ArmInfo& in = info();
   const auto n = static_cast<Eigen::Index>(in.dof());
   if (command.q_rad.size() != n || (command.qd_rad_s.size() != 0 && command.qd_rad_s.size() != n)) {
-    return Result::error(ErrorKind::bad_command,
-                         fmt::format("{}: command has {} joints, the arm {}", name(),
-                                     command.q_rad.size(), n));
+    return Result::error(
+        ErrorKind::bad_command,
+        fmt::format("{}: command has {} joints, the arm {}", name(), command.q_rad.size(), n));
   }
   if (!command.q_rad.allFinite() || !command.qd_rad_s.allFinite()) {
     return Result::error(ErrorKind::bad_command, fmt::format("{}: non-finite command", name()));

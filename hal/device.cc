@@ -6,10 +6,14 @@ namespace testbed::hal {
 
 const char* to_string(LifecycleState s) {
   switch (s) {
-    case LifecycleState::unconfigured: return "unconfigured";
-    case LifecycleState::inactive: return "inactive";
-    case LifecycleState::active: return "active";
-    case LifecycleState::fault: return "fault";
+    case LifecycleState::unconfigured:
+      return "unconfigured";
+    case LifecycleState::inactive:
+      return "inactive";
+    case LifecycleState::active:
+      return "active";
+    case LifecycleState::fault:
+      return "fault";
   }
   return "?";
 }
@@ -20,8 +24,10 @@ Result Device::configure() {
                          fmt::format("{}: configure while {}", name_, to_string(state_)));
   }
   Result r = on_configure();
-  if (r) state_ = LifecycleState::inactive;
-  else last_error_ = r.message;
+  if (r)
+    state_ = LifecycleState::inactive;
+  else
+    last_error_ = r.message;
   return r;
 }
 
@@ -31,8 +37,10 @@ Result Device::activate() {
                          fmt::format("{}: activate while {}", name_, to_string(state_)));
   }
   Result r = on_activate();
-  if (r) state_ = LifecycleState::active;
-  else last_error_ = r.message;
+  if (r)
+    state_ = LifecycleState::active;
+  else
+    last_error_ = r.message;
   return r;
 }
 

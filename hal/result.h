@@ -7,10 +7,10 @@ namespace testbed::hal {
 
 enum class ErrorKind {
   none,
-  refused,     // the call is not allowed in the current lifecycle state
-  bad_command, // NaN, outside the joint limits, over the speed limit
-  fault,       // the device or the simulation failed (protective stop, unstable sim)
-  connection,  // lost link to the hardware
+  refused,      // the call is not allowed in the current lifecycle state
+  bad_command,  // NaN, outside the joint limits, over the speed limit
+  fault,        // the device or the simulation failed (protective stop, unstable sim)
+  connection,   // lost link to the hardware
 };
 
 struct Result {

@@ -44,8 +44,19 @@ class PoeChain {
 
  private:
   void check_size(const Eigen::VectorXd& q_rad) const;
+  // exp(xi_i^ theta) by the unit-axis closed form, from the per-joint constants below; the
+  // same result as se3_exp(xi_i * theta) at a third of the cost (this is the FK inner loop).
+  Eigen::Isometry3d joint_exp(int i, double theta_rad) const;
+
+  // Per joint, precomputed: hat(w), hat(w)^2, the axis point closest to the base origin
+  // (w x v) and the pitch term w (w . v) (zero for the revolute joints of a DH chain).
+  struct JointConstants {
+    Eigen::Matrix3d W, W2;
+    Eigen::Vector3d p_axis_m, w_pitch_m;
+  };
 
   std::vector<Vector6d> xi_base_;
+  std::vector<JointConstants> joint_;
   Eigen::Isometry3d X_base_tool_zero_;
 };
 

@@ -66,8 +66,7 @@ Eigen::Vector3d so3_log(const Eigen::Matrix3d& R) {
   if (cos_theta < kNearPiCos) {
     // (R + R^T)/2 - cos(theta) I = (1 - cos(theta)) n n^T: its largest diagonal entry gives the
     // best-conditioned column, which is n up to scale and sign.
-    const Eigen::Matrix3d B =
-        0.5 * (R + R.transpose()) - cos_theta * Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d B = 0.5 * (R + R.transpose()) - cos_theta * Eigen::Matrix3d::Identity();
     Eigen::Index k = 0;
     B.diagonal().maxCoeff(&k);
     Eigen::Vector3d n = B.col(k).normalized();

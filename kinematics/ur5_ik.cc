@@ -94,12 +94,11 @@ Ur5Geometry ur5_geometry_from(const PoeChain& chain) {
   const Eigen::Vector3d p_tool0 = chain.X_base_tool_zero().translation();
   g.d6_m = -p_tool0.y() - g.d4_m;
   const double x_wrist = g.a2_m + g.a3_m;
-  const bool consistent = std::abs(p[1].x()) < 1e-9 && std::abs(p[2].z() - g.d1_m) < 1e-9 &&
-                          std::abs(p[3].z() - g.d1_m) < 1e-9 &&
-                          std::abs(p[4].x() - x_wrist) < 1e-9 &&
-                          std::abs(p[5].x() - x_wrist) < 1e-9 &&
-                          std::abs(p_tool0.x() - x_wrist) < 1e-9 &&
-                          std::abs(p_tool0.z() - (g.d1_m - g.d5_m)) < 1e-9 && g.d4_m > 0.0;
+  const bool consistent =
+      std::abs(p[1].x()) < 1e-9 && std::abs(p[2].z() - g.d1_m) < 1e-9 &&
+      std::abs(p[3].z() - g.d1_m) < 1e-9 && std::abs(p[4].x() - x_wrist) < 1e-9 &&
+      std::abs(p[5].x() - x_wrist) < 1e-9 && std::abs(p_tool0.x() - x_wrist) < 1e-9 &&
+      std::abs(p_tool0.z() - (g.d1_m - g.d5_m)) < 1e-9 && g.d4_m > 0.0;
   if (!consistent) {
     throw std::invalid_argument("ur5_geometry_from: joint axes are not a UR arm at DH zero");
   }
@@ -181,12 +180,11 @@ Ur5IkResult Ur5Ik::solve(const Eigen::Isometry3d& X_base_tool0,
       }
       // The rest is the planar 3R arm between frames 1 and 4: T_14 = A1^-1 T_06 A6^-1 A5^-1.
       const Eigen::Isometry3d X_1_4 = dh_link(theta1, g.d1_m, 0.0, kHalfPi).inverse() *
-                                      X_base_tool0 *
-                                      dh_link(theta6, g.d6_m, 0.0, 0.0).inverse() *
+                                      X_base_tool0 * dh_link(theta6, g.d6_m, 0.0, 0.0).inverse() *
                                       dh_link(theta5, g.d5_m, 0.0, -kHalfPi).inverse();
       const Eigen::Vector2d p_1_3 = X_1_4.translation().head<2>();  // frame 3 origin, in plane
-      double elbow_arg = (p_1_3.squaredNorm() - g.a2_m * g.a2_m - g.a3_m * g.a3_m) /
-                         (2.0 * g.a2_m * g.a3_m);
+      double elbow_arg =
+          (p_1_3.squaredNorm() - g.a2_m * g.a2_m - g.a3_m * g.a3_m) / (2.0 * g.a2_m * g.a3_m);
       bool elbow_singular = false;
       const bool elbow_reachable = clamp_acos_arg(elbow_arg, elbow_singular);
       // Rz(theta2 + theta3 + theta4) = R_14 Rx(pi/2)^T.

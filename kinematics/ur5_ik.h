@@ -46,7 +46,7 @@ struct Ur5IkBranch {
   bool shoulder_singular = false;
   bool wrist_singular = false;
   bool elbow_singular = false;
-  bool theta6_from_hint = false;  // set when wrist_singular: theta6 = q_reference[5]
+  bool theta6_from_hint = false;      // set when wrist_singular: theta6 = q_reference[5]
   Vector6d q_rad = Vector6d::Zero();  // meaningful iff has_solution()
 
   // A joint vector reaching the pose exactly (singular branches included).
@@ -56,7 +56,8 @@ struct Ur5IkBranch {
 };
 
 struct Ur5IkResult {
-  std::array<Ur5IkBranch, 8> branches;  // index = 4 * (shoulder < 0) + 2 * (wrist < 0) + (elbow < 0)
+  // Index = 4 * (shoulder_sign < 0) + 2 * (wrist_sign < 0) + (elbow_sign < 0).
+  std::array<Ur5IkBranch, 8> branches;
 
   // The distinct solutions (branches that merge at a singularity appear once), branch order.
   std::vector<Vector6d> solutions() const;

@@ -25,7 +25,8 @@ cv::Mat draw_paper(const PaperGeometry& paper, const std::vector<Stroke>& stroke
   // Drawn in sub-pixel precision (shift bits) so the image is to scale, not rounded to pixels.
   constexpr int kShift = 4;
   constexpr double kOne = 1 << kShift;
-  const int thickness = std::max(1, static_cast<int>(std::lround(style.pen_width_mm * style.px_per_mm)));
+  const int thickness =
+      std::max(1, static_cast<int>(std::lround(style.pen_width_mm * style.px_per_mm)));
   const cv::Scalar ink(90, 30, 10);  // dark blue in BGR
   for (const Stroke& stroke : strokes) {
     std::vector<cv::Point> pts;
@@ -44,7 +45,8 @@ cv::Mat draw_paper(const PaperGeometry& paper, const std::vector<Stroke>& stroke
 
   // Scale bar: bottom left, ticks every 10 mm.
   const double px_per_mm = style.px_per_mm;
-  const cv::Point origin(static_cast<int>(10 * px_per_mm), height - static_cast<int>(10 * px_per_mm));
+  const cv::Point origin(static_cast<int>(10 * px_per_mm),
+                         height - static_cast<int>(10 * px_per_mm));
   const int bar_px = static_cast<int>(std::lround(style.scale_bar_mm * px_per_mm));
   const cv::Scalar black(0, 0, 0);
   cv::line(image, origin, origin + cv::Point(bar_px, 0), black, 2);
@@ -56,7 +58,8 @@ cv::Mat draw_paper(const PaperGeometry& paper, const std::vector<Stroke>& stroke
               origin + cv::Point(bar_px + static_cast<int>(3 * px_per_mm), 0),
               cv::FONT_HERSHEY_SIMPLEX, 0.6, black, 1, cv::LINE_AA);
   if (!style.title.empty()) {
-    cv::putText(image, style.title, {static_cast<int>(10 * px_per_mm), static_cast<int>(8 * px_per_mm)},
+    cv::putText(image, style.title,
+                {static_cast<int>(10 * px_per_mm), static_cast<int>(8 * px_per_mm)},
                 cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(80, 80, 80), 1, cv::LINE_AA);
   }
   return image;

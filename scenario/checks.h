@@ -1,9 +1,9 @@
 #pragma once
 // Value checks used by the schema. A check returns an empty string when the value is fine,
 // else a sentence saying what is wrong.
-#include <cmath>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>

@@ -60,18 +60,25 @@ LoadedScenario parse_scenario(const std::string& yaml_text, const std::string& f
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
-    throw ScenarioError(fmt::format("{}:{}:{}", file_label, e.mark.line + 1, e.mark.column + 1),
-                        "", fmt::format("YAML syntax error: {}", e.msg));
+    throw ScenarioError(fmt::format("{}:{}:{}", file_label, e.mark.line + 1, e.mark.column + 1), "",
+                        fmt::format("YAML syntax error: {}", e.msg));
   }
   if (root.IsNull() || !root.IsDefined()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) {
     throw ScenarioError(loaded.sources.where("", root.Mark()), "",
                         "a scenario is a map of sections (name:, cell:, task: ...)");
   }
-  for (const auto& text : overrides) apply_override(root, text, loaded.sources);
-  YamlReader reader(root, "", loaded.sources);
-  loaded.scenario.visit(reader);
-  reader.finish();
+  try {
+    for (const auto& text : overrides) apply_override(root, text, loaded.sources);
+    YamlReader reader(root, "", loaded.sources);
+    loaded.scenario.visit(reader);
+    reader.finish();
+  } catch (const YAML::Exception& e) {
+    // The reader checks types before converting; anything yaml-cpp still throws is bad input
+    // too, never a crash.
+    throw ScenarioError(fmt::format("{}:{}:{}", file_label, e.mark.line + 1, e.mark.column + 1), "",
+                        fmt::format("unreadable YAML: {}", e.msg));
+  }
   validate(loaded);
   return loaded;
 }
@@ -93,13 +100,11 @@ void validate(const LoadedScenario& loaded) {
     throw ScenarioError(loaded.sources.where(key_path), key_path, message);
   };
   if (!s.task.home_q_rad.empty() && s.task.home_q_rad.size() != 6) {
-    fail("task.home_q_rad", fmt::format("needs 6 joint angles, got {}",
-                                        s.task.home_q_rad.size()));
+    fail("task.home_q_rad", fmt::format("needs 6 joint angles, got {}", s.task.home_q_rad.size()));
   }
   if (s.task.square.compression_m > s.tool.travel_m) {
-    fail("task.square.compression_m",
-         fmt::format("{} m is more than the tool's travel ({} m)", s.task.square.compression_m,
-                     s.tool.travel_m));
+    fail("task.square.compression_m", fmt::format("{} m is more than the tool's travel ({} m)",
+                                                  s.task.square.compression_m, s.tool.travel_m));
   }
   if (s.tool.tip_offset_m[2] <= 0.0) {
     fail("tool.tip_offset_m", "the tip must be in front of the flange (z > 0 in tool0)");

@@ -68,8 +68,8 @@ struct PaperConfig {
   // Defaults: the A4 sheet of models/ur5_draw.xml, 0.45 m in front of the base, long side
   // along base +y.
   std::vector<double> center_m = {0.45, 0.0, 0.002};  // centre of the top surface
-  std::vector<double> size_m = {0.297, 0.210};         // along paper x, paper y (A4)
-  double yaw_rad = 1.5707963267948966;                 // paper x axis vs base x axis
+  std::vector<double> size_m = {0.297, 0.210};        // along paper x, paper y (A4)
+  double yaw_rad = 1.5707963267948966;                // paper x axis vs base x axis
   template <class V>
   void visit(V& v) {
     v.field("center_m", center_m, checks::size_is(3));
@@ -127,10 +127,10 @@ struct ControllerConfig {
 };
 
 struct SafetyConfig {
-  double max_tool_force_N = 20.0;          // contact force limit
-  double max_tracking_error_m = 0.01;      // commanded vs measured tool position
-  double joint_limit_margin_rad = 0.01;    // stop this close to a joint limit
-  double speed_limit_fraction = 1.0;       // of the model's joint speed limits
+  double max_tool_force_N = 20.0;        // contact force limit
+  double max_tracking_error_m = 0.01;    // commanded vs measured tool position
+  double joint_limit_margin_rad = 0.01;  // stop this close to a joint limit
+  double speed_limit_fraction = 1.0;     // of the model's joint speed limits
   template <class V>
   void visit(V& v) {
     v.field("max_tool_force_N", max_tool_force_N, checks::positive());
@@ -177,7 +177,7 @@ struct Scenario {
   std::string cell = "ur5_draw";  // ur5_draw | irb120_fingerprint
   std::string model;              // empty: models/<cell>.xml
   int64_t seed = 0;
-  double duration_s = 120.0;      // hard cap on the run
+  double duration_s = 120.0;  // hard cap on the run
   PhysicsConfig physics;
   ControlConfig control;
   DevicesConfig devices;

@@ -28,7 +28,11 @@ void YamlReader::fail(const std::string& key_path, const YAML::Node& node,
 
 void YamlReader::finish() const {
   for (const auto& kv : map_) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) {
+      throw ScenarioError(sources_.where(path_, kv.first.Mark()), path_,
+                          "a key must be a plain name, not a list or a map");
+    }
+    const std::string key = kv.first.Scalar();
     if (!asked_.contains(key)) {
       std::string known;
       for (const auto& k : asked_) known += (known.empty() ? "" : ", ") + k;

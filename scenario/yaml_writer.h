@@ -2,8 +2,8 @@
 // Writes a schema struct as YAML, every field included (the resolved scenario of a run).
 #include <yaml-cpp/yaml.h>
 
-#include <cstdint>
 #include <fmt/format.h>
+#include <cstdint>
 #include <string>
 #include <vector>
 

@@ -1,14 +1,16 @@
 #include "sim/world.h"
 
-#include <array>
 #include <fmt/format.h>
+#include <array>
 
 namespace testbed::sim {
 namespace {
 
 // MuJoCo's default error handler calls exit(); ours throws so the run can flush its logs and
 // command a safe stop before it ends.
-void throw_on_mujoco_error(const char* msg) { throw SimError(fmt::format("MuJoCo error: {}", msg)); }
+void throw_on_mujoco_error(const char* msg) {
+  throw SimError(fmt::format("MuJoCo error: {}", msg));
+}
 
 struct InstallErrorHandler {
   InstallErrorHandler() { mju_user_error = throw_on_mujoco_error; }
@@ -17,15 +19,24 @@ const InstallErrorHandler kInstallErrorHandler;
 
 const char* warning_name(int i) {
   switch (i) {
-    case mjWARN_INERTIA: return "bad inertia";
-    case mjWARN_CONTACTFULL: return "too many contacts (raise nconmax)";
-    case mjWARN_CNSTRFULL: return "constraint buffer full (raise njmax)";
-    case mjWARN_VGEOMFULL: return "visual geom buffer full";
-    case mjWARN_BADQPOS: return "bad qpos (NaN or huge)";
-    case mjWARN_BADQVEL: return "bad qvel (NaN or huge): unstable simulation";
-    case mjWARN_BADQACC: return "bad qacc (NaN or huge): unstable simulation";
-    case mjWARN_BADCTRL: return "bad ctrl (NaN or huge)";
-    default: return "warning";
+    case mjWARN_INERTIA:
+      return "bad inertia";
+    case mjWARN_CONTACTFULL:
+      return "too many contacts (raise nconmax)";
+    case mjWARN_CNSTRFULL:
+      return "constraint buffer full (raise njmax)";
+    case mjWARN_VGEOMFULL:
+      return "visual geom buffer full";
+    case mjWARN_BADQPOS:
+      return "bad qpos (NaN or huge)";
+    case mjWARN_BADQVEL:
+      return "bad qvel (NaN or huge): unstable simulation";
+    case mjWARN_BADQACC:
+      return "bad qacc (NaN or huge): unstable simulation";
+    case mjWARN_BADCTRL:
+      return "bad ctrl (NaN or huge)";
+    default:
+      return "warning";
   }
 }
 

@@ -39,7 +39,8 @@ outputs::PaperGeometry InkRecorder::paper_geometry() const { return geometry_; }
 
 std::vector<outputs::Stroke> InkRecorder::strokes_on_paper() const {
   std::vector<outputs::Stroke> strokes(static_cast<size_t>(std::max(0, stroke_ + 1)));
-  for (const auto& s : samples_) strokes[static_cast<size_t>(s.stroke)].push_back(to_paper(s.p_base_m));
+  for (const auto& s : samples_)
+    strokes[static_cast<size_t>(s.stroke)].push_back(to_paper(s.p_base_m));
   return strokes;
 }
 

@@ -4,7 +4,6 @@
 
 #include <stdexcept>
 
-
 namespace testbed::tasks {
 
 Eigen::Isometry3d paper_pose_base(const scenario::PaperConfig& paper) {

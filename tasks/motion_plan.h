@@ -16,9 +16,9 @@ struct Phase {
   enum class Kind { joint_move, tool_path, hold };
   std::string name;
   Kind kind = Kind::hold;
-  Eigen::VectorXd q_goal_rad;                          // joint_move
+  Eigen::VectorXd q_goal_rad;                        // joint_move
   std::vector<controllers::PathWaypoint> waypoints;  // tool_path (waypoints[0] = start)
-  double hold_s = 0.0;                                 // hold
+  double hold_s = 0.0;                               // hold
 };
 
 struct MotionPlan {

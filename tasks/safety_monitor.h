@@ -12,8 +12,8 @@
 namespace testbed::tasks {
 
 struct SafetyViolation {
-  std::string check;    // "joint_limit", "speed_limit", "tool_force", "tracking_error",
-                        // "below_surface"
+  std::string check;  // "joint_limit", "speed_limit", "tool_force", "tracking_error",
+                      // "below_surface"
   double t_s = 0.0;
   std::string message;  // with the values
 };

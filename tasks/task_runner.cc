@@ -10,10 +10,14 @@ namespace testbed::tasks {
 
 const char* to_string(RunStatus s) {
   switch (s) {
-    case RunStatus::completed: return "completed";
-    case RunStatus::safety_stop: return "safety_stop";
-    case RunStatus::hardware_fault: return "hardware_fault";
-    case RunStatus::interrupted: return "interrupted";
+    case RunStatus::completed:
+      return "completed";
+    case RunStatus::safety_stop:
+      return "safety_stop";
+    case RunStatus::hardware_fault:
+      return "hardware_fault";
+    case RunStatus::interrupted:
+      return "interrupted";
   }
   return "?";
 }
@@ -75,8 +79,8 @@ RunOutcome TaskRunner::run(const MotionPlan& plan, const RunOptions& options) {
     if (!metrics_.phases.empty()) metrics_.phases.back().t_end_s = outcome.t_end_s;
     metrics_.t_end_s = outcome.t_end_s;
     if (metrics_.draw_samples > 0) {
-      metrics_.draw_tracking_error_rms_m =
-          std::sqrt(metrics_.draw_tracking_error_rms_m / static_cast<double>(metrics_.draw_samples));
+      metrics_.draw_tracking_error_rms_m = std::sqrt(metrics_.draw_tracking_error_rms_m /
+                                                     static_cast<double>(metrics_.draw_samples));
       metrics_.tool_force_mean_drawing_N /= static_cast<double>(metrics_.draw_samples);
     }
     if (log) log->flush();
@@ -86,7 +90,8 @@ RunOutcome TaskRunner::run(const MotionPlan& plan, const RunOptions& options) {
 
   if (hal::Result r = rig_.start(); !r) return finish(RunStatus::hardware_fault, r.message);
   hal::ArmState state;
-  if (hal::Result r = rig_.arm().read(state); !r) return finish(RunStatus::hardware_fault, r.message);
+  if (hal::Result r = rig_.arm().read(state); !r)
+    return finish(RunStatus::hardware_fault, r.message);
 
   const double period = rig_.clock().period_s();
   Eigen::VectorXd q_cmd = state.q_rad;
@@ -150,21 +155,22 @@ RunOutcome TaskRunner::run(const MotionPlan& plan, const RunOptions& options) {
       } else {
         qd_cmd.setZero();
       }
-      const Eigen::Vector3d p_tip_cmd = robot_.chain.tool_pose(q_cmd, tool_.X_tool0_tip).translation();
+      const Eigen::Vector3d p_tip_cmd =
+          robot_.chain.tool_pose(q_cmd, tool_.X_tool0_tip).translation();
       const Eigen::Vector3d p_tip_rest = (state.X_base_tool0 * tool_.X_tool0_tip).translation();
       // The reference for "now" (not the look-ahead): what the measured tip should match.
       p_tip_ref = path ? path->at(t_phase).X_base_tool.translation()
-                       : robot_.chain.tool_pose(joint_move ? joint_move->at(t_phase).q_rad : q_cmd,
-                                                tool_.X_tool0_tip)
+                       : robot_.chain
+                             .tool_pose(joint_move ? joint_move->at(t_phase).q_rad : q_cmd,
+                                        tool_.X_tool0_tip)
                              .translation();
 
-      const SafetyInputs safety_in{t, state.q_rad, q_cmd, qd_cmd, p_tip_rest, p_tip_cmd,
-                                   tool_force_N};
+      const SafetyInputs safety_in{t,          state.q_rad, q_cmd,       qd_cmd,
+                                   p_tip_rest, p_tip_cmd,   tool_force_N};
       if (auto v = safety_.check(safety_in)) {
         outcome.violation = v;
-        return finish(RunStatus::safety_stop,
-                      fmt::format("safety stop ({}) at t={:.3f} s: {}", v->check, v->t_s,
-                                  v->message));
+        return finish(RunStatus::safety_stop, fmt::format("safety stop ({}) at t={:.3f} s: {}",
+                                                          v->check, v->t_s, v->message));
       }
       if (hal::Result r = rig_.arm().write({q_cmd, qd_cmd}); !r) {
         const bool refused_command = r.kind == hal::ErrorKind::bad_command;

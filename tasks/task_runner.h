@@ -62,8 +62,7 @@ struct RunOptions {
 class TaskRunner {
  public:
   TaskRunner(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
-             controllers::DifferentialIkParams ik_params, SafetyMonitor safety,
-             InkRecorder* ink);
+             controllers::DifferentialIkParams ik_params, SafetyMonitor safety, InkRecorder* ink);
 
   RunOutcome run(const MotionPlan& plan, const RunOptions& options);
   const RunMetrics& metrics() const { return metrics_; }

@@ -18,7 +18,8 @@ ToolModel ToolModel::from(const scenario::ToolConfig& c) {
   return t;
 }
 
-double ToolModel::compression_m(double contact_force_N, const Eigen::Vector3d& tool_z_in_base) const {
+double ToolModel::compression_m(double contact_force_N,
+                                const Eigen::Vector3d& tool_z_in_base) const {
   const double weight_along_axis_N = tip_mass_kg * kGravity_m_s2 * (-tool_z_in_base.z());
   const double q = (contact_force_N - preload_N - weight_along_axis_N) / stiffness_N_m;
   return std::clamp(q, 0.0, travel_m);

@@ -72,8 +72,8 @@ MockRig make_mock_rig(ArmInfo info, Eigen::VectorXd q_initial_rad, double period
   MockRig m;
   m.clock = std::make_shared<MockClock>(period_s);
   m.arm = std::make_shared<MockArm>("arm", std::move(info), std::move(q_initial_rad), m.clock);
-  m.tool_force = std::make_shared<MockForceSensor>("tool_force", ForceSensorInfo{"tool0", 1},
-                                                   m.clock);
+  m.tool_force =
+      std::make_shared<MockForceSensor>("tool_force", ForceSensorInfo{"tool0", 1}, m.clock);
   m.rig = std::make_unique<Rig>(m.clock, m.arm, m.tool_force);
   return m;
 }

@@ -1,7 +1,7 @@
 #include "hal/sim/sim_backend.h"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 #include "hal/sim/sim_devices.h"
 
@@ -20,9 +20,8 @@ SimBackend::SimBackend(const SimCellSpec& spec)
   const double ratio = spec.control_period_s / m->opt.timestep;
   substeps_ = static_cast<int>(std::lround(ratio));
   if (substeps_ < 1 || std::abs(ratio - substeps_) > 1e-6) {
-    throw SimError(fmt::format(
-        "control period {} s is not a whole number of physics steps of {} s",
-        spec.control_period_s, m->opt.timestep));
+    throw SimError(fmt::format("control period {} s is not a whole number of physics steps of {} s",
+                               spec.control_period_s, m->opt.timestep));
   }
   if (!spec.initial_keyframe.empty() && world_->has(mjOBJ_KEY, spec.initial_keyframe)) {
     world_->reset_to_keyframe(spec.initial_keyframe);

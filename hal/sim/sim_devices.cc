@@ -29,8 +29,10 @@ SimArm::SimArm(std::string name, std::shared_ptr<testbed::sim::World> world,
     // The servo law above needs a PD actuator: gain kp, bias [0, -kp, -kv].
     if (m->actuator_biastype[a] != mjBIAS_AFFINE ||
         m->actuator_biasprm[a * mjNBIAS + 1] != -m->actuator_gainprm[a * mjNGAIN]) {
-      throw SimError(fmt::format("{}: actuator '{}' is not a PD servo (general, gainprm kp, "
-                                 "biasprm 0 -kp -kv)", world_->source(), joint));
+      throw SimError(
+          fmt::format("{}: actuator '{}' is not a PD servo (general, gainprm kp, "
+                      "biasprm 0 -kp -kv)",
+                      world_->source(), joint));
     }
     actuator_id_.push_back(a);
     info_.q_min_rad[i] = m->jnt_range[2 * j];
@@ -52,7 +54,8 @@ void SimArm::refresh_state() {
     state_.q_rad[i] = d->qpos[qpos_adr_[static_cast<size_t>(i)]];
     state_.qd_rad_s[i] = d->qvel[dof_adr_[static_cast<size_t>(i)]];
   }
-  state_.X_base_tool0 = world_->site_pose_W(base_site_).inverse() * world_->site_pose_W(tool0_site_);
+  state_.X_base_tool0 =
+      world_->site_pose_W(base_site_).inverse() * world_->site_pose_W(tool0_site_);
 }
 
 void SimArm::hold_here() {
@@ -90,8 +93,8 @@ Result SimArm::write(const ArmCommand& command) {
   }
   target_start_rad_ = target_end_rad_;
   target_end_rad_ = command.q_rad;
-  target_qd_rad_s_ = command.qd_rad_s.size() ? command.qd_rad_s
-                                              : Eigen::VectorXd::Zero(command.q_rad.size());
+  target_qd_rad_s_ =
+      command.qd_rad_s.size() ? command.qd_rad_s : Eigen::VectorXd::Zero(command.q_rad.size());
   return Result::ok();
 }
 

@@ -38,8 +38,7 @@ class SimArm : public Arm {
 
 class SimContactForceSensor : public ForceSensor {
  public:
-  SimContactForceSensor(std::string name, std::shared_ptr<testbed::sim::World> world,
-                        int body_id);
+  SimContactForceSensor(std::string name, std::shared_ptr<testbed::sim::World> world, int body_id);
   const ForceSensorInfo& info() const override { return info_; }
   Result read(ForceReading& out) override;
 
@@ -51,8 +50,7 @@ class SimContactForceSensor : public ForceSensor {
 
 class SimClock : public Clock {
  public:
-  SimClock(std::shared_ptr<testbed::sim::World> world, double period_s,
-           int substeps);
+  SimClock(std::shared_ptr<testbed::sim::World> world, double period_s, int substeps);
   Result wait_for_tick() override;
   double time_s() const override { return world_->time_s(); }
   double period_s() const override { return period_s_; }

@@ -22,9 +22,9 @@ int decoded_frames(const fs::path& mp4) {
 
 TEST(Render, Irb120CellRendersBothCamerasToMp4AndPng) {
   const auto dir = out_dir("render_irb120");
-  const RunResult r = run_testbed("run " + scenario("irb120_hold.yaml") +
-                            " --set task.hold_s=0.5 --set outputs.render.png_fps=4 --out " +
-                            dir.string());
+  const RunResult r =
+      run_testbed("run " + scenario("irb120_hold.yaml") +
+                  " --set task.hold_s=0.5 --set outputs.render.png_fps=4 --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto m = read_json(dir / "metrics.json");
   const int frames = m["render"]["video_frames_per_camera"];
@@ -45,12 +45,14 @@ TEST(Render, Irb120CellRendersBothCamerasToMp4AndPng) {
 
 TEST(Render, DrawingFramesChangeAsThePenMovesAndShowTheInk) {
   const auto dir = out_dir("render_draw");
-  const RunResult r = run_testbed("run " + scenario("demo.yaml") +
-                            " --set task.square.side_m=0.01 --set task.square.draw_speed_m_s=0.05"
-                            " --set task.square.travel_speed_m_s=0.1 --set outputs.render.fps=10"
-                            ""
-                            " --set outputs.render.png_fps=10 --set outputs.render.cameras=[tool_closeup]"
-                            " --out " + dir.string());
+  const RunResult r =
+      run_testbed("run " + scenario("demo.yaml") +
+                  " --set task.square.side_m=0.01 --set task.square.draw_speed_m_s=0.05"
+                  " --set task.square.travel_speed_m_s=0.1 --set outputs.render.fps=10"
+                  ""
+                  " --set outputs.render.png_fps=10 --set outputs.render.cameras=[tool_closeup]"
+                  " --out " +
+                  dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto m = read_json(dir / "metrics.json");
   const int frames = m["render"]["video_frames_per_camera"];

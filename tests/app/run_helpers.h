@@ -17,8 +17,7 @@ struct RunResult {
 };
 
 inline RunResult run_testbed(const std::string& args) {
-  const std::string cmd =
-      std::string(TESTBED_BINARY) + " " + args + " 2>&1";
+  const std::string cmd = std::string(TESTBED_BINARY) + " " + args + " 2>&1";
   RunResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -52,7 +51,8 @@ inline std::filesystem::path out_dir(const std::string& test_name) {
 }
 
 inline std::filesystem::path write_scenario(const std::string& test_name, const std::string& yaml) {
-  const auto file = std::filesystem::temp_directory_path() / ("testbed_app_test_" + test_name + ".yaml");
+  const auto file =
+      std::filesystem::temp_directory_path() / ("testbed_app_test_" + test_name + ".yaml");
   std::ofstream(file) << yaml;
   return file;
 }

@@ -14,9 +14,11 @@ namespace fs = std::filesystem;
 
 TEST(EndToEnd, DemoDrawsTheSquareAndWritesEveryOutput) {
   const auto dir = out_dir("demo");
-  const RunResult r = run_testbed("run " + scenario("demo.yaml") + " --no-render --out " + dir.string());
+  const RunResult r =
+      run_testbed("run " + scenario("demo.yaml") + " --no-render --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* f : {"scenario.resolved.yaml", "log.csv", "ink.csv", "metrics.json", "paper.png"}) {
+  for (const char* f :
+       {"scenario.resolved.yaml", "log.csv", "ink.csv", "metrics.json", "paper.png"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
   const auto m = read_json(dir / "metrics.json");
@@ -36,8 +38,9 @@ TEST(EndToEnd, DemoDrawsTheSquareAndWritesEveryOutput) {
   EXPECT_EQ(ink.substr(0, ink.find('\n')), "stroke,t,x,y,z,force");
   const std::string log = read_file(dir / "log.csv");
   const std::string header = log.substr(0, log.find('\n'));
-  for (const char* column : {"t_s", "q_shoulder_pan_joint_rad", "qd_cmd_wrist_3_joint_rad_s",
-                             "tool0_x_m", "tool0_rz_rad", "tip_z_m", "tip_ref_x_m", "tool_force_N"}) {
+  for (const char* column :
+       {"t_s", "q_shoulder_pan_joint_rad", "qd_cmd_wrist_3_joint_rad_s", "tool0_x_m",
+        "tool0_rz_rad", "tip_z_m", "tip_ref_x_m", "tool_force_N"}) {
     EXPECT_NE(header.find(column), std::string::npos) << column;
   }
   const std::string resolved = read_file(dir / "scenario.resolved.yaml");
@@ -46,8 +49,14 @@ TEST(EndToEnd, DemoDrawsTheSquareAndWritesEveryOutput) {
 
 TEST(EndToEnd, SameScenarioAndSeedGiveTheSameLogsBitForBit) {
   const auto a = out_dir("det_a"), b = out_dir("det_b");
-  ASSERT_EQ(run_testbed("run " + scenario("demo.yaml") + " --no-render --seed 3 --out " + a.string()).exit_code, 0);
-  ASSERT_EQ(run_testbed("run " + scenario("demo.yaml") + " --no-render --seed 3 --out " + b.string()).exit_code, 0);
+  ASSERT_EQ(
+      run_testbed("run " + scenario("demo.yaml") + " --no-render --seed 3 --out " + a.string())
+          .exit_code,
+      0);
+  ASSERT_EQ(
+      run_testbed("run " + scenario("demo.yaml") + " --no-render --seed 3 --out " + b.string())
+          .exit_code,
+      0);
   EXPECT_EQ(read_file(a / "log.csv"), read_file(b / "log.csv"));
   EXPECT_EQ(read_file(a / "ink.csv"), read_file(b / "ink.csv"));
   EXPECT_GT(read_file(a / "log.csv").size(), 100000u);
@@ -56,8 +65,9 @@ TEST(EndToEnd, SameScenarioAndSeedGiveTheSameLogsBitForBit) {
 TEST(EndToEnd, SafetyStopExitsWith3AndKeepsTheLog) {
   const auto dir = out_dir("safety");
   // The pen presses with ~2.1 N while drawing: a 1.5 N limit must stop the run.
-  const RunResult r = run_testbed("run " + scenario("demo.yaml") +
-                            " --no-render --set safety.max_tool_force_N=1.5 --out " + dir.string());
+  const RunResult r =
+      run_testbed("run " + scenario("demo.yaml") +
+                  " --no-render --set safety.max_tool_force_N=1.5 --out " + dir.string());
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("safety stop (tool_force)"), std::string::npos) << r.output;
   const auto m = read_json(dir / "metrics.json");
@@ -74,8 +84,9 @@ TEST(EndToEnd, SafetyStopExitsWith3AndKeepsTheLog) {
 
 TEST(EndToEnd, CtrlCStopsTheRunWithItsLogOnDisk) {
   const auto dir = out_dir("sigint");
-  const auto file = write_scenario("sigint", "name: long_hold\ntask: {type: hold, hold_s: 3000}\n"
-                                             "duration_s: 4000\n");
+  const auto file = write_scenario("sigint",
+                                   "name: long_hold\ntask: {type: hold, hold_s: 3000}\n"
+                                   "duration_s: 4000\n");
   const std::string cmd = std::string(TESTBED_BINARY) + " run " + file.string() +
                           " --no-render --out " + dir.string() + " > /dev/null 2>&1 & echo $!";
   FILE* p = popen(cmd.c_str(), "r");

@@ -79,10 +79,12 @@ TEST(DifferentialIk, NeverExceedsTheJointSpeedLimits) {
 
 TEST(DifferentialIk, RejectsBadParameters) {
   const auto robot = kinematics::ur5_spec();
-  EXPECT_THROW(DifferentialIk(robot.chain, pen_offset(), {-1.0, 1.0, 1e-3, robot.max_joint_speed_rad_s}),
-               std::invalid_argument);
-  EXPECT_THROW(DifferentialIk(robot.chain, pen_offset(), {1.0, 1.0, 1e-3, Eigen::VectorXd::Ones(5)}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      DifferentialIk(robot.chain, pen_offset(), {-1.0, 1.0, 1e-3, robot.max_joint_speed_rad_s}),
+      std::invalid_argument);
+  EXPECT_THROW(
+      DifferentialIk(robot.chain, pen_offset(), {1.0, 1.0, 1e-3, Eigen::VectorXd::Ones(5)}),
+      std::invalid_argument);
   DifferentialIk ik = make_ik(1.0);
   EXPECT_THROW(ik.update({}, 0.008), std::logic_error);  // before reset()
 }

@@ -52,11 +52,13 @@ TEST(CartesianPath, StopsAtEveryWaypointAndKeepsToStraightLines) {
   for (double t = 0.0; t < path.duration_s(); t += 0.01) {
     const ToolReference r = path.at(t);
     const Eigen::Vector3d p = r.X_base_tool.translation();
-    if (t < t1) EXPECT_NEAR(p.y(), 0.0, 1e-15);            // first segment on the x axis
-    if (t > t1) EXPECT_NEAR(p.x(), 0.1, 1e-12);            // second parallel to y
+    if (t < t1) {
+      EXPECT_NEAR(p.y(), 0.0, 1e-15);  // first segment on the x axis
+    } else {
+      EXPECT_NEAR(p.x(), 0.1, 1e-12);  // second parallel to y
+    }
     EXPECT_LE(r.V_base_tool.head<3>().norm(), (t < t1 ? 0.02 : 0.05) + 1e-12);
-    const Eigen::Vector3d numeric =
-        (path.at(t + 1e-6).X_base_tool.translation() - p) / 1e-6;
+    const Eigen::Vector3d numeric = (path.at(t + 1e-6).X_base_tool.translation() - p) / 1e-6;
     EXPECT_LT((numeric - r.V_base_tool.head<3>()).norm(), 1e-5);
   }
   // Orientation arrives at the last waypoint's yaw.

@@ -39,7 +39,8 @@ TEST(Lifecycle, ABadCommandFaultsTheArmUntilDeactivated) {
   q[2] = 4.0;  // elbow beyond +pi
   const Result r = m.arm->write({q, Eigen::VectorXd::Zero(6)});
   EXPECT_EQ(r.kind, ErrorKind::bad_command);
-  EXPECT_NE(r.message.find("elbow_joint target 4.0000 rad outside"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("elbow_joint target 4.0000 rad outside"), std::string::npos)
+      << r.message;
   EXPECT_EQ(m.arm->state(), LifecycleState::fault);
   EXPECT_EQ(m.arm->write({Eigen::VectorXd::Zero(6), {}}).kind, ErrorKind::refused);
   EXPECT_TRUE(m.rig->stop());

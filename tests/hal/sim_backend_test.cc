@@ -77,11 +77,12 @@ double tracking_error_rad(bool feed_forward) {
   double worst = 0.0;
   for (double t = 0.0; t < move.duration_s() + 0.5; t += 0.008) {
     const auto sp = move.at(t + 0.008);
-    EXPECT_TRUE(u.rig->arm().write(
-        {sp.q_rad, feed_forward ? sp.qd_rad_s : Eigen::VectorXd::Zero(6)}));
+    EXPECT_TRUE(
+        u.rig->arm().write({sp.q_rad, feed_forward ? sp.qd_rad_s : Eigen::VectorXd::Zero(6)}));
     EXPECT_TRUE(u.rig->clock().wait_for_tick());
     worst = std::max(worst, (u.state().q_rad - move.at(t + 0.008).q_rad).cwiseAbs().maxCoeff());
-    if (getenv("DBG")) std::cerr << t << " " << (u.state().q_rad - move.at(t + 0.008).q_rad).transpose() << "\n";
+    if (getenv("DBG"))
+      std::cerr << t << " " << (u.state().q_rad - move.at(t + 0.008).q_rad).transpose() << "\n";
   }
   EXPECT_LT((u.state().q_rad - q1).cwiseAbs().maxCoeff(), 1e-4);
   return worst;

@@ -75,8 +75,8 @@ TEST(Manipulability, NonSquareJacobians) {
   wide(0, 0) = 2.0;
   wide(1, 1) = 3.0;
   wide(2, 3) = 0.5;
-  EXPECT_NEAR(yoshikawa_manipulability(wide),
-              std::sqrt((wide * wide.transpose()).determinant()), 1e-14);
+  EXPECT_NEAR(yoshikawa_manipulability(wide), std::sqrt((wide * wide.transpose()).determinant()),
+              1e-14);
   EXPECT_NEAR(smallest_singular_value(wide), 0.5, 1e-15);
 }
 

@@ -62,6 +62,21 @@ TEST(PoeChain, Ur5PoeEqualsDhOnRandomJoints) {
   EXPECT_LT(worst, 1e-12);
 }
 
+TEST(PoeChain, ForwardIsTheProductOfSe3Exponentials) {
+  // forward() uses a unit-axis shortcut; the generic se3_exp must give the same product.
+  std::mt19937 rng(16);
+  const PoeChain poe = ur5_poe();
+  double worst = 0.0;
+  for (int k = 0; k < kRandomCases; ++k) {
+    const Eigen::VectorXd q = test::random_ur5_q(rng);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    for (int i = 0; i < 6; ++i) X = X * se3_exp(Vector6d(poe.twist(i) * q[i]));
+    worst = std::max(worst, test::pose_max_abs_diff(X * poe.X_base_tool_zero(), poe.forward(q)));
+  }
+  report("PoE forward vs product of se3_exp max abs", worst);
+  EXPECT_LT(worst, 1e-13);
+}
+
 TEST(PoeChain, SpatialAndBodyJacobiansMatchFiniteDifferences) {
   std::mt19937 rng(12);
   const PoeChain poe = ur5_poe();
@@ -109,9 +124,8 @@ TEST(PoeChain, SpatialJacobianShiftedToTheToolIsTheGeometricJacobian) {
     Matrix6d shift = Matrix6d::Identity();
     shift.topRightCorner<3, 3>() = -hat(p);
     const Eigen::Matrix<double, 6, Eigen::Dynamic> J_geo = shift * poe.spatial_jacobian(q);
-    worst = std::max(worst, (J_geo - dh.tool_jacobian(q, Eigen::Isometry3d::Identity()))
-                                .cwiseAbs()
-                                .maxCoeff());
+    worst = std::max(
+        worst, (J_geo - dh.tool_jacobian(q, Eigen::Isometry3d::Identity())).cwiseAbs().maxCoeff());
   }
   report("shifted J_s vs DhChain::tool_jacobian max abs", worst);
   EXPECT_LT(worst, 1e-13);
@@ -137,9 +151,8 @@ TEST(DhChain, ToolJacobianMatchesFiniteDifferences) {
       qm[i] -= h;
       const Eigen::Vector3d v = (fk(qp).translation() - fk(qm).translation()) / (2.0 * h);
       worst_v = std::max(worst_v, (J.col(i).head<3>() - v).cwiseAbs().maxCoeff());
-      worst_w = std::max(worst_w, (J.col(i).tail<3>() - fd.spatial.col(i).tail<3>())
-                                      .cwiseAbs()
-                                      .maxCoeff());
+      worst_w = std::max(worst_w,
+                         (J.col(i).tail<3>() - fd.spatial.col(i).tail<3>()).cwiseAbs().maxCoeff());
     }
   }
   report("DhChain::tool_jacobian linear vs FD max abs", worst_v);

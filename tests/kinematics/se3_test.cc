@@ -27,10 +27,9 @@ Eigen::Vector3d random_translation_m(std::mt19937& rng) {
 }
 
 // Angles that stress the special cases: zero, tiny, around the Taylor switch, near and at pi.
-const double kHardAnglesRad[] = {0.0,          1e-12,       1e-9,         1e-6,
-                                 0.99e-4,      1.01e-4,     1e-3,         0.5,
-                                 2.69,         2.7,         kPi - 1e-3,   kPi - 1e-6,
-                                 kPi - 1e-9,   kPi - 1e-12, kPi};
+const double kHardAnglesRad[] = {0.0,        1e-12,      1e-9,       1e-6,        0.99e-4,
+                                 1.01e-4,    1e-3,       0.5,        2.69,        2.7,
+                                 kPi - 1e-3, kPi - 1e-6, kPi - 1e-9, kPi - 1e-12, kPi};
 
 TEST(Se3, HatVeeAreInversesAndHatIsTheCrossProduct) {
   std::mt19937 rng(1);

@@ -235,9 +235,9 @@ TEST(Ur5Ik, ExactSingularitiesAreFlaggedOnRandomConfigurations) {
       q = test::random_ur5_q(rng);
     }
     const int kind = k % 4;
-    if (kind == 0) q[2] = 0.0;                      // elbow stretched
+    if (kind == 0) q[2] = 0.0;                        // elbow stretched
     if (kind == 1) q[2] = (k % 8 == 1) ? kPi : -kPi;  // elbow folded
-    if (kind == 2) q[4] = (k % 8 == 2) ? 0.0 : kPi;  // wrist: axes 4 and 6 parallel
+    if (kind == 2) q[4] = (k % 8 == 2) ? 0.0 : kPi;   // wrist: axes 4 and 6 parallel
     if (kind == 3) {
       // Wrist point on the plane through axis 1 parallel to axes 2-4 (see the test above).
       const double s234 = -(g.a2_m * std::cos(q[1]) + g.a3_m * std::cos(q[1] + q[2])) / g.d5_m;

@@ -35,9 +35,9 @@ TEST(Irb120Model, LoadsWithNamesAndNoWarnings) {
     EXPECT_NEAR(Numeric(m.get(), "max_joint_speed_rad_s", i), speed[i] * kDeg, 1e-15);
   }
   const double link_mass[6] = {3.067, 3.909, 2.944, 1.328, 0.546, 0.137};
-  for (int i = 0; i < 6; i++)
-    EXPECT_DOUBLE_EQ(m->body_mass[m->jnt_bodyid[i]], link_mass[i]);
-  int pr = Id(m.get(), mjOBJ_JOINT, "probe_rubber"), pl = Id(m.get(), mjOBJ_JOINT, "plate_load_cell");
+  for (int i = 0; i < 6; i++) EXPECT_DOUBLE_EQ(m->body_mass[m->jnt_bodyid[i]], link_mass[i]);
+  int pr = Id(m.get(), mjOBJ_JOINT, "probe_rubber"),
+      pl = Id(m.get(), mjOBJ_JOINT, "plate_load_cell");
   EXPECT_DOUBLE_EQ(m->jnt_stiffness[pr], Numeric(m.get(), "probe_stiffness_N_m"));
   EXPECT_DOUBLE_EQ(m->dof_damping[m->jnt_dofadr[pr]], Numeric(m.get(), "probe_damping_Ns_m"));
   EXPECT_DOUBLE_EQ(m->jnt_stiffness[pl], Numeric(m.get(), "plate_stiffness_N_m"));
@@ -46,15 +46,18 @@ TEST(Irb120Model, LoadsWithNamesAndNoWarnings) {
   // tared load cell: springref carries the plate subtree's weight
   int plate_b = Id(m.get(), mjOBJ_BODY, "sensor_plate");
   EXPECT_NEAR(m->qpos_spring[m->jnt_qposadr[pl]],
-              -m->body_subtreemass[plate_b] * std::abs(m->opt.gravity[2]) / m->jnt_stiffness[pl], 1e-15);
+              -m->body_subtreemass[plate_b] * std::abs(m->opt.gravity[2]) / m->jnt_stiffness[pl],
+              1e-15);
   for (const char* s : {"base", "tool0", "tool0_abb", "probe_tip", "fp_sensor_0", "fp_sensor_1"})
     Id(m.get(), mjOBJ_SITE, s);
   for (const char* b : {"probe_holder", "probe_tip", "sensor_plate"}) Id(m.get(), mjOBJ_BODY, b);
   for (const char* c : {"overview", "probe_closeup"}) Id(m.get(), mjOBJ_CAMERA, c);
-  for (const char* g : {"table", "plate", "fp_pad_0", "fp_pad_1", "probe_tip_geom"}) Id(m.get(), mjOBJ_GEOM, g);
+  for (const char* g : {"table", "plate", "fp_pad_0", "fp_pad_1", "probe_tip_geom"})
+    Id(m.get(), mjOBJ_GEOM, g);
   DataPtr d(mj_makeData(m.get()));
   mj_kinematics(m.get(), d.get());
-  Eigen::Isometry3d T = RelPose(d.get(), Id(m.get(), mjOBJ_SITE, "tool0"), Id(m.get(), mjOBJ_SITE, "probe_tip"));
+  Eigen::Isometry3d T =
+      RelPose(d.get(), Id(m.get(), mjOBJ_SITE, "tool0"), Id(m.get(), mjOBJ_SITE, "probe_tip"));
   EXPECT_NEAR((T.translation() - Eigen::Vector3d(0, 0, 0.08)).norm(), 0, 1e-12);
   // plate at rest without contact stays at q = 0 (reading 0)
   for (int n = 0; n < 1000; n++) mj_step(m.get(), d.get());
@@ -96,7 +99,8 @@ TEST(Irb120Model, Tool0MatchesDhAndCalibrationPose) {
     max_p = std::max(max_p, (T.translation() - F.translation()).norm());
     max_r = std::max(max_r, RotAngle(F.linear().transpose() * T.linear()));
   }
-  std::printf("IRB120 DH pinning: max position error %.3g m, max rotation error %.3g rad\n", max_p, max_r);
+  std::printf("IRB120 DH pinning: max position error %.3g m, max rotation error %.3g rad\n", max_p,
+              max_r);
   EXPECT_LT(max_p, 1e-9);
   EXPECT_LT(max_r, 1e-9);
 }
@@ -110,8 +114,10 @@ TEST(Irb120Model, HomeKeyframe) {
   int tip = Id(m.get(), mjOBJ_SITE, "probe_tip"), fp = Id(m.get(), mjOBJ_SITE, "fp_sensor_0");
   Eigen::Vector3d off = SitePos(d.get(), tip) - SitePos(d.get(), fp);
   EXPECT_NEAR((off - Eigen::Vector3d(0, 0, 0.03)).norm(), 0, 1e-9);
-  EXPECT_NEAR((SiteMat(d.get(), Id(m.get(), mjOBJ_SITE, "tool0")).col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 0,
-              1e-9);
+  EXPECT_NEAR(
+      (SiteMat(d.get(), Id(m.get(), mjOBJ_SITE, "tool0")).col(2) - Eigen::Vector3d(0, 0, -1))
+          .norm(),
+      0, 1e-9);
   EXPECT_GT(std::abs(d->qpos[4]), 0.5);  // J5 away from the wrist singularity
   double max_dev = 0;
   for (int k = 0; k < 2000; k++) {
@@ -134,8 +140,10 @@ TEST(Irb120Model, PlateAndProbeForceLaws) {
   DataPtr d(mj_makeData(m.get()));
   const int nv = m->nv;
   int tool = Id(m.get(), mjOBJ_SITE, "tool0"), tip = Id(m.get(), mjOBJ_SITE, "probe_tip");
-  int fp = Id(m.get(), mjOBJ_SITE, "fp_sensor_0"), tip_g = Id(m.get(), mjOBJ_GEOM, "probe_tip_geom");
-  int pr = Id(m.get(), mjOBJ_JOINT, "probe_rubber"), pl = Id(m.get(), mjOBJ_JOINT, "plate_load_cell");
+  int fp = Id(m.get(), mjOBJ_SITE, "fp_sensor_0"),
+      tip_g = Id(m.get(), mjOBJ_GEOM, "probe_tip_geom");
+  int pr = Id(m.get(), mjOBJ_JOINT, "probe_rubber"),
+      pl = Id(m.get(), mjOBJ_JOINT, "plate_load_cell");
   const int pr_q = m->jnt_qposadr[pr], pr_v = m->jnt_dofadr[pr], pl_q = m->jnt_qposadr[pl],
             pl_v = m->jnt_dofadr[pl];
   const double k_probe = m->jnt_stiffness[pr], k_plate = m->jnt_stiffness[pl];
@@ -144,7 +152,8 @@ TEST(Irb120Model, PlateAndProbeForceLaws) {
     mj_resetDataKeyframe(m.get(), d.get(), Id(m.get(), mjOBJ_KEY, "home"));
     mj_kinematics(m.get(), d.get());
     // start with the probe tip touching the pad
-    ASSERT_LT(SolveIk(m.get(), d.get(), tip, SitePos(d.get(), fp), Eigen::Vector3d(0, 0, -1)), 1e-12);
+    ASSERT_LT(SolveIk(m.get(), d.get(), tip, SitePos(d.get(), fp), Eigen::Vector3d(0, 0, -1)),
+              1e-12);
     const Eigen::Vector3d p0 = SitePos(d.get(), tool);
     const Eigen::Matrix3d R0 = SiteMat(d.get(), tool);
     const double Kp = 3000, Dp = 60, Kr = 60, Dr = 2, Dz = 60;
@@ -153,12 +162,15 @@ TEST(Irb120Model, PlateAndProbeForceLaws) {
     for (; n < 20000 && (n < 2000 || vmax > 1e-8); n++) {
       mj_step1(m.get(), d.get());
       mj_jacSite(m.get(), d.get(), jp.data(), jr.data(), tool);
-      Eigen::Map<Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>> Jp(jp.data(), 3, nv), Jr(jr.data(), 3, nv);
+      Eigen::Map<Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>> Jp(jp.data(), 3, nv),
+          Jr(jr.data(), 3, nv);
       Eigen::Map<Eigen::VectorXd> qvel(d->qvel, nv);
       Eigen::Vector3d v = Jp * qvel, w = Jr * qvel, p = SitePos(d.get(), tool);
       Eigen::Matrix3d R = SiteMat(d.get(), tool);
-      Eigen::Vector3d erot = 0.5 * (R.col(0).cross(R0.col(0)) + R.col(1).cross(R0.col(1)) + R.col(2).cross(R0.col(2)));
-      Eigen::Vector3d force(Kp * (p0.x() - p.x()) - Dp * v.x(), Kp * (p0.y() - p.y()) - Dp * v.y(), -F - Dz * v.z());
+      Eigen::Vector3d erot =
+          0.5 * (R.col(0).cross(R0.col(0)) + R.col(1).cross(R0.col(1)) + R.col(2).cross(R0.col(2)));
+      Eigen::Vector3d force(Kp * (p0.x() - p.x()) - Dp * v.x(), Kp * (p0.y() - p.y()) - Dp * v.y(),
+                            -F - Dz * v.z());
       Eigen::Vector3d torque = Kr * erot - Dr * w;
       Eigen::VectorXd tau = Jp.transpose() * force + Jr.transpose() * torque;
       for (int i = 0; i < nv; i++) d->qfrc_applied[i] = d->qfrc_bias[i] + tau[i];
@@ -170,10 +182,12 @@ TEST(Irb120Model, PlateAndProbeForceLaws) {
     double pen = 0;
     const double fc = ContactNormalForce(m.get(), d.get(), tip_g, &pen);
     const double plate = k_plate * d->qpos[pl_q], indent = d->qpos[pr_q];
-    std::printf("IRB120 F_cmd %5.1f N: plate k q %.5f N (err %.2e), probe indentation %.6f m vs F/k %.6f (err %.2e), "
-                "contact %.5f N, penetration %.3g m, steps %d, |qvel| %.1e\n",
-                F, plate, (plate - F) / F, indent, F / k_probe, (indent - F / k_probe) / (F / k_probe), fc, pen, n,
-                vmax);
+    std::printf(
+        "IRB120 F_cmd %5.1f N: plate k q %.5f N (err %.2e), probe indentation %.6f m vs F/k %.6f "
+        "(err %.2e), "
+        "contact %.5f N, penetration %.3g m, steps %d, |qvel| %.1e\n",
+        F, plate, (plate - F) / F, indent, F / k_probe, (indent - F / k_probe) / (F / k_probe), fc,
+        pen, n, vmax);
     EXPECT_NEAR(plate, F, 0.01 * F);
     EXPECT_NEAR(indent, F / k_probe, 0.01 * F / k_probe);
     EXPECT_NEAR(fc, F, 0.01 * F);

@@ -30,7 +30,9 @@ struct DataDeleter {
 using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
-inline std::string ModelPath(const char* file) { return std::string(TESTBED_MODELS_DIR) + "/" + file; }
+inline std::string ModelPath(const char* file) {
+  return std::string(TESTBED_MODELS_DIR) + "/" + file;
+}
 
 // Loads a model; fails the test on a load error or a compiler warning.
 inline ModelPtr Load(const char* file) {
@@ -44,7 +46,8 @@ inline ModelPtr Load(const char* file) {
 }
 
 inline void ExpectNoWarnings(const mjData* d) {
-  for (int i = 0; i < mjNWARNING; i++) EXPECT_EQ(d->warning[i].number, 0) << "MuJoCo warning type " << i;
+  for (int i = 0; i < mjNWARNING; i++)
+    EXPECT_EQ(d->warning[i].number, 0) << "MuJoCo warning type " << i;
   for (const auto& w : Warnings()) ADD_FAILURE() << "MuJoCo warning: " << w;
   Warnings().clear();
 }
@@ -71,7 +74,9 @@ inline Eigen::Isometry3d DhFk(const Dh& p, const double* q) {
   return T;
 }
 
-inline Eigen::Vector3d SitePos(const mjData* d, int s) { return Eigen::Vector3d(d->site_xpos + 3 * s); }
+inline Eigen::Vector3d SitePos(const mjData* d, int s) {
+  return Eigen::Vector3d(d->site_xpos + 3 * s);
+}
 inline Eigen::Matrix3d SiteMat(const mjData* d, int s) {
   return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * s);
 }
@@ -108,7 +113,8 @@ inline double SolveIk(const mjModel* m, mjData* d, int s, const Eigen::Vector3d&
         J(r + 3, c) = jr[r * m->nv + c];
       }
     Eigen::Matrix<double, 6, 1> dq =
-        J.transpose() * (J * J.transpose() + 1e-12 * Eigen::Matrix<double, 6, 6>::Identity()).ldlt().solve(e);
+        J.transpose() *
+        (J * J.transpose() + 1e-12 * Eigen::Matrix<double, 6, 6>::Identity()).ldlt().solve(e);
     double mx = dq.cwiseAbs().maxCoeff();
     if (mx > 0.1) dq *= 0.1 / mx;
     for (int i = 0; i < 6; i++) d->qpos[i] += dq[i];
@@ -126,7 +132,8 @@ inline double Numeric(const mjModel* m, const char* name, int i = 0) {
 }
 
 // Sum of contact normal forces on geom g (and contact penetration depth, max over contacts).
-inline double ContactNormalForce(const mjModel* m, const mjData* d, int g, double* depth = nullptr) {
+inline double ContactNormalForce(const mjModel* m, const mjData* d, int g,
+                                 double* depth = nullptr) {
   double f = 0, pen = 0;
   for (int i = 0; i < d->ncon; i++) {
     const mjContact& c = d->contact[i];

@@ -48,7 +48,8 @@ TEST(Ur5Model, LoadsWithNamesAndNoWarnings) {
   // tool0 -> pen_tip is purely along tool z, 0.12 m, at q = 0
   DataPtr d(mj_makeData(m.get()));
   mj_kinematics(m.get(), d.get());
-  Eigen::Isometry3d T = RelPose(d.get(), Id(m.get(), mjOBJ_SITE, "tool0"), Id(m.get(), mjOBJ_SITE, "pen_tip"));
+  Eigen::Isometry3d T =
+      RelPose(d.get(), Id(m.get(), mjOBJ_SITE, "tool0"), Id(m.get(), mjOBJ_SITE, "pen_tip"));
   EXPECT_NEAR((T.translation() - Eigen::Vector3d(0, 0, 0.12)).norm(), 0, 1e-12);
   EXPECT_NEAR(Numeric(m.get(), "pen_tip_offset_m"), 0.12, 1e-15);
   mj_step(m.get(), d.get());
@@ -72,7 +73,8 @@ TEST(Ur5Model, Tool0MatchesDhForwardKinematics) {
     max_p = std::max(max_p, (T.translation() - F.translation()).norm());
     max_r = std::max(max_r, RotAngle(F.linear().transpose() * T.linear()));
   }
-  std::printf("UR5 DH pinning: max position error %.3g m, max rotation error %.3g rad\n", max_p, max_r);
+  std::printf("UR5 DH pinning: max position error %.3g m, max rotation error %.3g rad\n", max_p,
+              max_r);
   EXPECT_LT(max_p, 1e-9);
   EXPECT_LT(max_r, 1e-9);
   // zero pose: arm stretched horizontally
@@ -122,7 +124,8 @@ TEST(Ur5Model, PenContactForceLaw) {
   ASSERT_TRUE(m);
   DataPtr d(mj_makeData(m.get()));
   int tip = Id(m.get(), mjOBJ_SITE, "pen_tip"), pc = Id(m.get(), mjOBJ_SITE, "paper_center");
-  int pen_j = Id(m.get(), mjOBJ_JOINT, "pen_slide"), tip_g = Id(m.get(), mjOBJ_GEOM, "pen_tip_geom");
+  int pen_j = Id(m.get(), mjOBJ_JOINT, "pen_slide"),
+      tip_g = Id(m.get(), mjOBJ_GEOM, "pen_tip_geom");
   int pen_b = Id(m.get(), mjOBJ_BODY, "pen");
   const int qa = m->jnt_qposadr[pen_j], va = m->jnt_dofadr[pen_j];
   const double k = m->jnt_stiffness[pen_j], sref = m->qpos_spring[qa];
@@ -152,9 +155,10 @@ TEST(Ur5Model, PenContactForceLaw) {
     const double f = ContactNormalForce(m.get(), d.get(), tip_g, &sink);
     const double q = d->qpos[qa];
     const double expect = k * q + preload + mg;
-    std::printf("UR5 pen depth %.4f: q %.6f m, F_contact %.5f N, k q + preload + m g %.5f N (err %.2e), "
-                "paper sink %.3g m, pen vel %.1e\n",
-                depth, q, f, expect, (f - expect) / expect, sink, d->qvel[va]);
+    std::printf(
+        "UR5 pen depth %.4f: q %.6f m, F_contact %.5f N, k q + preload + m g %.5f N (err %.2e), "
+        "paper sink %.3g m, pen vel %.1e\n",
+        depth, q, f, expect, (f - expect) / expect, sink, d->qvel[va]);
     EXPECT_NEAR(f, expect, 0.01 * expect);
     EXPECT_NEAR(q, depth - sink, 0.0003);
     EXPECT_LT(sink, 0.0003);

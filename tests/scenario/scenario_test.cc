@@ -29,24 +29,24 @@ TEST(Scenario, EmptyFileGivesTheDefaults) {
 }
 
 TEST(Scenario, ValuesOverrideDefaultsAndTheRestStays) {
-  const Scenario s = parse_scenario("control:\n  rate_hz: 250\ntask:\n  square: {side_m: 0.03}\n",
-                                    "s.yaml")
-                         .scenario;
+  const Scenario s =
+      parse_scenario("control:\n  rate_hz: 250\ntask:\n  square: {side_m: 0.03}\n", "s.yaml")
+          .scenario;
   EXPECT_DOUBLE_EQ(s.control.rate_hz, 250.0);
   EXPECT_DOUBLE_EQ(s.task.square.side_m, 0.03);
   EXPECT_DOUBLE_EQ(s.task.square.draw_speed_m_s, 0.02);
 }
 
 TEST(Scenario, ResolvedYamlReadsBackToTheSameScenario) {
-  Scenario s = parse_scenario("name: x\nseed: 7\ntool: {tip_offset_m: [0, 0.001, 0.1234567891]}\n",
-                              "s.yaml")
-                   .scenario;
+  Scenario s =
+      parse_scenario("name: x\nseed: 7\ntool: {tip_offset_m: [0, 0.001, 0.1234567891]}\n", "s.yaml")
+          .scenario;
   const std::string resolved = to_yaml(s);
   const Scenario again = parse_scenario(resolved, "resolved.yaml").scenario;
   EXPECT_EQ(to_yaml(again), resolved);
   EXPECT_EQ(again.seed, 7);
   EXPECT_EQ(again.tool.tip_offset_m[2], 0.1234567891);  // exact: shortest round-trip text
-  EXPECT_THAT(resolved, HasSubstr("rate_hz: 125"));       // defaults are written too
+  EXPECT_THAT(resolved, HasSubstr("rate_hz: 125"));     // defaults are written too
 }
 
 TEST(Scenario, UnknownKeyNamesFileLineColumnAndKeyPath) {
@@ -105,19 +105,21 @@ TEST(Scenario, MissingFileIsNamed) {
 }
 
 TEST(Scenario, SetOverridesAreAppliedAndCheckedLikeFileValues) {
-  const Scenario s =
-      parse_scenario("control: {rate_hz: 125}\n", "s.yaml",
-                     {"control.rate_hz=250", "task.square.side_m=0.02", "outputs.render.cameras=[a]"})
-          .scenario;
+  const Scenario s = parse_scenario("control: {rate_hz: 125}\n", "s.yaml",
+                                    {"control.rate_hz=250", "task.square.side_m=0.02",
+                                     "outputs.render.cameras=[a]"})
+                         .scenario;
   EXPECT_DOUBLE_EQ(s.control.rate_hz, 250.0);
   EXPECT_DOUBLE_EQ(s.task.square.side_m, 0.02);
   EXPECT_EQ(s.outputs.render.cameras, std::vector<std::string>{"a"});
 
-  EXPECT_THAT(error_of("", {"control.rate_hz=abc"}),
-              HasSubstr("--set control.rate_hz=abc: control.rate_hz: expected a number, got 'abc'"));
+  EXPECT_THAT(
+      error_of("", {"control.rate_hz=abc"}),
+      HasSubstr("--set control.rate_hz=abc: control.rate_hz: expected a number, got 'abc'"));
   EXPECT_THAT(error_of("", {"control.bogus=1"}),
               HasSubstr("--set control.bogus=1: control.bogus: unknown key"));
-  EXPECT_THAT(error_of("", {"control.rate_hz"}), HasSubstr("--set control.rate_hz: expected key.path=value"));
+  EXPECT_THAT(error_of("", {"control.rate_hz"}),
+              HasSubstr("--set control.rate_hz: expected key.path=value"));
   EXPECT_THAT(error_of("name: a\n", {"name.x=1"}), HasSubstr("'name' is not a section"));
   EXPECT_THAT(error_of("", {"control..rate_hz=1"}), HasSubstr("empty key"));
   EXPECT_THAT(error_of("", {"control.rate_hz=[1"}), HasSubstr("value is not valid YAML"));
@@ -128,6 +130,18 @@ TEST(Scenario, TheShippedScenariosLoad) {
     SCOPED_TRACE(f);
     EXPECT_NO_THROW(load_scenario(std::string(TESTBED_SOURCE_DIR) + "/scenarios/" + f));
   }
+}
+
+}  // namespace
+}  // namespace testbed::scenario
+
+namespace testbed::scenario {
+namespace {
+
+// Found by the scenario fuzzer: a map whose key is a list crashed the unknown-key check.
+TEST(Scenario, AKeyThatIsNotAPlainNameIsAnError) {
+  EXPECT_THAT(error_of("tool: {[0, x, 0.1]}\n"),
+              HasSubstr("s.yaml:1:8: tool: a key must be a plain name"));
 }
 
 }  // namespace

@@ -38,8 +38,8 @@ TEST(InkRecorder, PaperFrameFollowsTheSheetsYaw) {
 TEST(InkMetrics, MeasuresASquareFromItsInk) {
   InkRecorder ink(paper(), {});
   const double s = 0.05;
-  const std::vector<Eigen::Vector2d> corners = {{-s / 2, -s / 2}, {s / 2, -s / 2}, {s / 2, s / 2},
-                                                {-s / 2, s / 2}, {-s / 2, -s / 2}};
+  const std::vector<Eigen::Vector2d> corners = {
+      {-s / 2, -s / 2}, {s / 2, -s / 2}, {s / 2, s / 2}, {-s / 2, s / 2}, {-s / 2, -s / 2}};
   double t = 0.0;
   for (size_t c = 0; c + 1 < corners.size(); ++c) {
     for (int i = 0; i < 100; ++i) {

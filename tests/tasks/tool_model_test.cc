@@ -13,7 +13,7 @@ TEST(ToolModel, CompressionInvertsTheSpringLawWithTheTipWeight) {
     const double F = 500.0 * q + 1.0 + 0.015 * 9.81;
     EXPECT_NEAR(pen.compression_m(F, down), q, 1e-12);
   }
-  EXPECT_EQ(pen.compression_m(0.5, down), 0.0);    // under the preload: resting on the stop
+  EXPECT_EQ(pen.compression_m(0.5, down), 0.0);      // under the preload: resting on the stop
   EXPECT_EQ(pen.compression_m(100.0, down), 0.006);  // bottomed out
   // Pen horizontal: its weight does not load the spring.
   EXPECT_NEAR(pen.compression_m(2.0, Eigen::Vector3d(1, 0, 0)), 0.002, 1e-12);

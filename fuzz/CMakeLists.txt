@@ -1,0 +1,13 @@
+# libFuzzer targets (clang only): configure a separate build with
+#   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DTESTBED_FUZZ=ON
+# and run tools/run-fuzzers.sh. Each target compiles the parser sources itself so they get the
+# fuzzer's coverage instrumentation; seed corpora are in fuzz/corpus/<target>/.
+set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -g -O1)
+foreach(target scenario_fuzzer set_override_fuzzer)
+  add_executable(${target} ${target}.cc ${PROJECT_SOURCE_DIR}/scenario/loader.cc
+                           ${PROJECT_SOURCE_DIR}/scenario/yaml_reader.cc)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(${target} PRIVATE ${fuzz_flags})
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${target} PRIVATE yaml-cpp fmt::fmt)
+endforeach()

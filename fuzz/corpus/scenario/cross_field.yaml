@@ -1,0 +1,3 @@
+task:
+  square:
+    compression_m: 0.01

@@ -1,0 +1,4 @@
+name: a
+control:
+  rate_hz: 125
+  ratehz: 5

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets with clang (build-fuzz/) and runs each for a bounded time on its
+# seed corpus. Exits non-zero on any crash; the crashing input is left in fuzz/regressions/ so
+# it can be committed as a regression case (tests/scenario/fuzz_regression_test.cc replays it).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${FUZZ_SECONDS:-60}"
+build="${FUZZ_BUILD:-build-fuzz}"
+if [[ ! -f "$build/build.ninja" ]]; then
+  CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DTESTBED_FUZZ=ON -DTESTBED_BUILD_TESTS=OFF -DTESTBED_BUILD_BENCH=OFF > /dev/null
+fi
+targets=(scenario_fuzzer set_override_fuzzer)
+cmake --build "$build" --target "${targets[@]}"
+mkdir -p fuzz/regressions
+for t in "${targets[@]}"; do
+  corpus_name="${t%_fuzzer}"
+  work="$build/fuzz-corpus/$corpus_name"
+  mkdir -p "$work"
+  echo "fuzz: $t for ${seconds}s"
+  # Mutations go to a scratch corpus in the build folder; the seeds in the repository stay as
+  # they are. -detect_leaks=0: yaml-cpp's own static caches are not ours to fix.
+  "$build/fuzz/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    -artifact_prefix="fuzz/regressions/${corpus_name}-" "$work" "fuzz/corpus/$corpus_name" \
+    2>&1 | tail -n 12
+done
