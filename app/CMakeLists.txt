@@ -4,7 +4,7 @@ add_library(testbed_app STATIC cell.cc prepared_run.cc run_command.cc render_obs
 target_include_directories(testbed_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(testbed_app PRIVATE TESTBED_SOURCE_MODELS_DIR="${TESTBED_MODELS_DIR}")
 target_link_libraries(testbed_app PUBLIC testbed_tasks testbed_hal_sim testbed_hal_mock
-                                         testbed_render nlohmann_json::nlohmann_json
+                                         testbed_render testbed_report nlohmann_json::nlohmann_json
                                   PRIVATE fmt::fmt testbed_warnings)
 
 add_executable(testbed main.cc)

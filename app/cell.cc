@@ -25,7 +25,7 @@ fs::path models_dir() {
 fs::path resolve_model_path(const scenario::LoadedScenario& loaded) {
   const scenario::Scenario& s = loaded.scenario;
   if (s.model.empty()) {
-    const fs::path p = models_dir() / (s.cell + ".xml");
+    fs::path p = models_dir() / (s.cell + ".xml");
     if (!fs::exists(p)) {
       throw scenario::ScenarioError(loaded.sources.where("cell"), "cell",
                                     fmt::format("model {} not found (set TESTBED_MODELS_DIR or "

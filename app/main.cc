@@ -34,6 +34,22 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   validate_cmd->add_option("--set", validate_overrides, "Override a value: key.path=value");
 
+  std::filesystem::path report_dir;
+  CLI::App* report_cmd =
+      cli.add_subcommand("report", "Write report.html and plots of a run folder");
+  report_cmd->add_option("run_dir", report_dir, "Run folder")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+
+  std::vector<std::filesystem::path> compare_dirs;
+  std::filesystem::path compare_out = "renders/comparison";
+  CLI::App* compare_cmd =
+      cli.add_subcommand("compare", "Put several runs side by side (table and plots)");
+  compare_cmd->add_option("run_dirs", compare_dirs, "Run folders")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  compare_cmd->add_option("--out", compare_out, "Output folder (default: renders/comparison)");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -43,5 +59,7 @@ int main(int argc, char** argv) {
   }
   if (*run_cmd) return run_command(run);
   if (*validate_cmd) return validate_command(validate_file, validate_overrides);
+  if (*report_cmd) return report_command(report_dir);
+  if (*compare_cmd) return compare_command(compare_dirs, compare_out);
   return kExitBadInput;
 }

@@ -27,7 +27,10 @@ nlohmann::json make_metrics_json(const scenario::Scenario& s, const tasks::RunOu
         {"realtime_factor", wall_time_s > 0 ? run.t_end_s / wall_time_s : 0.0},
         {"phases", phases}}},
       {"tracking",
-       {{"draw_tip_error_max_mm", run.draw_tracking_error_max_m * 1e3},
+       {{"path_position_error_max_mm", run.path_position_error_max_m * 1e3},
+        {"path_rotation_error_max_deg", run.path_rotation_error_max_rad * 180.0 / M_PI},
+        {"final_position_error_cm", run.path_final_position_error_m * 1e2},
+        {"draw_tip_error_max_mm", run.draw_tracking_error_max_m * 1e3},
         {"draw_tip_error_rms_mm", run.draw_tracking_error_rms_m * 1e3},
         {"draw_samples", run.draw_samples}}},
       {"force",
@@ -59,6 +62,23 @@ nlohmann::json make_metrics_json(const scenario::Scenario& s, const tasks::RunOu
                    {"perimeter_error_mm", ink.length_m * 1e3 - 4 * side_mm}};
   }
   return j;
+}
+
+nlohmann::json make_lines_json(const tasks::TwoLinesMetrics& m, const tasks::LinesTarget& target) {
+  const auto mm = [](double m_value) { return m_value * 1e3; };
+  return {{"strokes", m.strokes},
+          {"target_length_mm", mm(target.length_m)},
+          {"target_spacing_mm", mm(target.spacing_m)},
+          {"line1_length_mm", mm(m.line1.length_m)},
+          {"line2_length_mm", mm(m.line2.length_m)},
+          {"spacing_mm", mm(m.spacing_m)},
+          {"angle_deg", m.angle_deg},
+          {"line1_straightness_mm", mm(m.line1.straightness_m)},
+          {"line2_straightness_mm", mm(m.line2.straightness_m)},
+          {"start_point_error_mm", mm(m.start_error_m)},
+          {"end_point_error_mm", mm(m.end_error_m)},
+          {"taught_start_on_paper_mm", {mm(target.taught_start.x()), mm(target.taught_start.y())}},
+          {"taught_end_on_paper_mm", {mm(target.taught_end.x()), mm(target.taught_end.y())}}};
 }
 
 }  // namespace testbed::app

@@ -4,6 +4,8 @@
 
 #include "scenario/scenario.h"
 #include "tasks/ink_metrics.h"
+#include "tasks/line_metrics.h"
+#include "tasks/motion_plan.h"
 #include "tasks/task_runner.h"
 
 namespace testbed::app {
@@ -11,5 +13,8 @@ namespace testbed::app {
 nlohmann::json make_metrics_json(const scenario::Scenario& s, const tasks::RunOutcome& outcome,
                                  const tasks::RunMetrics& run, const tasks::InkMetrics& ink,
                                  double wall_time_s);
+
+// The lines task measured from the ink (mm, degrees), with the seed's targets beside them.
+nlohmann::json make_lines_json(const tasks::TwoLinesMetrics& m, const tasks::LinesTarget& target);
 
 }  // namespace testbed::app

@@ -1,5 +1,7 @@
 #include "app/prepared_run.h"
 
+#include "tasks/tracker_factory.h"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -31,6 +33,7 @@ void check_against_model(const PreparedRun& run, const sim::World& world, bool r
       const std::string& cam = s.outputs.render.cameras[i];
       if (!world.has(mjOBJ_CAMERA, cam)) {
         std::vector<std::string> names;
+        names.reserve(static_cast<size_t>(m->ncam));
         for (int c = 0; c < m->ncam; ++c) names.emplace_back(mj_id2name(m, mjOBJ_CAMERA, c));
         const std::string key = fmt::format("outputs.render.cameras[{}]", i);
         throw ScenarioError(
@@ -47,7 +50,7 @@ void check_against_model(const PreparedRun& run, const sim::World& world, bool r
     }
   }
   // In sim the paper of the scenario must be the paper of the model, or the pen draws on air.
-  if (s.cell == "ur5_draw" && s.task.type == "draw_square") {
+  if (s.cell == "ur5_draw" && s.task.type != "hold") {
     const Eigen::Vector3d p_base_paper =
         (world.site_pose_W("base").inverse() * world.site_pose_W("paper_center")).translation();
     const Eigen::Vector3d p_scenario(s.paper.center_m[0], s.paper.center_m[1], s.paper.center_m[2]);
@@ -108,11 +111,28 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
     }
   }
   try {
-    run.plan = s.task.type == "draw_square"
-                   ? tasks::plan_draw_square(s, run.cell.robot, run.tool, run.home_q_rad)
-                   : tasks::plan_hold(s, run.home_q_rad);
+    if (s.task.type == "draw_square") {
+      run.plan = tasks::plan_draw_square(s, run.cell.robot, run.tool, run.home_q_rad);
+    } else if (s.task.type == "parallel_lines") {
+      if (s.cell != "ur5_draw") {
+        throw ScenarioError(src.where("task.type"), "task.type",
+                            "parallel_lines is the UR5 drawing task (cell: ur5_draw)");
+      }
+      run.plan = tasks::plan_parallel_lines(s, run.cell.robot, run.tool, run.home_q_rad);
+    } else {
+      run.plan = tasks::plan_hold(s, run.home_q_rad);
+    }
   } catch (const std::invalid_argument& e) {
-    throw ScenarioError(src.where("task"), "task", e.what());
+    const std::string section = "task." + std::string(s.task.type == "parallel_lines" ? "lines"
+                                                      : s.task.type == "draw_square"  ? "square"
+                                                                                      : "type");
+    throw ScenarioError(src.where(section), section, e.what());
+  }
+  // The controller rejects bad gains here, before anything moves.
+  try {
+    tasks::make_pose_tracker(s, run.cell.robot, run.tool);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(src.where("controller"), "controller", e.what());
   }
 
   if (run.sim) {

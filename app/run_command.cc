@@ -12,9 +12,12 @@
 #include "app/progress_bar.h"
 #include "app/render_observer.h"
 #include "outputs/paper_image.h"
+#include "report/comparison.h"
+#include "report/run_report.h"
 #include "scenario/yaml_writer.h"
 #include "tasks/ink_metrics.h"
 #include "tasks/task_runner.h"
+#include "tasks/tracker_factory.h"
 
 namespace testbed::app {
 
@@ -119,10 +122,8 @@ int run_command(const RunRequest& request) {
 
   const tasks::SafetyMonitor safety(s.safety, run.cell.robot, drawing ? s.paper.center_m[2] : -1e9,
                                     s.tool.travel_m);
-  controllers::DifferentialIkParams ik{
-      s.controller.position_gain_1_s, s.controller.rotation_gain_1_s, s.controller.damping_m,
-      run.cell.robot.max_joint_speed_rad_s * s.safety.speed_limit_fraction};
-  tasks::TaskRunner runner(run.rig(), run.cell.robot, run.tool, ik, safety, &ink);
+  tasks::TaskRunner runner(run.rig(), run.cell.robot, run.tool,
+                           tasks::make_pose_tracker(s, run.cell.robot, run.tool), safety, &ink);
 
   ProgressBar progress;
   tasks::RunOptions options;
@@ -152,6 +153,16 @@ int run_command(const RunRequest& request) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   const tasks::InkMetrics ink_metrics = tasks::measure_ink(ink);
   nlohmann::json metrics = make_metrics_json(s, outcome, runner.metrics(), ink_metrics, wall_s);
+  if (run.plan.lines) {
+    try {
+      metrics["lines"] = make_lines_json(
+          tasks::measure_two_lines(ink.strokes_on_paper(), run.plan.lines->taught_start,
+                                   run.plan.lines->taught_end),
+          *run.plan.lines);
+    } catch (const std::invalid_argument& e) {
+      metrics["lines"] = {{"error", e.what()}};  // e.g. a run stopped before line 2
+    }
+  }
   if (renderer) {
     metrics["render"] = {{"cameras", renderer->cameras()},
                          {"video_frames_per_camera", renderer->frames()},
@@ -165,10 +176,18 @@ int run_command(const RunRequest& request) {
                                            {4.0, 0.8, 50.0, s.name}));
   }
 
+  try {
+    report::write_run_report(out_dir);
+  } catch (const std::exception& e) {
+    // The run's data is on disk; a failed page is worth a warning, not a failed run.
+    fmt::print(stderr, "warning: report.html not written: {}\n", e.what());
+  }
+
   fmt::print("{}: {} after {:.2f} s sim time ({} cycles, {:.1f} s wall)\n", s.name,
              tasks::to_string(outcome.status), outcome.t_end_s, runner.metrics().cycles, wall_s);
   if (outcome.status != tasks::RunStatus::completed) fmt::print(stderr, "{}\n", outcome.message);
-  fmt::print("outputs in {}/: scenario.resolved.yaml log.csv metrics.json", out_dir.string());
+  fmt::print("outputs in {}/: report.html scenario.resolved.yaml log.csv metrics.json plots/",
+             out_dir.string());
   if (drawing) fmt::print(" ink.csv paper.png");
   if (renderer) {
     for (const auto& c : renderer->cameras()) fmt::print(" {}.mp4", c);
@@ -179,6 +198,42 @@ int run_command(const RunRequest& request) {
   }
   fmt::print("\n");
   return exit_code(outcome.status);
+}
+
+int report_command(const std::filesystem::path& run_dir) {
+  try {
+    fmt::print("{}\n", report::write_run_report(run_dir).string());
+    return kExitOk;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitBadInput;
+  }
+}
+
+int compare_command(const std::vector<std::filesystem::path>& run_dirs,
+                    const std::filesystem::path& out_dir) {
+  report::ComparisonOptions options;
+  options.key_metrics.insert(
+      options.key_metrics.end(),
+      {"tracking.path_position_error_max_mm", "tracking.path_rotation_error_max_deg",
+       "tracking.final_position_error_cm", "run.sim_time_s"});
+  options.bar_metrics = {"tracking.draw_tip_error_rms_mm",
+                         "tracking.path_position_error_max_mm",
+                         "tracking.path_rotation_error_max_deg",
+                         "lines.spacing_mm",
+                         "lines.angle_deg",
+                         "lines.line1_straightness_mm",
+                         "lines.line2_straightness_mm",
+                         "square.perimeter_error_mm"};
+  try {
+    for (const auto& f : report::write_comparison(run_dirs, out_dir, options)) {
+      fmt::print("{}\n", f.string());
+    }
+    return kExitOk;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitBadInput;
+  }
 }
 
 }  // namespace testbed::app

@@ -4,7 +4,7 @@
 
 namespace testbed::controllers {
 
-DifferentialIk::DifferentialIk(kinematics::DhChain chain, Eigen::Isometry3d X_flange_tool,
+DifferentialIk::DifferentialIk(kinematics::DhChain chain, const Eigen::Isometry3d& X_flange_tool,
                                DifferentialIkParams params)
     : chain_(std::move(chain)), X_flange_tool_(X_flange_tool), params_(std::move(params)) {
   if (params_.position_gain_1_s < 0 || params_.rotation_gain_1_s < 0) {
@@ -17,12 +17,12 @@ DifferentialIk::DifferentialIk(kinematics::DhChain chain, Eigen::Isometry3d X_fl
   }
 }
 
-void DifferentialIk::reset(const Eigen::VectorXd& q_measured_rad) {
-  state_.q_cmd_rad = q_measured_rad;
+void DifferentialIk::reset(const Eigen::VectorXd& q_rad) {
+  state_.q_cmd_rad = q_rad;
   state_.initialised = true;
 }
 
-DifferentialIkOutput DifferentialIk::update(const ToolReference& reference, double dt_s) {
+TrackerOutput DifferentialIk::update(const ToolReference& reference, double dt_s) {
   if (!state_.initialised) throw std::logic_error("DifferentialIk: update() before reset()");
   const Eigen::Isometry3d X = chain_.tool_pose(state_.q_cmd_rad, X_flange_tool_);
   Eigen::Matrix<double, 6, 1> error;
@@ -47,7 +47,8 @@ DifferentialIkOutput DifferentialIk::update(const ToolReference& reference, doub
   qd *= scale;
   state_.q_cmd_rad += qd * dt_s;
 
-  DifferentialIkOutput out;
+  TrackerOutput out;
+  out.jacobian_determinant = J.cols() == 6 ? Eigen::Matrix<double, 6, 6>(J).determinant() : 0.0;
   out.q_cmd_rad = state_.q_cmd_rad;
   out.qd_cmd_rad_s = qd;
   out.position_error_m = error.head<3>().norm();

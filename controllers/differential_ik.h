@@ -13,6 +13,8 @@
 // Pure computation: no clock, no I/O.
 #include <Eigen/Geometry>
 
+#include "controllers/pose_tracker.h"
+#include "controllers/tool_reference.h"
 #include "kinematics/dh_chain.h"
 
 namespace testbed::controllers {
@@ -37,21 +39,15 @@ struct DifferentialIkOutput {
   double speed_scale = 1.0;         // < 1 when the speed limits clipped the step
 };
 
-// Desired tool motion at one instant, in the robot base frame.
-struct ToolReference {
-  Eigen::Isometry3d X_base_tool = Eigen::Isometry3d::Identity();
-  Eigen::Matrix<double, 6, 1> V_base_tool = Eigen::Matrix<double, 6, 1>::Zero();  // [v; w]
-};
-
-class DifferentialIk {
+class DifferentialIk : public PoseTracker {
  public:
-  DifferentialIk(kinematics::DhChain chain, Eigen::Isometry3d X_flange_tool,
+  DifferentialIk(kinematics::DhChain chain, const Eigen::Isometry3d& X_flange_tool,
                  DifferentialIkParams params);
 
   // Starts the integrator at the measured joints.
-  void reset(const Eigen::VectorXd& q_measured_rad);
-
-  DifferentialIkOutput update(const ToolReference& reference, double dt_s);
+  void reset(const Eigen::VectorXd& q_rad) override;
+  TrackerOutput update(const ToolReference& reference, double dt_s) override;
+  const char* name() const override { return "differential_ik"; }
 
   const DifferentialIkState& state() const { return state_; }
   const DifferentialIkParams& params() const { return params_; }

@@ -22,8 +22,9 @@ void check_camera_name(const std::string& name) {
 
 }  // namespace
 
-VideoRecorder::VideoRecorder(std::filesystem::path out_dir, std::vector<std::string> camera_names,
-                             double fps, int width, int height, bool write_png_frames)
+VideoRecorder::VideoRecorder(std::filesystem::path out_dir,
+                             const std::vector<std::string>& camera_names, double fps, int width,
+                             int height, bool write_png_frames)
     : out_dir_(std::move(out_dir)),
       width_(width),
       height_(height),

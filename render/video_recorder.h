@@ -21,8 +21,8 @@ class VideoRecorder {
   // Creates out_dir (and the PNG folders) and opens one writer per camera. Camera names become
   // file names, so they must be non-empty and contain no '/'. Throws std::runtime_error if a
   // writer cannot be opened (the message names the path and fourcc).
-  VideoRecorder(std::filesystem::path out_dir, std::vector<std::string> camera_names, double fps,
-                int width, int height, bool write_png_frames);
+  VideoRecorder(std::filesystem::path out_dir, const std::vector<std::string>& camera_names,
+                double fps, int width, int height, bool write_png_frames);
   ~VideoRecorder();
 
   VideoRecorder(const VideoRecorder&) = delete;

@@ -102,6 +102,33 @@ void validate(const LoadedScenario& loaded) {
   if (!s.task.home_q_rad.empty() && s.task.home_q_rad.size() != 6) {
     fail("task.home_q_rad", fmt::format("needs 6 joint angles, got {}", s.task.home_q_rad.size()));
   }
+  const std::pair<const char*, const std::vector<double>*> joint_lists[] = {
+      {"task.lines.start_q_rad", &s.task.lines.start_q_rad},
+      {"task.lines.end_q_rad", &s.task.lines.end_q_rad},
+      {"safety.joint_window_min_rad", &s.safety.joint_window_min_rad},
+      {"safety.joint_window_max_rad", &s.safety.joint_window_max_rad}};
+  for (const auto& [key, v] : joint_lists) {
+    if (!v->empty() && v->size() != 6)
+      fail(key, fmt::format("needs 6 joint angles, got {}", v->size()));
+  }
+  if (s.task.lines.start_q_rad.empty() != s.task.lines.end_q_rad.empty()) {
+    fail(s.task.lines.start_q_rad.empty() ? "task.lines.end_q_rad" : "task.lines.start_q_rad",
+         "give both taught configurations (start_q_rad and end_q_rad) or neither");
+  }
+  if (s.safety.joint_window_min_rad.empty() != s.safety.joint_window_max_rad.empty()) {
+    fail("safety.joint_window_min_rad", "give both ends of the joint window or neither");
+  }
+  for (size_t i = 0; i < s.safety.joint_window_min_rad.size(); ++i) {
+    if (s.safety.joint_window_min_rad[i] >= s.safety.joint_window_max_rad[i]) {
+      fail("safety.joint_window_max_rad",
+           fmt::format("joint {}: max {} <= min {}", i, s.safety.joint_window_max_rad[i],
+                       s.safety.joint_window_min_rad[i]));
+    }
+  }
+  if (s.task.lines.compression_m > s.tool.travel_m) {
+    fail("task.lines.compression_m", fmt::format("{} m is more than the tool's travel ({} m)",
+                                                 s.task.lines.compression_m, s.tool.travel_m));
+  }
   if (s.task.square.compression_m > s.tool.travel_m) {
     fail("task.square.compression_m", fmt::format("{} m is more than the tool's travel ({} m)",
                                                   s.task.square.compression_m, s.tool.travel_m));

@@ -96,33 +96,74 @@ struct SquareConfig {
   }
 };
 
+// Seed 1's task: two parallel lines from a taught start point and end point.
+struct LinesConfig {
+  // Taught points on the paper (paper frame, m): line 1 starts at the start point, line 2 ends
+  // at the end point.
+  std::vector<double> start_on_paper_m = {-0.06, -0.04};
+  std::vector<double> end_on_paper_m = {0.06, 0.04};
+  // Or as a teach pendant records them: joint configurations whose pen tip (projected onto the
+  // paper) is the point. When given they replace the points above.
+  std::vector<double> start_q_rad;
+  std::vector<double> end_q_rad;
+  // On hardware: freedrive teach mode, the user moves the arm and presses Enter (twice).
+  bool teach_in_freedrive = false;
+  double length_m = 0.05;
+  double spacing_m = 0.10;
+  double draw_speed_m_s = 0.02;
+  double travel_speed_m_s = 0.05;
+  double lift_m = 0.02;          // lift-off points this far above the line ends
+  double compression_m = 0.002;  // pen compression while drawing
+  template <class V>
+  void visit(V& v) {
+    v.field("start_on_paper_m", start_on_paper_m, checks::size_is(2));
+    v.field("end_on_paper_m", end_on_paper_m, checks::size_is(2));
+    v.field("start_q_rad", start_q_rad);
+    v.field("end_q_rad", end_q_rad);
+    v.field("teach_in_freedrive", teach_in_freedrive);
+    v.field("length_m", length_m, checks::in_range(0.001, 0.3));
+    v.field("spacing_m", spacing_m, checks::in_range(0.001, 0.3));
+    v.field("draw_speed_m_s", draw_speed_m_s, checks::in_range(1e-4, 0.5));
+    v.field("travel_speed_m_s", travel_speed_m_s, checks::in_range(1e-4, 0.5));
+    v.field("lift_m", lift_m, checks::in_range(0.001, 0.2));
+    v.field("compression_m", compression_m, checks::non_negative());
+  }
+};
+
 struct TaskConfig {
-  std::string type = "draw_square";  // draw_square | hold
+  std::string type = "draw_square";  // draw_square | parallel_lines | hold
   std::vector<double> home_q_rad;    // empty: the model's "home" keyframe (sim) / required on hw
   double home_speed_fraction = 0.3;  // of each joint's speed limit, for moves to/from home
   double hold_s = 1.0;               // hold: how long to hold the home pose
   SquareConfig square;
+  LinesConfig lines;
   template <class V>
   void visit(V& v) {
-    v.field("type", type, checks::one_of({"draw_square", "hold"}));
+    v.field("type", type, checks::one_of({"draw_square", "parallel_lines", "hold"}));
     v.field("home_q_rad", home_q_rad);
     v.field("home_speed_fraction", home_speed_fraction, checks::in_range(0.01, 1.0));
     v.field("hold_s", hold_s, checks::non_negative());
     v.field("square", square);
+    v.field("lines", lines);
   }
 };
 
+// The tool-pose controller (seed 1, section 4) and its gains.
 struct ControllerConfig {
-  std::string type = "differential_ik";
-  double position_gain_1_s = 20.0;
-  double rotation_gain_1_s = 20.0;
-  double damping_m = 1e-3;
+  std::string type =
+      "differential_ik";            // differential_ik | ik | resolved_rate | jacobian_transpose
+  double position_gain_1_s = 20.0;  // differential_ik, resolved_rate: K on the position error
+  double rotation_gain_1_s = 20.0;  // differential_ik, resolved_rate: K on the rotation error
+  double damping_m = 1e-3;          // differential_ik: damped least squares
+  double jacobian_transpose_gain = 50.0;  // jacobian_transpose: K in qd = K J^T xi
   template <class V>
   void visit(V& v) {
-    v.field("type", type, checks::one_of({"differential_ik"}));
+    v.field("type", type,
+            checks::one_of({"differential_ik", "ik", "resolved_rate", "jacobian_transpose"}));
     v.field("position_gain_1_s", position_gain_1_s, checks::in_range(0.0, 1000.0));
     v.field("rotation_gain_1_s", rotation_gain_1_s, checks::in_range(0.0, 1000.0));
     v.field("damping_m", damping_m, checks::in_range(0.0, 1.0));
+    v.field("jacobian_transpose_gain", jacobian_transpose_gain, checks::in_range(0.0, 1e5));
   }
 };
 
@@ -131,12 +172,19 @@ struct SafetyConfig {
   double max_tracking_error_m = 0.01;    // commanded vs measured tool position
   double joint_limit_margin_rad = 0.01;  // stop this close to a joint limit
   double speed_limit_fraction = 1.0;     // of the model's joint speed limits
+  double singularity_tolerance = 1e-4;   // stop when |det J| falls below (seed 1: 1e-4)
+  // The allowed joint window (rad); empty: the robot's joint limits.
+  std::vector<double> joint_window_min_rad;
+  std::vector<double> joint_window_max_rad;
   template <class V>
   void visit(V& v) {
     v.field("max_tool_force_N", max_tool_force_N, checks::positive());
     v.field("max_tracking_error_m", max_tracking_error_m, checks::positive());
     v.field("joint_limit_margin_rad", joint_limit_margin_rad, checks::in_range(0.0, 1.0));
     v.field("speed_limit_fraction", speed_limit_fraction, checks::in_range(0.01, 1.0));
+    v.field("singularity_tolerance", singularity_tolerance, checks::in_range(0.0, 1.0));
+    v.field("joint_window_min_rad", joint_window_min_rad);
+    v.field("joint_window_max_rad", joint_window_max_rad);
   }
 };
 

@@ -8,7 +8,7 @@ namespace testbed::scenario {
 
 class ScenarioError : public std::runtime_error {
  public:
-  ScenarioError(std::string where, std::string key_path, std::string message)
+  ScenarioError(std::string where, std::string key_path, const std::string& message)
       : std::runtime_error(where + ": " + (key_path.empty() ? "" : key_path + ": ") + message),
         where_(std::move(where)),
         key_path_(std::move(key_path)) {}

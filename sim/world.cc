@@ -135,8 +135,8 @@ Eigen::Isometry3d World::site_pose_W(const std::string& site_name) const {
 
 Eigen::Isometry3d World::site_pose_W(int site_id) const {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  const mjtNum* p = data_->site_xpos + 3 * site_id;
-  const mjtNum* R = data_->site_xmat + 9 * site_id;
+  const mjtNum* p = data_->site_xpos + 3 * static_cast<ptrdiff_t>(site_id);
+  const mjtNum* R = data_->site_xmat + 9 * static_cast<ptrdiff_t>(site_id);
   X.translation() << p[0], p[1], p[2];
   X.linear() << R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8];
   return X;

@@ -1,7 +1,8 @@
 # testbed_tasks: joins controllers to the HAL (plans, the control loop, safety, ink).
 # Sees the HAL interface only, never a backend or sim/.
-add_library(testbed_tasks STATIC tool_model.cc ink_recorder.cc motion_plan.cc safety_monitor.cc
-                                 task_runner.cc ink_metrics.cc)
+add_library(testbed_tasks STATIC tool_model.cc ink_recorder.cc motion_plan.cc lines_plan.cc
+                                 parallel_lines.cc line_metrics.cc safety_monitor.cc
+                                 task_runner.cc phase_executor.cc ink_metrics.cc tracker_factory.cc)
 target_include_directories(testbed_tasks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_tasks PUBLIC testbed_controllers testbed_hal testbed_scenario
                                            testbed_outputs PRIVATE fmt::fmt testbed_warnings)

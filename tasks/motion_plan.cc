@@ -13,10 +13,6 @@ Eigen::Isometry3d paper_pose_base(const scenario::PaperConfig& paper) {
   return X;
 }
 
-namespace {
-
-// Pen perpendicular to the paper (tool z straight down), keeping the home pose's heading so
-// the wrist does not spin on the way down.
 Eigen::Matrix3d pen_down_orientation(const Eigen::Matrix3d& R_base_tool_home) {
   const Eigen::Vector3d z(0.0, 0.0, -1.0);
   Eigen::Vector3d x = R_base_tool_home.col(0);
@@ -36,8 +32,6 @@ Eigen::Isometry3d pose(const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
   X.translation() = p;
   return X;
 }
-
-}  // namespace
 
 MotionPlan plan_draw_square(const scenario::Scenario& s, const kinematics::RobotSpec& robot,
                             const ToolModel& tool, const Eigen::VectorXd& home_q_rad) {

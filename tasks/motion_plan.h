@@ -2,6 +2,7 @@
 // A task as a sequence of phases: joint-space moves, Cartesian tool paths, holds. Built from
 // the scenario before anything moves, so bad geometry is an error before motion.
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,8 +22,15 @@ struct Phase {
   double hold_s = 0.0;                               // hold
 };
 
+// What the lines task aimed for, to measure the ink against (paper frame, m).
+struct LinesTarget {
+  Eigen::Vector2d taught_start, taught_end;
+  double length_m = 0.0, spacing_m = 0.0;
+};
+
 struct MotionPlan {
   std::vector<Phase> phases;
+  std::optional<LinesTarget> lines;
   double expected_duration_s = 0.0;  // for progress display; the run may take a bit longer
 };
 
@@ -33,7 +41,18 @@ MotionPlan plan_draw_square(const scenario::Scenario& s, const kinematics::Robot
 // Move home and hold there.
 MotionPlan plan_hold(const scenario::Scenario& s, const Eigen::VectorXd& home_q_rad);
 
+// Seed 1: two parallel lines from the taught points (section 3.3): home, the 8 points (4 line
+// ends on the paper, 4 lift-off points above them), home.
+MotionPlan plan_parallel_lines(const scenario::Scenario& s, const kinematics::RobotSpec& robot,
+                               const ToolModel& tool, const Eigen::VectorXd& home_q_rad);
+
 // Pose of the paper frame (origin at the sheet's centre, z up) in the base frame.
 Eigen::Isometry3d paper_pose_base(const scenario::PaperConfig& paper);
+
+// Pen perpendicular to the paper (tool z straight down), keeping the heading of a given pose so
+// the wrist does not spin on the way down.
+Eigen::Matrix3d pen_down_orientation(const Eigen::Matrix3d& R_base_tool_home);
+
+Eigen::Isometry3d pose(const Eigen::Matrix3d& R, const Eigen::Vector3d& p);
 
 }  // namespace testbed::tasks

@@ -26,6 +26,7 @@ struct SafetyInputs {
   Eigen::Vector3d p_tip_measured_base_m;   // tip at rest, from the measured flange pose
   Eigen::Vector3d p_tip_commanded_base_m;  // tip at rest, from the commanded joints
   double tool_force_N = 0.0;
+  double jacobian_determinant = 1.0;  // of the arm at the measured joints
 };
 
 class SafetyMonitor {
@@ -37,6 +38,7 @@ class SafetyMonitor {
  private:
   scenario::SafetyConfig config_;
   kinematics::RobotSpec robot_;
+  Eigen::VectorXd q_window_min_rad_, q_window_max_rad_;
   double surface_height_base_m_;
   double tool_travel_m_;
 };

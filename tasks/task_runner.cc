@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "controllers/joint_trajectory.h"
+#include "tasks/phase_executor.h"
 
 namespace testbed::tasks {
 
@@ -23,12 +23,12 @@ const char* to_string(RunStatus s) {
 }
 
 TaskRunner::TaskRunner(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
-                       controllers::DifferentialIkParams ik_params, SafetyMonitor safety,
+                       std::unique_ptr<controllers::PoseTracker> tracker, SafetyMonitor safety,
                        InkRecorder* ink)
     : rig_(rig),
       robot_(std::move(robot)),
-      tool_(tool),
-      ik_params_(std::move(ik_params)),
+      tool_(std::move(tool)),
+      tracker_(std::move(tracker)),
       safety_(std::move(safety)),
       ink_(ink) {}
 
@@ -41,7 +41,7 @@ std::vector<std::string> TaskRunner::log_columns() const {
   for (const char* a : {"rx", "ry", "rz"}) c.push_back(fmt::format("tool0_{}_rad", a));
   for (const char* a : {"x", "y", "z"}) c.push_back(fmt::format("tip_{}_m", a));
   for (const char* a : {"x", "y", "z"}) c.push_back(fmt::format("tip_ref_{}_m", a));
-  c.insert(c.end(), {"tool_force_N", "pen_down"});
+  c.insert(c.end(), {"pos_error_mm", "rot_error_deg", "det_J", "tool_force_N", "pen_down"});
   return c;
 }
 
@@ -97,30 +97,17 @@ RunOutcome TaskRunner::run(const MotionPlan& plan, const RunOptions& options) {
   Eigen::VectorXd q_cmd = state.q_rad;
   Eigen::VectorXd qd_cmd = Eigen::VectorXd::Zero(q_cmd.size());
   double expected_end = rig_.clock().time_s() + plan.expected_duration_s;
+  PhaseExecutor executor(robot_, tool_, *tracker_, 0.3);
 
   for (size_t phase_index = 0; phase_index < plan.phases.size(); ++phase_index) {
     const Phase& phase = plan.phases[phase_index];
     const double t0 = rig_.clock().time_s();
     metrics_.phases.push_back({phase.name, t0, t0});
-    std::optional<controllers::JointTrajectory> joint_move;
-    std::optional<controllers::CartesianPath> path;
-    std::optional<controllers::DifferentialIk> ik;
-    double phase_duration = phase.hold_s;
-    if (phase.kind == Phase::Kind::joint_move) {
-      joint_move.emplace(q_cmd, phase.q_goal_rad, robot_.max_joint_speed_rad_s, 0.3);
-      phase_duration = joint_move->duration_s();
-      expected_end += phase_duration;
-    } else if (phase.kind == Phase::Kind::tool_path) {
-      // The path starts where the commanded tool is now, exactly.
-      std::vector<controllers::PathWaypoint> wp = phase.waypoints;
-      wp.front().X_base_tool = robot_.chain.tool_pose(q_cmd, tool_.X_tool0_tip);
-      path.emplace(wp);
-      ik.emplace(robot_.chain, tool_.X_tool0_tip, ik_params_);
-      ik->reset(q_cmd);
-      phase_duration = path->duration_s();
-    }
+    executor.start(phase, q_cmd);
+    if (phase.kind == Phase::Kind::joint_move) expected_end += executor.duration_s();
+    Eigen::Vector3d p_tip_last_m = Eigen::Vector3d::Zero();
 
-    for (double t_phase = 0.0; t_phase < phase_duration - 1e-9;) {
+    for (double t_phase = 0.0; t_phase < executor.duration_s() - 1e-9;) {
       if (hal::Result r = rig_.clock().wait_for_tick(); !r) {
         return finish(RunStatus::hardware_fault, r.message);
       }
@@ -137,36 +124,26 @@ RunOutcome TaskRunner::run(const MotionPlan& plan, const RunOptions& options) {
       }
       const double tool_force_N = force.force_N.z();
 
-      // Command for the end of the next period.
-      bool pen_down = false;
-      Eigen::Vector3d p_tip_ref;
-      if (joint_move) {
-        const auto sp = joint_move->at(t_phase + period);
-        q_cmd = sp.q_rad;
-        qd_cmd = sp.qd_rad_s;
-      } else if (path) {
-        // The IK's state is the command for now (t): it takes the reference for now and
-        // integrates it to the command for t + period.
-        const int seg = path->segment_at(t_phase);
-        pen_down = seg >= 0 && path->waypoints()[static_cast<size_t>(seg) + 1].pen_down;
-        const auto out = ik->update(path->at(t_phase), period);
-        q_cmd = out.q_cmd_rad;
-        qd_cmd = out.qd_cmd_rad_s;
-      } else {
-        qd_cmd.setZero();
+      const PhaseStep step = executor.step(t_phase, period);
+      if (step.status != controllers::TrackerStatus::ok) {
+        outcome.violation = SafetyViolation{
+            step.status == controllers::TrackerStatus::singular ? "singularity" : "no_ik_solution",
+            t, step.message};
+        return finish(RunStatus::safety_stop,
+                      fmt::format("safety stop ({}) at t={:.3f} s: {} controller: {}",
+                                  outcome.violation->check, t, tracker_->name(), step.message));
       }
+      q_cmd = step.q_cmd_rad;
+      qd_cmd = step.qd_cmd_rad_s;
+      const Eigen::Isometry3d X_base_tip_rest = state.X_base_tool0 * tool_.X_tool0_tip;
       const Eigen::Vector3d p_tip_cmd =
           robot_.chain.tool_pose(q_cmd, tool_.X_tool0_tip).translation();
-      const Eigen::Vector3d p_tip_rest = (state.X_base_tool0 * tool_.X_tool0_tip).translation();
-      // The reference for "now" (not the look-ahead): what the measured tip should match.
-      p_tip_ref = path ? path->at(t_phase).X_base_tool.translation()
-                       : robot_.chain
-                             .tool_pose(joint_move ? joint_move->at(t_phase).q_rad : q_cmd,
-                                        tool_.X_tool0_tip)
-                             .translation();
+      const auto J = robot_.chain.tool_jacobian(state.q_rad, tool_.X_tool0_tip);
+      const double det_J = J.cols() == 6 ? Eigen::Matrix<double, 6, 6>(J).determinant() : 1.0;
 
-      const SafetyInputs safety_in{t,          state.q_rad, q_cmd,       qd_cmd,
-                                   p_tip_rest, p_tip_cmd,   tool_force_N};
+      const SafetyInputs safety_in{
+          t,         state.q_rad,  q_cmd, qd_cmd, X_base_tip_rest.translation(),
+          p_tip_cmd, tool_force_N, det_J};
       if (auto v = safety_.check(safety_in)) {
         outcome.violation = v;
         return finish(RunStatus::safety_stop, fmt::format("safety stop ({}) at t={:.3f} s: {}",
@@ -178,11 +155,24 @@ RunOutcome TaskRunner::run(const MotionPlan& plan, const RunOptions& options) {
                       r.message);
       }
 
-      // Record.
+      // Record. Errors are of the measured tip (at rest) against the reference for now.
+      const double pos_error_m =
+          (X_base_tip_rest.translation() - step.X_base_tip_ref.translation()).norm();
+      const double rot_error_rad =
+          Eigen::AngleAxisd(step.X_base_tip_ref.linear().transpose() * X_base_tip_rest.linear())
+              .angle();
       ++metrics_.cycles;
       metrics_.tool_force_max_N = std::max(metrics_.tool_force_max_N, tool_force_N);
-      if (pen_down && path) {
-        const double e = (p_tip_rest - p_tip_ref).head<2>().norm();
+      if (phase.kind == Phase::Kind::tool_path) {
+        metrics_.path_position_error_max_m =
+            std::max(metrics_.path_position_error_max_m, pos_error_m);
+        metrics_.path_rotation_error_max_rad =
+            std::max(metrics_.path_rotation_error_max_rad, rot_error_rad);
+        p_tip_last_m = X_base_tip_rest.translation();
+      }
+      if (step.pen_down) {
+        const double e =
+            (X_base_tip_rest.translation() - step.X_base_tip_ref.translation()).head<2>().norm();
         metrics_.draw_tracking_error_max_m = std::max(metrics_.draw_tracking_error_max_m, e);
         metrics_.draw_tracking_error_rms_m += e * e;
         metrics_.tool_force_mean_drawing_N += tool_force_N;
@@ -199,9 +189,9 @@ RunOutcome TaskRunner::run(const MotionPlan& plan, const RunOptions& options) {
         append(row, Eigen::Vector3d(state.X_base_tool0.translation()));
         append(row, rotation_vector(state.X_base_tool0.linear()));
         append(row, p_tip);
-        append(row, p_tip_ref);
-        row.push_back(tool_force_N);
-        row.push_back(pen_down ? 1.0 : 0.0);
+        append(row, Eigen::Vector3d(step.X_base_tip_ref.translation()));
+        row.insert(row.end(), {pos_error_m * 1e3, rot_error_rad * 180.0 / M_PI, det_J, tool_force_N,
+                               step.pen_down ? 1.0 : 0.0});
         log->row(row);
       }
       if (options.progress) options.progress(t, expected_end);
@@ -213,6 +203,12 @@ RunOutcome TaskRunner::run(const MotionPlan& plan, const RunOptions& options) {
                       fmt::format("duration_s ({} s) reached before the task finished",
                                   options.duration_cap_s));
       }
+    }
+    if (phase.kind == Phase::Kind::tool_path) {
+      // Seed 1 reports each controller's final positional error (in cm): the tip at the end of
+      // the path against the path's last waypoint.
+      metrics_.path_final_position_error_m =
+          (p_tip_last_m - phase.waypoints.back().X_base_tool.translation()).norm();
     }
     metrics_.phases.back().t_end_s = rig_.clock().time_s();
   }

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "controllers/differential_ik.h"
+#include "controllers/pose_tracker.h"
 #include "hal/rig.h"
 #include "kinematics/robots.h"
 #include "outputs/csv_writer.h"
@@ -47,6 +47,10 @@ struct RunMetrics {
   double draw_tracking_error_max_m = 0.0;
   double draw_tracking_error_rms_m = 0.0;
   long draw_samples = 0;
+  // Tip (at rest) against the reference pose over every tool path (seed 1's error plots).
+  double path_position_error_max_m = 0.0;
+  double path_rotation_error_max_rad = 0.0;
+  double path_final_position_error_m = 0.0;  // at the end of the last tool path
   double tool_force_max_N = 0.0;
   double tool_force_mean_drawing_N = 0.0;
 };
@@ -62,7 +66,8 @@ struct RunOptions {
 class TaskRunner {
  public:
   TaskRunner(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
-             controllers::DifferentialIkParams ik_params, SafetyMonitor safety, InkRecorder* ink);
+             std::unique_ptr<controllers::PoseTracker> tracker, SafetyMonitor safety,
+             InkRecorder* ink);
 
   RunOutcome run(const MotionPlan& plan, const RunOptions& options);
   const RunMetrics& metrics() const { return metrics_; }
@@ -74,7 +79,7 @@ class TaskRunner {
   hal::Rig& rig_;
   kinematics::RobotSpec robot_;
   ToolModel tool_;
-  controllers::DifferentialIkParams ik_params_;
+  std::unique_ptr<controllers::PoseTracker> tracker_;
   SafetyMonitor safety_;
   InkRecorder* ink_;
   RunMetrics metrics_;

@@ -12,9 +12,12 @@ function(testbed_add_test)
   gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+# TESTBED_SKIP_TEST_DIRS: test folders to leave out (e.g. one mid-edit), "a;b".
+set(TESTBED_SKIP_TEST_DIRS "" CACHE STRING "Test folders to leave out of the build")
 file(GLOB testbed_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${testbed_test_dirs})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+  get_filename_component(name ${dir} NAME)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT name IN_LIST TESTBED_SKIP_TEST_DIRS)
     add_subdirectory(${dir})
   endif()
 endforeach()

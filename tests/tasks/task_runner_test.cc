@@ -8,6 +8,7 @@
 #include "hal/mock/mock_backend.h"
 #include "tasks/motion_plan.h"
 #include "tasks/task_runner.h"
+#include "tasks/tracker_factory.h"
 
 namespace testbed::tasks {
 namespace {
@@ -31,7 +32,7 @@ struct Fixture {
         [chain = robot.chain](const Eigen::VectorXd& q) { return chain.flange_pose(q); });
   }
   TaskRunner runner() {
-    return TaskRunner(*mock.rig, robot, tool, {20.0, 20.0, 1e-3, robot.max_joint_speed_rad_s},
+    return TaskRunner(*mock.rig, robot, tool, make_pose_tracker(s, robot, tool),
                       SafetyMonitor(s.safety, robot, s.paper.center_m[2], s.tool.travel_m),
                       nullptr);
   }

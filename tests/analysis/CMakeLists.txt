@@ -1,0 +1,2 @@
+# analysis tests: step metrics on responses with closed-form metrics.
+testbed_add_test(NAME analysis_test SOURCES step_metrics_test.cc LIBS testbed_analysis)

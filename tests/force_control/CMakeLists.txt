@@ -1,0 +1,5 @@
+# force_control tests: each controller against independent plants (force_sim.h) at 50 and 250 Hz.
+testbed_add_test(NAME force_control_test
+                 SOURCES pid_test.cc impedance_rls_test.cc lqg_test.cc mpc_test.cc
+                         stiffness_span_test.cc
+                 LIBS testbed_force_control testbed_analysis)
