@@ -61,6 +61,7 @@ bench: build
 	./$(BUILD)/bench/sim_bench
 	./$(BUILD)/bench/render_bench
 	./$(BUILD)/bench/kinematics_bench
+	./$(BUILD)/bench/force_control_bench
 	./$(BUILD)/bench/sysid_bench
 
 clean:

@@ -26,8 +26,7 @@ double first_crossing(const std::vector<double>& t, const std::vector<double>& n
   return kNaN;
 }
 
-double rise_time(const std::vector<double>& t, const std::vector<double>& n, double lo,
-                 double hi) {
+double rise_time(const std::vector<double>& t, const std::vector<double>& n, double lo, double hi) {
   std::size_t i_lo = 0, i_hi = 0;
   const double t_lo = first_crossing(t, n, lo, 0, &i_lo);
   if (std::isnan(t_lo)) return kNaN;
@@ -35,8 +34,8 @@ double rise_time(const std::vector<double>& t, const std::vector<double>& n, dou
   return t_hi - t_lo;
 }
 
-double settling_time(const std::vector<double>& t, const std::vector<double>& err_abs,
-                     double band, double t_step) {
+double settling_time(const std::vector<double>& t, const std::vector<double>& err_abs, double band,
+                     double t_step) {
   std::size_t last_out = err_abs.size();
   for (std::size_t i = err_abs.size(); i-- > 0;) {
     if (err_abs[i] > band) {
@@ -45,7 +44,7 @@ double settling_time(const std::vector<double>& t, const std::vector<double>& er
     }
   }
   if (last_out == err_abs.size()) return t.front() - t_step;  // always inside
-  if (last_out + 1 >= err_abs.size()) return kNaN;           // still outside at the end
+  if (last_out + 1 >= err_abs.size()) return kNaN;            // still outside at the end
   return t[last_out + 1] - t_step;
 }
 
@@ -102,10 +101,10 @@ StepMetrics compute_step_metrics(const std::vector<double>& t_all, const std::ve
   const std::size_t ip = static_cast<std::size_t>(max_it - n.begin());
   m.peak = y[ip];
   m.peak_time_s = t[ip] - options.t_step_s;
-  m.settling_time_5_s = settling_time(t, err_abs, 0.05 * std::abs(S) + options.noise_band,
-                                      options.t_step_s);
-  m.settling_time_2_s = settling_time(t, err_abs, 0.02 * std::abs(S) + options.noise_band,
-                                      options.t_step_s);
+  m.settling_time_5_s =
+      settling_time(t, err_abs, 0.05 * std::abs(S) + options.noise_band, options.t_step_s);
+  m.settling_time_2_s =
+      settling_time(t, err_abs, 0.02 * std::abs(S) + options.noise_band, options.t_step_s);
   const std::size_t tail =
       std::max<std::size_t>(1, static_cast<std::size_t>(options.tail_fraction * y_raw.size()));
   double sum = 0.0;

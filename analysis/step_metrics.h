@@ -17,20 +17,20 @@
 // shows as steady_state_error and can keep the response from settling. Metrics that are not
 // reached are NaN (e.g. never reaching 90 %, or still outside the band at the last sample).
 // Noise: crossings and the band test use the response after an optional centred moving average
-// of smoothing_window samples (odd; 1 = none; zero phase, but it rounds corners: the rise time
-// of a first-order response is biased by less than (window dt)^2 / (12 tau) ... keep the window
-// well below the rise time), and the band can be widened by noise_band (y units, e.g. 3 sigma)
-// so that noise alone does not count as "not settled". Peak and overshoot use the smoothed
-// response too (a raw-noise peak is noise, not overshoot). Samples before t_step_s are ignored.
+// of smoothing_window samples (odd; 1 = none; zero phase, but it rounds corners and so
+// biases crossing times slightly: keep window * dt well below the rise time), and the band can be
+// widened by noise_band (y units, e.g. 3 sigma) so that noise alone does not count as "not
+// settled". Peak and overshoot use the smoothed response too (a raw-noise peak is noise, not
+// overshoot). Samples before t_step_s are ignored.
 #include <vector>
 
 namespace testbed::analysis {
 
 struct StepMetricsOptions {
-  double t_step_s = 0.0;        // instant of the step (samples before it are ignored)
-  int smoothing_window = 1;     // centred moving average, odd, >= 1
-  double noise_band = 0.0;      // added to the settling bands (y units)
-  double tail_fraction = 0.1;   // share of the record for the steady-state mean
+  double t_step_s = 0.0;       // instant of the step (samples before it are ignored)
+  int smoothing_window = 1;    // centred moving average, odd, >= 1
+  double noise_band = 0.0;     // added to the settling bands (y units)
+  double tail_fraction = 0.1;  // share of the record for the steady-state mean
 };
 
 struct StepMetrics {

@@ -136,6 +136,12 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
   }
 
   if (run.sim) {
+    if (s.task.type == "parallel_lines" && s.task.lines.teach_in_freedrive) {
+      throw ScenarioError(src.where("task.lines.teach_in_freedrive"),
+                          "task.lines.teach_in_freedrive",
+                          "the sim arm backend has no freedrive; give the taught points "
+                          "(start_on_paper_m/end_on_paper_m or start_q_rad/end_q_rad)");
+    }
     run.sim_rig = run.sim->make_rig();
   } else {
     const Eigen::VectorXd q0 = keyframe_joints(world, run.cell.robot.joint_names);

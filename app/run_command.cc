@@ -11,6 +11,7 @@
 #include "app/prepared_run.h"
 #include "app/progress_bar.h"
 #include "app/render_observer.h"
+#include "app/teach_step.h"
 #include "outputs/paper_image.h"
 #include "report/comparison.h"
 #include "report/run_report.h"
@@ -135,6 +136,8 @@ int run_command(const RunRequest& request) {
   g_stop_requested.store(false);
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
+
+  if (const auto failed = teach_and_replan(run)) return *failed;
 
   tasks::RunOutcome outcome;
   try {

@@ -21,3 +21,6 @@ find_package(orocos_kdl REQUIRED)
 testbed_add_bench(kinematics_bench kinematics_bench.cc)
 target_include_directories(kinematics_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(kinematics_bench PRIVATE testbed_kinematics ${orocos_kdl_LIBRARIES})
+
+testbed_add_bench(force_control_bench force_control_bench.cc)
+target_link_libraries(force_control_bench PRIVATE testbed_force_control)

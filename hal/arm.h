@@ -39,6 +39,14 @@ class Arm : public Device {
   // Sends the target; refused unless active; bad commands fault the device.
   virtual Result write(const ArmCommand& command) = 0;
 
+  // Freedrive (teach mode): the arm can be moved by hand; position commands are ignored while
+  // on. Backends without it refuse (the default).
+  virtual bool supports_freedrive() const { return false; }
+  virtual Result set_freedrive(bool on) {
+    (void)on;
+    return Result::error(ErrorKind::refused, name() + ": this backend has no freedrive");
+  }
+
  protected:
   // Shared checks for every backend: sizes, finite values, joint and speed limits. The speed
   // implied by a position target is measured from the previous target (the measured joints

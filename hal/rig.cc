@@ -15,6 +15,7 @@ Result Rig::start() {
     }
   }
   for (Device* d : devices()) {
+    if (d->state() == LifecycleState::active) continue;  // started already (e.g. for teaching)
     if (Result r = d->activate(); !r) {
       stop();
       return r;

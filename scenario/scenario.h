@@ -155,7 +155,11 @@ struct ControllerConfig {
   double position_gain_1_s = 20.0;  // differential_ik, resolved_rate: K on the position error
   double rotation_gain_1_s = 20.0;  // differential_ik, resolved_rate: K on the rotation error
   double damping_m = 1e-3;          // differential_ik: damped least squares
-  double jacobian_transpose_gain = 50.0;  // jacobian_transpose: K in qd = K J^T xi
+  // jacobian_transpose: K_p in qd = K J^T xi, rad / (s m^2) on the position error (the rotation
+  // error uses rotation_gain_1_s); and whether to add the path velocity feed-forward (the seed's
+  // controller has none).
+  double jacobian_transpose_gain = 100.0;
+  bool jacobian_transpose_feed_forward = false;
   template <class V>
   void visit(V& v) {
     v.field("type", type,
@@ -164,6 +168,7 @@ struct ControllerConfig {
     v.field("rotation_gain_1_s", rotation_gain_1_s, checks::in_range(0.0, 1000.0));
     v.field("damping_m", damping_m, checks::in_range(0.0, 1.0));
     v.field("jacobian_transpose_gain", jacobian_transpose_gain, checks::in_range(0.0, 1e5));
+    v.field("jacobian_transpose_feed_forward", jacobian_transpose_feed_forward);
   }
 };
 

@@ -2,7 +2,8 @@
 # Sees the HAL interface only, never a backend or sim/.
 add_library(testbed_tasks STATIC tool_model.cc ink_recorder.cc motion_plan.cc lines_plan.cc
                                  parallel_lines.cc line_metrics.cc safety_monitor.cc
-                                 task_runner.cc phase_executor.cc ink_metrics.cc tracker_factory.cc)
+                                 task_runner.cc phase_executor.cc ink_metrics.cc tracker_factory.cc
+                                 teach.cc)
 target_include_directories(testbed_tasks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_tasks PUBLIC testbed_controllers testbed_hal testbed_scenario
                                            testbed_outputs PRIVATE fmt::fmt testbed_warnings)

@@ -90,4 +90,18 @@ MotionPlan plan_parallel_lines(const scenario::Scenario& s, const kinematics::Ro
   return plan;
 }
 
+void prepend_lift(MotionPlan& plan, const kinematics::RobotSpec& robot, const ToolModel& tool,
+                  const Eigen::VectorXd& q_now_rad, double lift_m, double speed_m_s) {
+  const Eigen::Isometry3d X_now = robot.chain.tool_pose(q_now_rad, tool.X_tool0_tip);
+  Eigen::Isometry3d X_up = X_now;
+  X_up.translation().z() += lift_m;
+  Phase lift{"lift",
+             Phase::Kind::tool_path,
+             {},
+             {{X_now, speed_m_s, false}, {X_up, speed_m_s, false}},
+             0.0};
+  plan.phases.insert(plan.phases.begin(), lift);
+  plan.expected_duration_s += controllers::CartesianPath(lift.waypoints).duration_s();
+}
+
 }  // namespace testbed::tasks

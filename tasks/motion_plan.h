@@ -46,6 +46,11 @@ MotionPlan plan_hold(const scenario::Scenario& s, const Eigen::VectorXd& home_q_
 MotionPlan plan_parallel_lines(const scenario::Scenario& s, const kinematics::RobotSpec& robot,
                                const ToolModel& tool, const Eigen::VectorXd& home_q_rad);
 
+// Lifts the pen straight up by lift_m from where the teaching left it, before the plan's moves
+// (the arm was moved by hand: a joint move from there could drag the pen over the paper).
+void prepend_lift(MotionPlan& plan, const kinematics::RobotSpec& robot, const ToolModel& tool,
+                  const Eigen::VectorXd& q_now_rad, double lift_m, double speed_m_s);
+
 // Pose of the paper frame (origin at the sheet's centre, z up) in the base frame.
 Eigen::Isometry3d paper_pose_base(const scenario::PaperConfig& paper);
 

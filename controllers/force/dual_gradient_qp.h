@@ -29,7 +29,7 @@ namespace testbed::controllers::force {
 
 struct QpSettings {
   int max_iterations = 200;
-  int max_polish_steps = 200; // active-set steps after the gradient phase, if it did not converge
+  int max_polish_steps = 200;  // active-set steps after the gradient phase, if it did not converge
   double feasibility_tolerance = 1e-9;
   double complementarity_tolerance = 1e-9;
 };

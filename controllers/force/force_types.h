@@ -30,9 +30,9 @@ struct ForceReference {
 
 enum class ControlStatus : std::uint8_t {
   kOk = 0,
-  kSaturated,      // the command was clipped by an output (or rate) limit
-  kInvalidInput,   // non-finite input or dt_s <= 0: the previous command is held, state untouched
-  kNotConverged,   // (MPC) the QP solver hit its iteration cap; the command is still feasible
+  kSaturated,     // the command was clipped by an output (or rate) limit
+  kInvalidInput,  // non-finite input or dt_s <= 0: the previous command is held, state untouched
+  kNotConverged,  // (MPC) the QP solver hit its iteration cap; the command is still feasible
 };
 
 const char* to_string(ControlStatus status);

@@ -41,21 +41,21 @@ struct ImpedanceRlsParams {
   // [Ke N/m, De N s/m, c N]. Start Ke at the stiffest surface expected: an overestimate only
   // slows the first transient (M too large), an underestimate raises the loop gain by the ratio.
   Eigen::Vector3d initial_theta{5000.0, 10.0, 0.0};
-  Eigen::Vector3d initial_covariance{1e8, 1e5, 1e2};       // diag of P_0 (per noise variance)
-  double max_covariance_trace = 1e10;  // reset P to P_0 above this
-  double min_contact_force_N = 0.2;    // RLS only above this force
-  double min_stiffness_N_m = 50.0;     // clamp of Ke used by the pole placement
+  Eigen::Vector3d initial_covariance{1e8, 1e5, 1e2};  // diag of P_0 (per noise variance)
+  double max_covariance_trace = 1e10;                 // reset P to P_0 above this
+  double min_contact_force_N = 0.2;                   // RLS only above this force
+  double min_stiffness_N_m = 50.0;                    // clamp of Ke used by the pole placement
   double max_stiffness_N_m = 1e6;
   double min_velocity_m_s = -0.05;
   double max_velocity_m_s = 0.05;
 };
 
 struct ImpedanceRlsState {
-  Eigen::Vector3d theta = Eigen::Vector3d::Zero();      // [Ke, De, c]
+  Eigen::Vector3d theta = Eigen::Vector3d::Zero();       // [Ke, De, c]
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // P
-  double prediction_error_N = 0.0;                      // eps of the last RLS step
-  double mass_kg = 0.0;                                 // M of the last step
-  double damping_N_s_m = 0.0;                           // D of the last step
+  double prediction_error_N = 0.0;                       // eps of the last RLS step
+  double mass_kg = 0.0;                                  // M of the last step
+  double damping_N_s_m = 0.0;                            // D of the last step
   double acceleration_m_s2 = 0.0;
   double velocity_m_s = 0.0;  // v_r, the command
   double position_m = 0.0;    // x_r

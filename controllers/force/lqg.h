@@ -25,12 +25,12 @@
 namespace testbed::controllers::force {
 
 struct LqgWeights {
-  double output_weight = 1.0;           // qy (1/N^2)
-  double integral_weight = 10.0;        // qi (1/(N s)^2)
-  double input_weight = 1e4;            // ru ((s/m)^2)
-  double process_noise = 1e-6;          // qw ((m/s)^2, through B)
-  double state_noise = 1e-12;           // qs (regularisation on every state)
-  double measurement_noise_N2 = 0.01;   // rv (N^2)
+  double output_weight = 1.0;          // qy (1/N^2)
+  double integral_weight = 10.0;       // qi (1/(N s)^2)
+  double input_weight = 1e4;           // ru ((s/m)^2)
+  double process_noise = 1e-6;         // qw ((m/s)^2, through B)
+  double state_noise = 1e-12;          // qs (regularisation on every state)
+  double measurement_noise_N2 = 0.01;  // rv (N^2)
 };
 
 struct LqgLimits {
@@ -40,13 +40,13 @@ struct LqgLimits {
 
 struct LqgDesign {
   DiscreteModel model;
-  Eigen::RowVectorXd state_gain;  // Lx
-  double integral_gain = 0.0;     // Li
-  Eigen::VectorXd kalman_gain;    // Kf (filter form)
-  Eigen::VectorXd target_x_per_N; // x_s for r = 1 N
-  double target_u_per_N = 0.0;    // u_s for r = 1 N
-  DareResult lqr;                 // the control DARE (residual, iterations)
-  DareResult kalman;              // the estimation DARE
+  Eigen::RowVectorXd state_gain;   // Lx
+  double integral_gain = 0.0;      // Li
+  Eigen::VectorXd kalman_gain;     // Kf (filter form)
+  Eigen::VectorXd target_x_per_N;  // x_s for r = 1 N
+  double target_u_per_N = 0.0;     // u_s for r = 1 N
+  DareResult lqr;                  // the control DARE (residual, iterations)
+  DareResult kalman;               // the estimation DARE
 };
 
 struct LqgState {

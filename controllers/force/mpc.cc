@@ -124,10 +124,18 @@ ForceCommand Mpc::update(const ForceMeasurement& measurement, const ForceReferen
   for (Eigen::Index i = 0; i < m; ++i) {
     const bool first = row_move_(i) == 0;
     switch (row_kind_(i)) {
-      case 0: h(i) = p.max_velocity_m_s; break;
-      case 1: h(i) = -p.min_velocity_m_s; break;
-      case 2: h(i) = du + (first ? u_prev : 0.0); break;
-      default: h(i) = du - (first ? u_prev : 0.0); break;
+      case 0:
+        h(i) = p.max_velocity_m_s;
+        break;
+      case 1:
+        h(i) = -p.min_velocity_m_s;
+        break;
+      case 2:
+        h(i) = du + (first ? u_prev : 0.0);
+        break;
+      default:
+        h(i) = du - (first ? u_prev : 0.0);
+        break;
     }
   }
   // Warm start: the previous dual shifted one move forward (the last move's duals repeated).

@@ -30,11 +30,11 @@
 namespace testbed::controllers::force {
 
 struct MpcParams {
-  int prediction_horizon = 20;  // Np (thesis: 20)
-  int control_horizon = 10;     // Nc (thesis: 10)
-  double output_weight = 1.0;        // qy (1/N^2)
-  double input_weight = 1.0;         // ru ((s/m)^2), on u - u_s
-  double input_rate_weight = 1e4;    // rdu ((s/m)^2), on u_j - u_{j-1}
+  int prediction_horizon = 20;     // Np (thesis: 20)
+  int control_horizon = 10;        // Nc (thesis: 10)
+  double output_weight = 1.0;      // qy (1/N^2)
+  double input_weight = 1.0;       // ru ((s/m)^2), on u - u_s
+  double input_rate_weight = 1e4;  // rdu ((s/m)^2), on u_j - u_{j-1}
   double min_velocity_m_s = -0.05;
   double max_velocity_m_s = 0.05;
   double max_acceleration_m_s2 = 1.0;  // |u_j - u_{j-1}| <= max_acceleration_m_s2 dt
@@ -53,8 +53,8 @@ struct MpcState {
   double velocity_m_s = 0.0;   // last applied u (u_{-1} of the next step)
   double position_m = 0.0;
   double target_input_m_s = 0.0;  // u_s
-  int qp_iterations = 0;    // gradient iterations
-  int qp_polish_steps = 0;  // active-set polish steps
+  int qp_iterations = 0;          // gradient iterations
+  int qp_polish_steps = 0;        // active-set polish steps
   double kkt_residual = 0.0;
   double clip_m_s = 0.0;  // |applied - u_0 from the QP|
   bool converged = true;

@@ -14,7 +14,8 @@ Pid::Pid(PidParams params) : params_(params) {
   if (!(params_.min_velocity_m_s <= 0.0 && params_.max_velocity_m_s >= 0.0)) {
     throw std::invalid_argument("Pid: need min_velocity_m_s <= 0 <= max_velocity_m_s");
   }
-  if (params_.anti_windup == AntiWindup::kBackCalculation && !(params_.back_calculation_time_s > 0)) {
+  if (params_.anti_windup == AntiWindup::kBackCalculation &&
+      !(params_.back_calculation_time_s > 0)) {
     throw std::invalid_argument("Pid: back_calculation_time_s must be > 0");
   }
 }

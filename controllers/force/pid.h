@@ -59,10 +59,10 @@ struct PidParams {
 };
 
 struct PidState {
-  double integral_N_s = 0.0;       // xi = sum dt e
-  double filter_N = 0.0;           // xf, the low-passed error
-  double error_N = 0.0;            // last e
-  double p_term_m_s = 0.0;         // the three terms of the last output (unsaturated)
+  double integral_N_s = 0.0;  // xi = sum dt e
+  double filter_N = 0.0;      // xf, the low-passed error
+  double error_N = 0.0;       // last e
+  double p_term_m_s = 0.0;    // the three terms of the last output (unsaturated)
   double i_term_m_s = 0.0;
   double d_term_m_s = 0.0;
   double velocity_m_s = 0.0;       // last (saturated) output

@@ -48,6 +48,7 @@ Result MockArm::read(ArmState& out) {
 
 Result MockArm::write(const ArmCommand& command) {
   if (Result r = refuse_unless_active("write"); !r) return r;
+  if (freedrive_) return Result::ok();  // the hand moves the arm, not the commands
   if (Result r = check_command(command, previous_target_rad_, clock_->period_s()); !r) {
     return enter_fault(r);
   }
@@ -56,6 +57,20 @@ Result MockArm::write(const ArmCommand& command) {
   has_pending_ = true;
   ++commands_received_;
   return Result::ok();
+}
+
+Result MockArm::set_freedrive(bool on) {
+  if (Result r = refuse_unless_active("freedrive"); !r) return r;
+  freedrive_ = on;
+  has_pending_ = false;
+  if (!on) previous_target_rad_ = state_.q_rad;  // commands go on from where the hand left it
+  return Result::ok();
+}
+
+void MockArm::move_by_hand(const Eigen::VectorXd& q_rad) {
+  if (!freedrive_) return;
+  state_.q_rad = q_rad;
+  if (fk_) state_.X_base_tool0 = fk_(state_.q_rad);
 }
 
 Result MockForceSensor::read(ForceReading& reading) {

@@ -36,6 +36,11 @@ class MockArm : public Arm {
     state_.X_base_tool0 = fk_(state_.q_rad);
   }
   int commands_received() const { return commands_received_; }
+  bool supports_freedrive() const override { return true; }
+  Result set_freedrive(bool on) override;
+  bool freedrive() const { return freedrive_; }
+  // A hand moving the arm in freedrive (tests): the joints jump there.
+  void move_by_hand(const Eigen::VectorXd& q_rad);
 
  private:
   Result on_activate() override;
@@ -49,6 +54,7 @@ class MockArm : public Arm {
   std::function<Eigen::Isometry3d(const Eigen::VectorXd&)> fk_;
   bool has_pending_ = false;
   int commands_received_ = 0;
+  bool freedrive_ = false;
 };
 
 class MockForceSensor : public ForceSensor {

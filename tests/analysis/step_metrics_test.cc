@@ -30,8 +30,8 @@ Series second_order(double wn, double zeta, double dt, double duration) {
   const double phi = std::acos(zeta);
   for (double t = 0.0; t <= duration + 1e-12; t += dt) {
     s.t.push_back(t);
-    s.y.push_back(1.0 - std::exp(-zeta * wn * t) * std::sin(wd * t + phi) /
-                            std::sqrt(1.0 - zeta * zeta));
+    s.y.push_back(1.0 -
+                  std::exp(-zeta * wn * t) * std::sin(wd * t + phi) / std::sqrt(1.0 - zeta * zeta));
   }
   return s;
 }

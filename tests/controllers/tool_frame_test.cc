@@ -57,9 +57,9 @@ TEST(ToolFrame, DeterminantFactorsIntoElbowWristAndShoulderTerms) {
   std::mt19937 rng(11);
   for (int trial = 0; trial < 50; ++trial) {
     const Eigen::VectorXd q = random_q(rng);
-    const double expected = a2 * a3 * std::sin(q[2]) * std::sin(q[4]) *
-                            (a2 * std::cos(q[1]) + a3 * std::cos(q[1] + q[2]) +
-                             d5 * std::sin(q[1] + q[2] + q[3]));
+    const double expected =
+        a2 * a3 * std::sin(q[2]) * std::sin(q[4]) *
+        (a2 * std::cos(q[1]) + a3 * std::cos(q[1] + q[2]) + d5 * std::sin(q[1] + q[2] + q[3]));
     EXPECT_NEAR(kinematics::jacobian_determinant(tool.body_jacobian_flange(q)), expected, 1e-12);
   }
 }

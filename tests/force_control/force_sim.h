@@ -89,8 +89,8 @@ class ArxPlant {
   }
   void apply(double u) {
     // u_[0] = u_k; the next output uses u_{k-1}, u_{k-2} relative to the new index.
-    const double y_next = 1.295 * y_[0] - 0.003601 * y_[1] - 0.2912 * y_[2] + 0.09522 * u_[0] +
-                          0.04814 * u_[1];
+    const double y_next =
+        1.295 * y_[0] - 0.003601 * y_[1] - 0.2912 * y_[2] + 0.09522 * u_[0] + 0.04814 * u_[1];
     // shift: new y_{k+1} uses u_{k-1} (b at lag 2) and u_{k-2} (lag 3)
     u_[1] = u_[0];
     u_[0] = u;
@@ -144,10 +144,11 @@ inline analysis::StepMetrics step_metrics(const Trace& tr, double y0, double y1)
 }
 
 inline void print_metrics(const std::string& what, const analysis::StepMetrics& m) {
-  std::printf("[metrics] %-44s rise10-90 %.3f s  rise5-95 %.3f s  OS %.2f %%  ts5 %.3f s  "
-              "ts2 %.3f s  ess %.2e N\n",
-              what.c_str(), m.rise_time_10_90_s, m.rise_time_5_95_s, m.overshoot_percent,
-              m.settling_time_5_s, m.settling_time_2_s, m.steady_state_error);
+  std::printf(
+      "[metrics] %-44s rise10-90 %.3f s  rise5-95 %.3f s  OS %.2f %%  ts5 %.3f s  "
+      "ts2 %.3f s  ess %.2e N\n",
+      what.c_str(), m.rise_time_10_90_s, m.rise_time_5_95_s, m.overshoot_percent,
+      m.settling_time_5_s, m.settling_time_2_s, m.steady_state_error);
 }
 
 // Stable = bounded and settled within 2 % by the end with small steady-state error.

@@ -66,10 +66,11 @@ TEST(ImpedanceRls, EstimatesConvergeWithPersistentExcitation) {
       test::simulate(ctrl, plant, square_wave, 40.0, 1.0 / rate);
       const double ke_err = ctrl.stiffness_estimate_N_m() / cp.stiffness_N_m - 1.0;
       const double de_err = ctrl.damping_estimate_N_s_m() / cp.damping_N_s_m - 1.0;
-      std::printf("[metrics] RLS %g Hz lambda %.4f: Ke_hat %.1f (%.2f %%), De_hat %.2f (%.2f %%), "
-                  "c_hat %.3f N\n",
-                  rate, lambda, ctrl.stiffness_estimate_N_m(), 100 * ke_err,
-                  ctrl.damping_estimate_N_s_m(), 100 * de_err, ctrl.offset_estimate_N());
+      std::printf(
+          "[metrics] RLS %g Hz lambda %.4f: Ke_hat %.1f (%.2f %%), De_hat %.2f (%.2f %%), "
+          "c_hat %.3f N\n",
+          rate, lambda, ctrl.stiffness_estimate_N_m(), 100 * ke_err, ctrl.damping_estimate_N_s_m(),
+          100 * de_err, ctrl.offset_estimate_N());
       if (rate == 250.0) {
         EXPECT_LT(std::abs(ke_err), 0.05);
         EXPECT_LT(std::abs(de_err), 0.05);

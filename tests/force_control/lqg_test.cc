@@ -33,10 +33,11 @@ TEST(Lqg, DareResidualsAreTiny) {
   for (double rate : {50.0, 250.0}) {
     const Lqg lqg = design_lqg(nominal_model(rate), si_weights());
     const LqgDesign& d = lqg.design();
-    std::printf("[metrics] LQG %g Hz: LQR DARE %d doublings, residual %.2e (rel %.2e); Kalman %d, "
-                "%.2e (rel %.2e)\n",
-                rate, d.lqr.iterations, d.lqr.residual, d.lqr.relative_residual,
-                d.kalman.iterations, d.kalman.residual, d.kalman.relative_residual);
+    std::printf(
+        "[metrics] LQG %g Hz: LQR DARE %d doublings, residual %.2e (rel %.2e); Kalman %d, "
+        "%.2e (rel %.2e)\n",
+        rate, d.lqr.iterations, d.lqr.residual, d.lqr.relative_residual, d.kalman.iterations,
+        d.kalman.residual, d.kalman.relative_residual);
     EXPECT_TRUE(d.lqr.converged);
     EXPECT_TRUE(d.kalman.converged);
     EXPECT_LT(d.lqr.relative_residual, 1e-9);
@@ -54,8 +55,7 @@ TEST(Lqg, DoublingMatchesPlainRiccatiRecursion) {
   Eigen::MatrixXd X = Q;
   for (int k = 0; k < 20000; ++k) {
     const Eigen::MatrixXd S = R + B.transpose() * X * B;
-    X = A.transpose() * X * A -
-        A.transpose() * X * B * S.inverse() * B.transpose() * X * A + Q;
+    X = A.transpose() * X * A - A.transpose() * X * B * S.inverse() * B.transpose() * X * A + Q;
   }
   EXPECT_LT((sda.X - X).cwiseAbs().maxCoeff(), 1e-9 * X.cwiseAbs().maxCoeff());
   EXPECT_LT(sda.residual, 1e-10);
@@ -78,8 +78,8 @@ TEST(Lqg, StepOnSeriesContact) {
 
 TEST(Lqg, OnThesisArxModel) {
   // Table 3.1 (retuned LQG on the identified model): rise 0.07 s, OS 9 %, ts2 0.3 s.
-  const DiscreteModel arx = make_arx_model({-1.295, 0.003601, 0.2912}, {0.0, 0.09522, 0.04814},
-                                           0.02);
+  const DiscreteModel arx =
+      make_arx_model({-1.295, 0.003601, 0.2912}, {0.0, 0.09522, 0.04814}, 0.02);
   LqgWeights w;
   w.output_weight = 1.0;
   w.integral_weight = 1.0;

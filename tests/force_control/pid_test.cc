@@ -65,9 +65,10 @@ TEST(Pid, ThesisSimulationGainsOnThesisArxModel) {
     FilterDiscretisation filter;
     double n;
   };
-  for (const Variant& v : {Variant{"forward Euler, N 106 -> 1/dt", FilterDiscretisation::kForwardEuler, 106.0},
-                           Variant{"backward Euler, N 106", FilterDiscretisation::kBackwardEuler, 106.0},
-                           Variant{"no D term", FilterDiscretisation::kForwardEuler, 0.0}}) {
+  for (const Variant& v :
+       {Variant{"forward Euler, N 106 -> 1/dt", FilterDiscretisation::kForwardEuler, 106.0},
+        Variant{"backward Euler, N 106", FilterDiscretisation::kBackwardEuler, 106.0},
+        Variant{"no D term", FilterDiscretisation::kForwardEuler, 0.0}}) {
     PidParams p;
     p.gains = PidGains::thesis_simulation();
     p.gains.n_rad_s = v.n;

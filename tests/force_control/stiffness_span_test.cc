@@ -61,8 +61,8 @@ TEST(StiffnessSpan, SameGainsFrom500To5000NPerM) {
                             run(mpc, ke, rate)};
       const char* names[4] = {"PID", "Impedance+RLS", "LQG", "MPC"};
       for (int i = 0; i < 4; ++i) {
-        std::printf("[span] %3g Hz Ke %5g  %-14s %s  rise %.3f s  OS %5.1f %%  ts2 %.3f s\n",
-                    rate, ke, names[i], o[i].settled ? "settled    " : "NOT SETTLED",
+        std::printf("[span] %3g Hz Ke %5g  %-14s %s  rise %.3f s  OS %5.1f %%  ts2 %.3f s\n", rate,
+                    ke, names[i], o[i].settled ? "settled    " : "NOT SETTLED",
                     o[i].m.rise_time_10_90_s, o[i].m.overshoot_percent, o[i].m.settling_time_2_s);
       }
       if (!o[1].settled) ++unstable_adaptive;

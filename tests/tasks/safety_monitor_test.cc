@@ -63,6 +63,31 @@ TEST(SafetyMonitor, TrackingError) {
             "tracking_error: tip 11.00 mm from its commanded position, limit 10.00 mm");
 }
 
+TEST(SafetyMonitor, Singularity) {
+  Fixture f;
+  SafetyInputs in = f.nominal();
+  in.jacobian_determinant = -5e-5;
+  EXPECT_EQ(f.fails(in), "singularity: |det J| = 5e-05 below the tolerance 0.0001");
+  in.jacobian_determinant = 2e-4;
+  EXPECT_EQ(f.fails(in), "");
+}
+
+TEST(SafetyMonitor, ScenarioJointWindowNarrowsTheLimits) {
+  scenario::SafetyConfig c;
+  c.joint_window_min_rad = {-1, -1, -1, -1, -1, -1};
+  c.joint_window_max_rad = {1, 1, 1, 1, 1, 1};
+  const SafetyMonitor monitor(c, kinematics::ur5_spec(), 0.002, 0.006);
+  Fixture f;
+  SafetyInputs in = f.nominal();
+  in.q_measured_rad[3] = 1.0;  // inside the robot's limits, outside the window
+  const auto v = monitor.check(in);
+  ASSERT_TRUE(v);
+  EXPECT_EQ(v->check, "joint_limit");
+  EXPECT_NE(v->message.find("wrist_1_joint at 1.0000 rad, allowed [-0.9900, 0.9900]"),
+            std::string::npos)
+      << v->message;
+}
+
 TEST(SafetyMonitor, BelowTheSurface) {
   Fixture f;
   SafetyInputs in = f.nominal();
