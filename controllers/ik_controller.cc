@@ -48,19 +48,8 @@ TrackerOutput IkController::update(const ToolReference& reference, double dt_s) 
     return out;
   }
 
-  Eigen::VectorXd qd = (*q_new - q_cmd) / dt_s;
-  out.speed_scale = speed_limit_scale(qd, params_.max_joint_speed_rad_s);
-  qd *= out.speed_scale;
-  const Eigen::VectorXd q_next = q_cmd_rad_ + qd * dt_s;
-  const double det_next = kinematics::jacobian_determinant(tool_.body_jacobian_flange(q_next));
-  std::string refusal = singular_step_message(out.jacobian_determinant, det_next, tol);
-  if (!refusal.empty()) {
-    make_hold(q_cmd_rad_, TrackerStatus::singular, std::move(refusal), out);
-    return out;
-  }
-  q_cmd_rad_ = q_next;
-  out.q_cmd_rad = q_cmd_rad_;
-  out.qd_cmd_rad_s = qd;
+  take_step(tool_, (*q_new - q_cmd) / dt_s, dt_s, tol, params_.max_joint_speed_rad_s, q_cmd_rad_,
+            out);
   return out;
 }
 

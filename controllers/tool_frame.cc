@@ -1,5 +1,7 @@
 #include "controllers/tool_frame.h"
 
+#include "kinematics/manipulability.h"
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -126,6 +128,24 @@ void make_hold(const Eigen::VectorXd& q_cmd_rad, TrackerStatus status, std::stri
   out.status = status;
   out.message = std::move(message);
   out.speed_scale = 1.0;
+}
+
+void take_step(const ToolFrame& tool, Eigen::VectorXd qd_rad_s, double dt_s,
+               double singularity_tolerance, const Eigen::VectorXd& max_joint_speed_rad_s,
+               Eigen::VectorXd& q_cmd_rad, TrackerOutput& out) {
+  out.speed_scale = speed_limit_scale(qd_rad_s, max_joint_speed_rad_s);
+  qd_rad_s *= out.speed_scale;
+  const Eigen::VectorXd q_next = q_cmd_rad + qd_rad_s * dt_s;
+  const double det_next = kinematics::jacobian_determinant(tool.body_jacobian_flange(q_next));
+  std::string refusal =
+      singular_step_message(out.jacobian_determinant, det_next, singularity_tolerance);
+  if (!refusal.empty()) {
+    make_hold(q_cmd_rad, TrackerStatus::singular, std::move(refusal), out);
+    return;
+  }
+  q_cmd_rad = q_next;
+  out.q_cmd_rad = q_cmd_rad;
+  out.qd_cmd_rad_s = std::move(qd_rad_s);
 }
 
 }  // namespace testbed::controllers

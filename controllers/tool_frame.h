@@ -99,4 +99,11 @@ std::string singular_step_message(double det_cmd, double det_next, double tolera
 void make_hold(const Eigen::VectorXd& q_cmd_rad, TrackerStatus status, std::string message,
                TrackerOutput& out);
 
+// The end of every controller's update: scales qd to the speed limits, refuses (as a hold) a
+// step whose next command would enter or cross the singular band, else commits it:
+// q_cmd += qd dt. out.jacobian_determinant must hold det J at the current q_cmd.
+void take_step(const ToolFrame& tool, Eigen::VectorXd qd_rad_s, double dt_s,
+               double singularity_tolerance, const Eigen::VectorXd& max_joint_speed_rad_s,
+               Eigen::VectorXd& q_cmd_rad, TrackerOutput& out);
+
 }  // namespace testbed::controllers
