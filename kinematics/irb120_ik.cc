@@ -1,0 +1,240 @@
+#include "kinematics/irb120_ik.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "kinematics/robots.h"
+
+namespace testbed::kinematics {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// Snaps an acos argument onto [-1, 1]. Returns false if it is beyond the tolerance (no real
+// angle); sets `singular` if it was within the tolerance of +-1 (the two branches merge).
+bool clamp_acos_arg(double& x, bool& singular) {
+  singular = std::abs(x) > 1.0 - Irb120Ik::kAcosSingularTol;
+  if (!(std::abs(x) <= 1.0 + Irb120Ik::kAcosSingularTol)) return false;  // also NaN
+  if (singular) x = std::copysign(1.0, x);
+  return true;
+}
+
+// The representation theta + 2 pi k inside [lo, hi] closest to reference; nullopt if none.
+std::optional<double> closest_representation(double theta_rad, double reference_rad, double lo,
+                                             double hi) {
+  std::optional<double> best;
+  const double k_lo = std::ceil((lo - theta_rad) / kTwoPi);
+  const double k_hi = std::floor((hi - theta_rad) / kTwoPi);
+  for (double k = k_lo; k <= k_hi; k += 1.0) {
+    const double candidate = theta_rad + kTwoPi * k;
+    if (!best || std::abs(candidate - reference_rad) < std::abs(*best - reference_rad)) {
+      best = candidate;
+    }
+  }
+  return best;
+}
+
+int branch_index(int shoulder_sign, int elbow_sign, int wrist_sign) {
+  return 4 * (shoulder_sign < 0) + 2 * (elbow_sign < 0) + (wrist_sign < 0);
+}
+
+void set_status(Irb120IkBranch& b) {
+  if (b.wrist_singular) {
+    b.status = Irb120IkStatus::kWristSingular;
+  } else if (b.shoulder_singular) {
+    b.status = Irb120IkStatus::kShoulderSingular;
+  } else if (b.elbow_singular) {
+    b.status = Irb120IkStatus::kElbowSingular;
+  } else {
+    b.status = Irb120IkStatus::kOk;
+  }
+}
+
+Eigen::Matrix3d rot_z(double angle_rad) {
+  return Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+Eigen::Matrix3d rot_y(double angle_rad) {
+  return Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
+}
+
+}  // namespace
+
+Irb120Geometry irb120_geometry_from(const PoeChain& chain) {
+  const auto fail = [] {
+    throw std::invalid_argument("irb120_geometry_from: joint axes are not an OPW arm like IRB120");
+  };
+  if (chain.dof() != 6) fail();
+  const Eigen::Vector3d kExpectedAxis[6] = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(),
+                                            Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX(),
+                                            Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX()};
+  // Point of each axis closest to the base origin: w x v = p - (w.p) w for v = -w x p.
+  Eigen::Vector3d p[6];
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::Vector3d v = chain.twist(i).head<3>();
+    const Eigen::Vector3d w = chain.twist(i).tail<3>();
+    if ((w - kExpectedAxis[i]).norm() > 1e-9) fail();
+    p[i] = w.cross(v);
+  }
+  // At the chain's zero (OPW t3 = pi/2): J2 through (a1, ., c1), J3 through (a1, ., c1 + c2),
+  // the forearm Ry(pi/2) (a2, 0, c3) = (c3, 0, -a2) to the wrist centre C, where J4 (x), J5 (y)
+  // and J6 (x) meet; the flange c4 further along x.
+  Irb120Geometry g;
+  g.c1_m = p[1].z();
+  g.a1_m = p[1].x();
+  g.c2_m = p[2].z() - g.c1_m;
+  g.b_m = p[3].y();
+  g.a2_m = p[2].z() - p[3].z();
+  g.c3_m = p[4].x() - g.a1_m;
+  const Eigen::Vector3d p_tool = chain.X_base_tool_zero().translation();
+  g.c4_m = p_tool.x() - p[4].x();
+  const double z_c = p[3].z();
+  const bool consistent = std::abs(p[2].x() - g.a1_m) < 1e-9 && std::abs(p[4].z() - z_c) < 1e-9 &&
+                          std::abs(p[5].y() - g.b_m) < 1e-9 && std::abs(p[5].z() - z_c) < 1e-9 &&
+                          std::abs(p_tool.y() - g.b_m) < 1e-9 &&
+                          std::abs(p_tool.z() - z_c) < 1e-9 && g.c2_m > 0.0 && g.c3_m > 0.0 &&
+                          g.c4_m >= 0.0;
+  if (!consistent) fail();
+  return g;
+}
+
+std::vector<Vector6d> Irb120IkResult::solutions() const {
+  std::vector<Vector6d> out;
+  for (const Irb120IkBranch& b : branches) {
+    if (!b.has_solution()) continue;
+    const bool duplicate = std::any_of(out.begin(), out.end(), [&](const Vector6d& q) {
+      return (q - b.q_rad).cwiseAbs().maxCoeff() < 1e-9;
+    });
+    if (!duplicate) out.push_back(b.q_rad);
+  }
+  return out;
+}
+
+bool Irb120IkResult::reachable() const {
+  return std::any_of(branches.begin(), branches.end(),
+                     [](const Irb120IkBranch& b) { return b.has_solution(); });
+}
+
+Irb120Ik::Irb120Ik() : geometry_(irb120_geometry_from(PoeChain::from_dh(irb120_chain()))) {
+  const RobotSpec spec = irb120_spec();
+  q_min_rad_ = spec.q_min_rad;
+  q_max_rad_ = spec.q_max_rad;
+}
+
+Irb120Ik::Irb120Ik(const Irb120Geometry& geometry, const Vector6d& q_min_rad,
+                   const Vector6d& q_max_rad)
+    : geometry_(geometry), q_min_rad_(q_min_rad), q_max_rad_(q_max_rad) {}
+
+Irb120IkResult Irb120Ik::solve(const Eigen::Isometry3d& X_base_flange,
+                               const Vector6d& q_reference_rad) const {
+  const Irb120Geometry& g = geometry_;
+  Irb120IkResult result;
+  for (int s1 : {1, -1}) {
+    for (int s3 : {1, -1}) {
+      for (int s5 : {1, -1}) {
+        Irb120IkBranch& b = result.branches[static_cast<size_t>(branch_index(s1, s3, s5))];
+        b.shoulder_sign = s1;
+        b.elbow_sign = s3;
+        b.wrist_sign = s5;
+      }
+    }
+  }
+  Vector6d theta_reference_rad;  // the reference in OPW angles
+  for (int j = 0; j < 6; ++j) theta_reference_rad[j] = q_reference_rad[j] - kIrb120OpwOffsetRad[j];
+
+  // With the J6 offset of pi the chain's flange pose equals OPW's: no frame change needed.
+  const Eigen::Matrix3d& R_base_flange_opw = X_base_flange.linear();
+  const Eigen::Vector3d p_base_centre =
+      X_base_flange.translation() - g.c4_m * X_base_flange.linear().col(2);
+  if (!p_base_centre.allFinite() || !R_base_flange_opw.allFinite()) return result;
+
+  // theta1. radial: distance of C from J1 in the arm plane, measured from the b offset.
+  const double r_xy_sq = p_base_centre.head<2>().squaredNorm();
+  const double radial_sq = r_xy_sq - g.b_m * g.b_m;
+  if (radial_sq < -kShoulderSingularTol * kShoulderSingularTol) return result;  // in b cylinder
+  const double radial_m = std::sqrt(std::max(radial_sq, 0.0));
+  const bool shoulder_singular = radial_m < kShoulderSingularTol;
+  const bool theta1_from_reference = shoulder_singular && std::abs(g.b_m) < kShoulderSingularTol;
+  const double n_m = radial_m - g.a1_m;
+  const double k_m = std::hypot(g.a2_m, g.c3_m);
+  const double psi_rad = std::atan2(g.a2_m, g.c3_m);
+  const double v_m = p_base_centre.z() - g.c1_m;
+
+  for (int s1 : {1, -1}) {
+    double theta1 = 0.0;
+    if (theta1_from_reference) {
+      theta1 = theta_reference_rad[0] + (s1 > 0 ? 0.0 : kPi);
+    } else {
+      const double phi = std::atan2(p_base_centre.y(), p_base_centre.x());
+      const double beta = std::atan2(g.b_m, n_m + g.a1_m);
+      theta1 = s1 > 0 ? phi - beta : phi + beta - kPi;
+    }
+    // Wrist centre from J2 in the arm plane: (u forward along the upper arm's tilt, v up).
+    const double u_m = s1 > 0 ? n_m : -(n_m + 2.0 * g.a1_m);
+    double elbow_arg = (u_m * u_m + v_m * v_m - g.c2_m * g.c2_m - k_m * k_m) / (2.0 * g.c2_m * k_m);
+    bool elbow_singular = false;
+    const bool elbow_reachable = clamp_acos_arg(elbow_arg, elbow_singular);
+    for (int s3 : {1, -1}) {
+      if (!elbow_reachable) {
+        for (int s5 : {1, -1}) {
+          result.branches[static_cast<size_t>(branch_index(s1, s3, s5))].status =
+              Irb120IkStatus::kUnreachable;
+        }
+        continue;
+      }
+      const double elbow_rad = s3 * std::acos(elbow_arg);  // t3 + psi
+      const double theta3 = elbow_rad - psi_rad;
+      const double theta2 = std::atan2(u_m, v_m) - std::atan2(k_m * std::sin(elbow_rad),
+                                                              g.c2_m + k_m * std::cos(elbow_rad));
+      // Wrist: M = (Rz(t1) Ry(t2 + t3))^T R = Rz(t4) Ry(t5) Rz(t6).
+      const Eigen::Matrix3d M =
+          (rot_z(theta1) * rot_y(theta2 + theta3)).transpose() * R_base_flange_opw;
+      const double sin5_abs = std::hypot(M(0, 2), M(1, 2));
+      const bool wrist_singular = sin5_abs < kWristSingularTol;
+      for (int s5 : {1, -1}) {
+        Irb120IkBranch& b = result.branches[static_cast<size_t>(branch_index(s1, s3, s5))];
+        b.shoulder_singular = shoulder_singular;
+        b.theta1_from_reference = theta1_from_reference;
+        b.elbow_singular = elbow_singular;
+        b.wrist_singular = wrist_singular;
+        b.wrist_split_from_reference = wrist_singular;
+        set_status(b);
+        double theta[6] = {theta1, theta2, theta3, 0.0, 0.0, 0.0};
+        if (!wrist_singular) {
+          theta[3] = std::atan2(s5 * M(1, 2), s5 * M(0, 2));
+          theta[4] = std::atan2(s5 * sin5_abs, M(2, 2));
+          theta[5] = std::atan2(s5 * M(2, 1), -s5 * M(2, 0));
+        }
+        double q[6];
+        for (int j = 0; j < 6; ++j) q[j] = theta[j] + kIrb120OpwOffsetRad[j];
+        if (wrist_singular) {
+          // t5 = 0: M = Rz(t4 + t6); t5 = pi: M = Rz(t4 - t6) Ry(pi). In chain angles the fixed
+          // combination is q4 + sign6 q6 with q6 = t6 + pi.
+          const bool folded = M(2, 2) < 0.0;
+          const double sign6 = folded ? -1.0 : 1.0;
+          const double fixed_opw =
+              folded ? std::atan2(-M(1, 0), M(1, 1)) : std::atan2(M(1, 0), M(0, 0));
+          const double fixed_q = fixed_opw + sign6 * kIrb120OpwOffsetRad[5];
+          const double r4 = q_reference_rad[3], r6 = q_reference_rad[5];
+          const double delta = std::remainder(fixed_q - (r4 + sign6 * r6), kTwoPi);
+          q[3] = std::clamp(r4 + 0.5 * delta, q_min_rad_[3], q_max_rad_[3]);
+          q[4] = folded ? kPi : 0.0;
+          q[5] = r6 + sign6 * (delta - (q[3] - r4));
+        }
+        for (int j = 0; j < 6; ++j) {
+          const std::optional<double> qj =
+              closest_representation(q[j], q_reference_rad[j], q_min_rad_[j], q_max_rad_[j]);
+          if (!qj) {
+            b.status = Irb120IkStatus::kOutsideLimits;
+            break;
+          }
+          b.q_rad[j] = *qj;
+        }
+      }
+    }
+  }
+  return result;
+}
+
+}  // namespace testbed::kinematics
