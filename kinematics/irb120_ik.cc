@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "kinematics/ik_angles.h"
 #include "kinematics/robots.h"
 
 namespace testbed::kinematics {
@@ -11,30 +12,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-
-// Snaps an acos argument onto [-1, 1]. Returns false if it is beyond the tolerance (no real
-// angle); sets `singular` if it was within the tolerance of +-1 (the two branches merge).
-bool clamp_acos_arg(double& x, bool& singular) {
-  singular = std::abs(x) > 1.0 - Irb120Ik::kAcosSingularTol;
-  if (!(std::abs(x) <= 1.0 + Irb120Ik::kAcosSingularTol)) return false;  // also NaN
-  if (singular) x = std::copysign(1.0, x);
-  return true;
-}
-
-// The representation theta + 2 pi k inside [lo, hi] closest to reference; nullopt if none.
-std::optional<double> closest_representation(double theta_rad, double reference_rad, double lo,
-                                             double hi) {
-  std::optional<double> best;
-  const double k_lo = std::ceil((lo - theta_rad) / kTwoPi);
-  const double k_hi = std::floor((hi - theta_rad) / kTwoPi);
-  for (double k = k_lo; k <= k_hi; k += 1.0) {
-    const double candidate = theta_rad + kTwoPi * k;
-    if (!best || std::abs(candidate - reference_rad) < std::abs(*best - reference_rad)) {
-      best = candidate;
-    }
-  }
-  return best;
-}
 
 int branch_index(int shoulder_sign, int elbow_sign, int wrist_sign) {
   return 4 * (shoulder_sign < 0) + 2 * (elbow_sign < 0) + (wrist_sign < 0);
@@ -174,7 +151,8 @@ Irb120IkResult Irb120Ik::solve(const Eigen::Isometry3d& X_base_flange,
     const double u_m = s1 > 0 ? n_m : -(n_m + 2.0 * g.a1_m);
     double elbow_arg = (u_m * u_m + v_m * v_m - g.c2_m * g.c2_m - k_m * k_m) / (2.0 * g.c2_m * k_m);
     bool elbow_singular = false;
-    const bool elbow_reachable = clamp_acos_arg(elbow_arg, elbow_singular);
+    const bool elbow_reachable =
+        clamp_acos_arg(elbow_arg, elbow_singular, Irb120Ik::kAcosSingularTol);
     for (int s3 : {1, -1}) {
       if (!elbow_reachable) {
         for (int s5 : {1, -1}) {

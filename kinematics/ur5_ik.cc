@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "kinematics/ik_angles.h"
 #include "kinematics/robots.h"
 
 namespace testbed::kinematics {
@@ -12,7 +13,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kHalfPi = std::numbers::pi / 2.0;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // Standard DH link transform A_i = Rz(theta) Tz(d) Tx(a) Rx(alpha), as in DhChain.
 Eigen::Isometry3d dh_link(double theta_rad, double d_m, double a_m, double alpha_rad) {
@@ -22,31 +22,6 @@ Eigen::Isometry3d dh_link(double theta_rad, double d_m, double a_m, double alpha
   A.translate(Eigen::Vector3d(a_m, 0.0, 0.0));
   A.rotate(Eigen::AngleAxisd(alpha_rad, Eigen::Vector3d::UnitX()));
   return A;
-}
-
-// Snaps an acos argument onto [-1, 1]. Returns false if it is beyond the tolerance (no real
-// angle); sets `singular` if it was within the tolerance of +-1 (the two branches merge).
-bool clamp_acos_arg(double& x, bool& singular) {
-  singular = std::abs(x) > 1.0 - Ur5Ik::kAcosSingularTol;
-  if (std::abs(x) > 1.0 + Ur5Ik::kAcosSingularTol) return false;
-  x = std::clamp(x, -1.0, 1.0);
-  if (singular) x = std::copysign(1.0, x);
-  return true;
-}
-
-// The representation theta + 2 pi k inside [lo, hi] closest to reference; nullopt if none.
-std::optional<double> closest_representation(double theta_rad, double reference_rad, double lo,
-                                             double hi) {
-  std::optional<double> best;
-  const double k_lo = std::ceil((lo - theta_rad) / kTwoPi);
-  const double k_hi = std::floor((hi - theta_rad) / kTwoPi);
-  for (double k = k_lo; k <= k_hi; k += 1.0) {
-    const double candidate = theta_rad + kTwoPi * k;
-    if (!best || std::abs(candidate - reference_rad) < std::abs(*best - reference_rad)) {
-      best = candidate;
-    }
-  }
-  return best;
 }
 
 int branch_index(int shoulder_sign, int wrist_sign, int elbow_sign) {
@@ -156,7 +131,8 @@ Ur5IkResult Ur5Ik::solve(const Eigen::Isometry3d& X_base_tool0,
   const double r_wrist_m = std::hypot(p_base_wrist.x(), p_base_wrist.y());
   double shoulder_arg = r_wrist_m > 0.0 ? g.d4_m / r_wrist_m : 2.0;
   bool shoulder_singular = false;
-  if (!clamp_acos_arg(shoulder_arg, shoulder_singular)) return result;  // all unreachable
+  if (!clamp_acos_arg(shoulder_arg, shoulder_singular, Ur5Ik::kAcosSingularTol))
+    return result;  // all unreachable
   const double phi = std::acos(shoulder_arg);
   const double psi = std::atan2(p_base_wrist.y(), p_base_wrist.x());
 
@@ -186,7 +162,8 @@ Ur5IkResult Ur5Ik::solve(const Eigen::Isometry3d& X_base_tool0,
       double elbow_arg =
           (p_1_3.squaredNorm() - g.a2_m * g.a2_m - g.a3_m * g.a3_m) / (2.0 * g.a2_m * g.a3_m);
       bool elbow_singular = false;
-      const bool elbow_reachable = clamp_acos_arg(elbow_arg, elbow_singular);
+      const bool elbow_reachable =
+          clamp_acos_arg(elbow_arg, elbow_singular, Ur5Ik::kAcosSingularTol);
       // Rz(theta2 + theta3 + theta4) = R_14 Rx(pi/2)^T.
       const Eigen::Matrix3d Rz234 =
           X_1_4.linear() * Eigen::AngleAxisd(-kHalfPi, Eigen::Vector3d::UnitX()).matrix();
