@@ -14,24 +14,14 @@ IkController::IkController(const Eigen::Isometry3d& X_flange_tool, IkControllerP
 }
 
 void IkController::reset(const Eigen::VectorXd& q_rad) {
-  if (q_rad.size() != tool_.dof() || !q_rad.allFinite()) {
-    throw std::invalid_argument("IkController: reset() needs 6 finite joint angles");
-  }
-  q_cmd_rad_ = q_rad;
+  reset_command("IkController", tool_, q_rad, q_cmd_rad_);
 }
 
 TrackerOutput IkController::update(const ToolReference& reference, double dt_s) {
-  check_update_args("IkController", tool_.dof(), q_cmd_rad_, reference, dt_s);
   TrackerOutput out;
-  fill_errors(reference.X_base_tool, tool_.X_base_tool(q_cmd_rad_), out);
   const double tol = params_.singularity_tolerance;
-  out.jacobian_determinant =
-      kinematics::jacobian_determinant(tool_.body_jacobian_flange(q_cmd_rad_));
-  if (std::abs(out.jacobian_determinant) < tol) {
-    make_hold(q_cmd_rad_, TrackerStatus::singular,
-              singular_message("", out.jacobian_determinant, tol), out);
-    return out;
-  }
+  StepStart start;
+  if (!begin_step("IkController", tool_, q_cmd_rad_, reference, dt_s, tol, start, out)) return out;
 
   const Eigen::Isometry3d X_base_flange_des =
       tool_.X_base_flange_for(propagate_reference(reference, dt_s));

@@ -17,25 +17,17 @@ JacobianTranspose::JacobianTranspose(const Eigen::Isometry3d& X_flange_tool,
 }
 
 void JacobianTranspose::reset(const Eigen::VectorXd& q_rad) {
-  if (q_rad.size() != tool_.dof() || !q_rad.allFinite()) {
-    throw std::invalid_argument("JacobianTranspose: reset() needs 6 finite joint angles");
-  }
-  q_cmd_rad_ = q_rad;
+  reset_command("JacobianTranspose", tool_, q_rad, q_cmd_rad_);
 }
 
 TrackerOutput JacobianTranspose::update(const ToolReference& reference, double dt_s) {
-  check_update_args("JacobianTranspose", tool_.dof(), q_cmd_rad_, reference, dt_s);
   TrackerOutput out;
-  const Eigen::Isometry3d X = tool_.X_base_tool(q_cmd_rad_);
-  fill_errors(reference.X_base_tool, X, out);
   const double tol = params_.singularity_tolerance;
-  const kinematics::Matrix6d J_flange = tool_.body_jacobian_flange(q_cmd_rad_);
-  out.jacobian_determinant = kinematics::jacobian_determinant(J_flange);
-  if (std::abs(out.jacobian_determinant) < tol) {
-    make_hold(q_cmd_rad_, TrackerStatus::singular,
-              singular_message("", out.jacobian_determinant, tol), out);
+  StepStart start;
+  if (!begin_step("JacobianTranspose", tool_, q_cmd_rad_, reference, dt_s, tol, start, out))
     return out;
-  }
+  const Eigen::Isometry3d& X = start.X_base_tool;
+  const kinematics::Matrix6d& J_flange = start.J_flange;
 
   const kinematics::Vector6d xi = kinematics::body_error_twist(X, reference.X_base_tool);
   kinematics::Vector6d F;  // the virtual spring wrench K_jt xi

@@ -148,4 +148,28 @@ void take_step(const ToolFrame& tool, Eigen::VectorXd qd_rad_s, double dt_s,
   out.qd_cmd_rad_s = std::move(qd_rad_s);
 }
 
+void reset_command(const char* who, const ToolFrame& tool, const Eigen::VectorXd& q_rad,
+                   Eigen::VectorXd& q_cmd_rad) {
+  if (q_rad.size() != tool.dof() || !q_rad.allFinite()) {
+    throw std::invalid_argument(std::string(who) + ": reset() needs 6 finite joint angles");
+  }
+  q_cmd_rad = q_rad;
+}
+
+bool begin_step(const char* who, const ToolFrame& tool, const Eigen::VectorXd& q_cmd_rad,
+                const ToolReference& reference, double dt_s, double singularity_tolerance,
+                StepStart& start, TrackerOutput& out) {
+  check_update_args(who, tool.dof(), q_cmd_rad, reference, dt_s);
+  start.X_base_tool = tool.X_base_tool(q_cmd_rad);
+  fill_errors(reference.X_base_tool, start.X_base_tool, out);
+  start.J_flange = tool.body_jacobian_flange(q_cmd_rad);
+  out.jacobian_determinant = kinematics::jacobian_determinant(start.J_flange);
+  if (std::abs(out.jacobian_determinant) < singularity_tolerance) {
+    make_hold(q_cmd_rad, TrackerStatus::singular,
+              singular_message("", out.jacobian_determinant, singularity_tolerance), out);
+    return false;
+  }
+  return true;
+}
+
 }  // namespace testbed::controllers

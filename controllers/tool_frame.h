@@ -99,6 +99,22 @@ std::string singular_step_message(double det_cmd, double det_next, double tolera
 void make_hold(const Eigen::VectorXd& q_cmd_rad, TrackerStatus status, std::string message,
                TrackerOutput& out);
 
+// reset() of every controller: 6 finite joint angles become the command, else
+// std::invalid_argument naming the controller.
+void reset_command(const char* who, const ToolFrame& tool, const Eigen::VectorXd& q_rad,
+                   Eigen::VectorXd& q_cmd_rad);
+
+// The start of every controller's update: checks the arguments, fills the errors of the current
+// command against the reference and det J there. Returns false (out is then a singular hold)
+// when |det J| is below the tolerance. X_base_tool and J_flange are those at q_cmd.
+struct StepStart {
+  Eigen::Isometry3d X_base_tool;
+  kinematics::Matrix6d J_flange;
+};
+bool begin_step(const char* who, const ToolFrame& tool, const Eigen::VectorXd& q_cmd_rad,
+                const ToolReference& reference, double dt_s, double singularity_tolerance,
+                StepStart& start, TrackerOutput& out);
+
 // The end of every controller's update: scales qd to the speed limits, refuses (as a hold) a
 // step whose next command would enter or cross the singular band, else commits it:
 // q_cmd += qd dt. out.jacobian_determinant must hold det J at the current q_cmd.
