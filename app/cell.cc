@@ -43,6 +43,17 @@ fs::path resolve_model_path(const scenario::LoadedScenario& loaded) {
                                 fmt::format("model file '{}' not found", s.model));
 }
 
+sensing::SensorModelParams sensor_model_params(const scenario::SensorModelConfig& c) {
+  sensing::SensorModelParams p;
+  p.sample_rate_hz = c.sample_rate_hz;  // 0: the backend uses the control rate
+  p.bias_n = c.bias_N;
+  p.noise_variance_n2 = c.noise_variance_N2;
+  if (c.arduino_adc) p.adc = sensing::AdcParams::arduino();
+  p.filter_window_samples = c.moving_average_window;
+  p.delay_samples = c.delay_samples;
+  return p;
+}
+
 Cell make_cell(const scenario::LoadedScenario& loaded) {
   const scenario::Scenario& s = loaded.scenario;
   Cell cell{s.cell == "irb120_fingerprint" ? kinematics::irb120_spec() : kinematics::ur5_spec(),
@@ -55,6 +66,16 @@ Cell make_cell(const scenario::LoadedScenario& loaded) {
   spec.tool_force_body = s.cell == "irb120_fingerprint" ? "probe_tip" : "pen";
   spec.timestep_s = s.physics.timestep_s;
   spec.control_period_s = 1.0 / s.control.rate_hz;
+  if (s.cell == "irb120_fingerprint") {
+    spec.plate_load_cell_joint = "plate_load_cell";
+    spec.wrist_force_sensor = "wrist_force";
+    spec.plate_sensor = sensor_model_params(s.sensors.plate);
+    spec.wrist_sensor = sensor_model_params(s.sensors.wrist);
+    spec.sensor_seed = static_cast<std::uint32_t>(s.seed) * 1000u + 7u;
+    spec.joint_springs = {
+        {"probe_rubber", s.surface.probe_stiffness_N_m, s.surface.probe_damping_N_s_m, false},
+        {"plate_load_cell", s.surface.plate_stiffness_N_m, 0.0, true}};
+  }
   return cell;
 }
 

@@ -7,6 +7,7 @@
 #include "hal/sim/sim_backend.h"
 #include "kinematics/robots.h"
 #include "scenario/loader.h"
+#include "sensing/sensor_model.h"
 
 namespace testbed::app {
 
@@ -22,6 +23,9 @@ struct Cell {
 std::filesystem::path resolve_model_path(const scenario::LoadedScenario& loaded);
 
 Cell make_cell(const scenario::LoadedScenario& loaded);
+
+// A scenario's sensor section as the sensor model's parameters (update rate left to the backend).
+sensing::SensorModelParams sensor_model_params(const scenario::SensorModelConfig& config);
 
 // The models folder: $TESTBED_MODELS_DIR, else ../models next to the executable, else the
 // source tree's models/ (compiled in).

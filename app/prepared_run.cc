@@ -1,5 +1,7 @@
 #include "app/prepared_run.h"
 
+#include "tasks/force_controller_factory.h"
+#include "tasks/force_reference.h"
 #include "tasks/tracker_factory.h"
 
 #include <fmt/format.h>
@@ -65,6 +67,64 @@ void check_against_model(const PreparedRun& run, const sim::World& world, bool r
   }
 }
 
+// The physics rate the sim will run at: the scenario's timestep or the model's.
+double physics_rate_hz(const scenario::Scenario& s, const std::filesystem::path& model_path) {
+  if (s.physics.timestep_s > 0.0) return 1.0 / s.physics.timestep_s;
+  return 1.0 / sim::load_model(model_path)->opt.timestep;
+}
+
+// The force task's settings against each other, before anything is built or moved.
+void check_force_task(const PreparedRun& run) {
+  const auto& s = run.scenario();
+  const auto& src = run.loaded.sources;
+  const scenario::ForceTaskConfig& f = s.task.force;
+  if (s.cell != "irb120_fingerprint") {
+    throw ScenarioError(src.where("task.type"), "task.type",
+                        "force_control is the IRB120 probing task (cell: irb120_fingerprint)");
+  }
+  const double limit_N = s.safety.max_tool_force_N;
+  for (const auto& [key, value] : {std::pair{"task.force.reference.high_N", f.reference.high_N},
+                                   std::pair{"task.force.reference.low_N", f.reference.low_N}}) {
+    if (value >= limit_N) {
+      throw ScenarioError(src.where(key), key,
+                          fmt::format("{} N is not below the force limit "
+                                      "safety.max_tool_force_N = {} N",
+                                      value, limit_N));
+    }
+  }
+  if (f.contact_threshold_N >= limit_N) {
+    throw ScenarioError(
+        src.where("task.force.contact_threshold_N"), "task.force.contact_threshold_N",
+        fmt::format("{} N is not below the force limit {} N", f.contact_threshold_N, limit_N));
+  }
+  if (f.tare_s * s.control.rate_hz < 2.0 - 1e-9) {
+    throw ScenarioError(
+        src.where("task.force.tare_s"), "task.force.tare_s",
+        fmt::format("{} s is less than two control periods at {} Hz", f.tare_s, s.control.rate_hz));
+  }
+  const double physics_hz = physics_rate_hz(s, run.cell.model_path);
+  for (const auto& [key, sensor] : {std::pair{"sensors.plate.sample_rate_hz", &s.sensors.plate},
+                                    std::pair{"sensors.wrist.sample_rate_hz", &s.sensors.wrist}}) {
+    if (sensor->sample_rate_hz > physics_hz + 1e-9) {
+      throw ScenarioError(src.where(key), key,
+                          fmt::format("{} Hz is above the physics rate {} Hz (the sim cannot "
+                                      "sample faster than it steps)",
+                                      sensor->sample_rate_hz, physics_hz));
+    }
+  }
+  try {
+    tasks::ForceReferenceProfile(f.reference, s.control.rate_hz, f.control_s, 1u);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(src.where("task.force.reference"), "task.force.reference", e.what());
+  }
+  try {
+    tasks::make_force_controller(s.force_controller, 1.0 / s.control.rate_hz);
+    if (f.plant == "linear_model") tasks::make_force_model(s.force_controller.plant, 1.0);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(src.where("force_controller"), "force_controller", e.what());
+  }
+}
+
 }  // namespace
 
 PreparedRun prepare_run(const std::filesystem::path& scenario_file,
@@ -80,6 +140,8 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
                                     "with the hardware backends",
                                     s.devices.tool_force.backend, s.devices.arm.backend));
   }
+
+  if (s.task.type == "force_control") check_force_task(run);
 
   // The model is loaded for every backend: it holds the home keyframe and the cameras.
   std::unique_ptr<sim::World> model_only;

@@ -7,6 +7,7 @@
 #include <csignal>
 #include <fstream>
 
+#include "app/force_run.h"
 #include "app/metrics_json.h"
 #include "app/prepared_run.h"
 #include "app/progress_bar.h"
@@ -121,11 +122,6 @@ int run_command(const RunRequest& request) {
     run.sim->add_observer([r](const sim::World& w) { r->on_tick(w); });
   }
 
-  const tasks::SafetyMonitor safety(s.safety, run.cell.robot, drawing ? s.paper.center_m[2] : -1e9,
-                                    s.tool.travel_m);
-  tasks::TaskRunner runner(run.rig(), run.cell.robot, run.tool,
-                           tasks::make_pose_tracker(s, run.cell.robot, run.tool), safety, &ink);
-
   ProgressBar progress;
   tasks::RunOptions options;
   options.duration_cap_s = s.duration_s;
@@ -139,33 +135,65 @@ int run_command(const RunRequest& request) {
 
   if (const auto failed = teach_and_replan(run)) return *failed;
 
+  nlohmann::json metrics;
   tasks::RunOutcome outcome;
-  try {
-    outcome = runner.run(run.plan, options);
-  } catch (const std::exception& e) {
-    // Anything unexpected (a renderer failure, a full disk) still ends with a safe stop.
-    run.rig().stop();
-    outcome = {tasks::RunStatus::hardware_fault, e.what(), run.rig().clock().time_s(), {}};
+  long cycles = 0;
+  if (s.task.type == "force_control") {
+    ForceRunResult force;
+    try {
+      force = run_force_task(run, options);
+    } catch (const std::exception& e) {
+      run.rig().stop();
+      force.outcome = {tasks::RunStatus::hardware_fault, e.what(), run.rig().clock().time_s(), {}};
+    }
+    progress.finish();
+    outcome = force.outcome;
+    cycles = force.cycles;
+    tasks::RunMetrics run_metrics;
+    run_metrics.cycles = force.cycles;
+    run_metrics.t_end_s = force.outcome.t_end_s;
+    run_metrics.phases = force.phases;
+    metrics = make_metrics_json(
+        s, outcome, run_metrics, {},
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+    metrics.erase("ink");
+    metrics.erase("tracking");
+    metrics["force"] = {{"tool_force_max_N", force.force_control["force_max_measured_N"]}};
+    metrics["force_control"] = force.force_control;
+  } else {
+    const tasks::SafetyMonitor safety(s.safety, run.cell.robot,
+                                      drawing ? s.paper.center_m[2] : -1e9, s.tool.travel_m);
+    tasks::TaskRunner runner(run.rig(), run.cell.robot, run.tool,
+                             tasks::make_pose_tracker(s, run.cell.robot, run.tool), safety, &ink);
+    try {
+      outcome = runner.run(run.plan, options);
+    } catch (const std::exception& e) {
+      // Anything unexpected (a renderer failure, a full disk) still ends with a safe stop.
+      run.rig().stop();
+      outcome = {tasks::RunStatus::hardware_fault, e.what(), run.rig().clock().time_s(), {}};
+    }
+    progress.finish();
+    cycles = runner.metrics().cycles;
+    const tasks::InkMetrics ink_metrics = tasks::measure_ink(ink);
+    metrics = make_metrics_json(
+        s, outcome, runner.metrics(), ink_metrics,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+    if (run.plan.lines) {
+      try {
+        metrics["lines"] = make_lines_json(
+            tasks::measure_two_lines(ink.strokes_on_paper(), run.plan.lines->taught_start,
+                                     run.plan.lines->taught_end),
+            *run.plan.lines);
+      } catch (const std::invalid_argument& e) {
+        metrics["lines"] = {{"error", e.what()}};  // e.g. a run stopped before line 2
+      }
+    }
   }
-  progress.finish();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   if (renderer) renderer->close();
-
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  const tasks::InkMetrics ink_metrics = tasks::measure_ink(ink);
-  nlohmann::json metrics = make_metrics_json(s, outcome, runner.metrics(), ink_metrics, wall_s);
-  if (run.plan.lines) {
-    try {
-      metrics["lines"] = make_lines_json(
-          tasks::measure_two_lines(ink.strokes_on_paper(), run.plan.lines->taught_start,
-                                   run.plan.lines->taught_end),
-          *run.plan.lines);
-    } catch (const std::invalid_argument& e) {
-      metrics["lines"] = {{"error", e.what()}};  // e.g. a run stopped before line 2
-    }
-  }
   if (renderer) {
     metrics["render"] = {{"cameras", renderer->cameras()},
                          {"video_frames_per_camera", renderer->frames()},
@@ -187,7 +215,7 @@ int run_command(const RunRequest& request) {
   }
 
   fmt::print("{}: {} after {:.2f} s sim time ({} cycles, {:.1f} s wall)\n", s.name,
-             tasks::to_string(outcome.status), outcome.t_end_s, runner.metrics().cycles, wall_s);
+             tasks::to_string(outcome.status), outcome.t_end_s, cycles, wall_s);
   if (outcome.status != tasks::RunStatus::completed) fmt::print(stderr, "{}\n", outcome.message);
   fmt::print("outputs in {}/: report.html scenario.resolved.yaml log.csv metrics.json plots/",
              out_dir.string());

@@ -10,5 +10,5 @@ add_library(testbed_hal_mock STATIC mock/mock_backend.cc)
 target_link_libraries(testbed_hal_mock PUBLIC testbed_hal PRIVATE testbed_warnings)
 
 # MuJoCo backend: the only HAL code that sees sim/.
-add_library(testbed_hal_sim STATIC sim/sim_backend.cc sim/sim_devices.cc)
-target_link_libraries(testbed_hal_sim PUBLIC testbed_hal testbed_sim PRIVATE fmt::fmt testbed_warnings)
+add_library(testbed_hal_sim STATIC sim/sim_backend.cc sim/sim_devices.cc sim/sim_force_sensors.cc)
+target_link_libraries(testbed_hal_sim PUBLIC testbed_hal testbed_sim testbed_sensing PRIVATE fmt::fmt testbed_warnings)

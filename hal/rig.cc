@@ -5,6 +5,7 @@ namespace testbed::hal {
 std::vector<Device*> Rig::devices() {
   std::vector<Device*> all{arm_.get()};
   if (tool_force_) all.push_back(tool_force_.get());
+  for (auto& entry : force_sensors_) all.push_back(entry.second.get());
   return all;
 }
 

@@ -121,6 +121,9 @@
                   <body name="probe_holder" pos="0 0 0.072">
                     <inertial pos="0 0 0.022" mass="0.05" diaginertia="1.2e-5 1.2e-5 5.6e-6"/>
                     <geom class="visual" type="cylinder" size="0.015" fromto="0 0 0 0 0 0.045" material="abb_dark"/>
+                    <!-- the wrist force sensor between flange and probe: measures what the probe (holder and
+                         tip, 0.06 kg) exerts on the flange, in the tool0 frame -->
+                    <site name="wrist_ft" pos="0 0 0" size="0.004" rgba="0 1 0 1"/>
                     <body name="probe_tip" pos="0 0 0">
                       <!-- q = indentation (axis from tip toward flange), no preload: F = k_probe*q + d_probe*qdot -->
                       <joint name="probe_rubber" type="slide" axis="0 0 -1" range="0 0.012" stiffness="2000" springref="0" damping="5" armature="0" solreflimit="0.001 1" solimplimit="0.95 0.99 0.0005"/>
@@ -169,6 +172,11 @@
     <general name="joint_5" joint="joint_5" gaintype="fixed" gainprm="1000" biastype="affine" biasprm="0 -1000 -20" ctrlrange="-2.0943951023931953 2.0943951023931953" forcerange="-30 30"/>
     <general name="joint_6" joint="joint_6" gaintype="fixed" gainprm="1000" biastype="affine" biasprm="0 -1000 -20" ctrlrange="-6.981317007977318 6.981317007977318" forcerange="-30 30"/>
   </actuator>
+
+  <sensor>
+    <force name="wrist_force" site="wrist_ft"/>
+    <torque name="wrist_torque" site="wrist_ft"/>
+  </sensor>
 
   <keyframe>
     <key name="home" qpos="-0.085505293678204516 0.42914716568918088 0.48939708310516467 0 0.65225207800055107 -0.085336850173992548 0 0" ctrl="-0.085505293678204516 0.42914716568918088 0.48939708310516467 0 0.65225207800055107 -0.085336850173992548"/>

@@ -10,7 +10,14 @@ add_library(testbed_report STATIC
   chart_frame.cc
   comparison.cc
   csv_table.cc
+  folder_listing.cc
+  force_plots.cc
+  force_series.cc
+  force_study.cc
+  force_table.cc
+  html_figure.cc
   html_page.cc
+  identification_plots.cc
   line_chart.cc
   metrics.cc
   plot_canvas.cc
@@ -21,5 +28,5 @@ add_library(testbed_report STATIC
   text_escape.cc)
 target_include_directories(testbed_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_report
-  PUBLIC nlohmann_json::nlohmann_json
+  PUBLIC nlohmann_json::nlohmann_json testbed_sysid
   PRIVATE PkgConfig::PLPLOT ${OpenCV_LIBS} fmt::fmt testbed_warnings)

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "report/bar_chart.h"
+#include "report/html_figure.h"
 #include "report/html_page.h"
 #include "report/line_chart.h"
 #include "report/run_data.h"
@@ -70,13 +71,8 @@ std::string html_table(const std::vector<RunData>& runs, const std::vector<std::
   for (const RunData& run : runs) {
     // Link the run's own report when it has one, relative so the folders can move together.
     std::string name = html_escape(run.name());
-    std::error_code ec;
-    if (fs::exists(run.dir / "report.html", ec)) {
-      const fs::path rel =
-          fs::relative(fs::absolute(run.dir / "report.html", ec), fs::absolute(out_dir, ec), ec);
-      if (!ec && !rel.empty()) {
-        name = fmt::format("<a href=\"{}\">{}</a>", html_escape(url_path(rel)), name);
-      }
+    if (const auto rel = path_from_page(run.dir / "report.html", out_dir)) {
+      name = fmt::format("<a href=\"{}\">{}</a>", html_escape(url_path(*rel)), name);
     }
     out += fmt::format("<tr><td title=\"{}\">{}</td>", html_escape(run.dir.string()), name);
     for (const std::string& c : columns) {
@@ -129,26 +125,6 @@ std::vector<fs::path> bars(const std::vector<RunData>& runs, const ComparisonOpt
   return write_bar_chart(chart, stem);
 }
 
-// The PNG when there is one (browsers and Markdown viewers show it everywhere), else the SVG.
-fs::path shown_file(const std::vector<fs::path>& files) {
-  const auto png = std::find_if(files.begin(), files.end(),
-                                [](const fs::path& f) { return f.extension() == ".png"; });
-  return png != files.end() ? *png : files.front();
-}
-
-std::string figure(const std::vector<fs::path>& files, const std::string& caption) {
-  const fs::path shown = shown_file(files);
-  std::string links;
-  for (const fs::path& f : files) {
-    links += fmt::format(" <a href=\"{}\">{}</a>", html_escape(url_path(f.filename())),
-                         html_escape(f.extension().string().substr(1)));
-  }
-  return fmt::format(
-      "<figure><img src=\"{}\" alt=\"{}\"><figcaption>{} |{}</figcaption>"
-      "</figure>\n",
-      html_escape(url_path(shown.filename())), html_escape(caption), html_escape(caption), links);
-}
-
 }  // namespace
 
 std::vector<fs::path> write_comparison(const std::vector<fs::path>& run_dirs,
@@ -177,9 +153,10 @@ std::vector<fs::path> write_comparison(const std::vector<fs::path>& run_dirs,
   std::string body = "<h2>Metrics</h2>\n" + html_table(runs, columns, out_dir);
   body += "<p>\"-\": the run does not report this metric.</p>\n";
   if (!error_files.empty()) {
-    body += "<h2>Tracking error</h2>\n" + figure(error_files, "In-plane tip error, all runs");
+    body += "<h2>Tracking error</h2>\n" + html_figure(error_files, "In-plane tip error, all runs");
   }
-  if (!bar_files.empty()) body += "<h2>Key metrics</h2>\n" + figure(bar_files, "Metrics by run");
+  if (!bar_files.empty())
+    body += "<h2>Key metrics</h2>\n" + html_figure(bar_files, "Metrics by run");
   const fs::path html = out_dir / "comparison.html";
   write_text_file(html, html_document("Run comparison", body));
   written.push_back(html);

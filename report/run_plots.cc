@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "report/force_plots.h"
 #include "report/line_chart.h"
 #include "report/plot_canvas.h"
 #include "report/run_series.h"
@@ -78,6 +79,9 @@ std::vector<RunPlot> write_run_plots(const RunData& run, const std::filesystem::
     }
   }
   add_plot(plots, plots_dir, "tip_path", path);
+
+  for (const NamedChart& c : force_run_charts(run, who))
+    add_plot(plots, plots_dir, c.stem, c.chart);
   return plots;
 }
 

@@ -19,6 +19,8 @@ struct RunPlot {
 //   rotation_error  rot_error_deg vs time [deg]
 //   tip_path        tip_ref vs tip in the paper plane (x-y) plus ink.csv points [mm]
 //   tool_force      tool_force_N vs time [N]
+// and for force-control runs the charts of force_plots.h (force_tracking, force_command,
+// rls_estimates_stiffness, rls_estimates_damping).
 std::vector<RunPlot> write_run_plots(const RunData& run, const std::filesystem::path& plots_dir);
 
 }  // namespace testbed::report

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <map>
 
+#include "report/folder_listing.h"
+#include "report/html_figure.h"
 #include "report/html_page.h"
 #include "report/run_data.h"
 #include "report/run_plots.h"
@@ -55,39 +57,7 @@ std::string metrics_table(const RunData& run) {
 std::string plots_section(const std::vector<RunPlot>& plots) {
   if (plots.empty()) return "<p class=\"missing\">No plots: log.csv is missing or empty.</p>\n";
   std::string out;
-  for (const RunPlot& plot : plots) {
-    const fs::path* png = nullptr;
-    const fs::path* svg = nullptr;
-    for (const fs::path& f : plot.files) {
-      if (f.extension() == ".png") png = &f;
-      if (f.extension() == ".svg") svg = &f;
-    }
-    const fs::path* shown = png ? png : svg;
-    if (!shown) continue;
-    const fs::path rel = fs::path("plots") / shown->filename();
-    std::string links;
-    for (const fs::path& f : plot.files) {
-      links += fmt::format(" <a href=\"{}\">{}</a>", href(fs::path("plots") / f.filename()),
-                           html_escape(f.extension().string().substr(1)));
-    }
-    out += fmt::format(
-        "<figure><img src=\"{}\" alt=\"{}\"><figcaption>{} |{}</figcaption>"
-        "</figure>\n",
-        href(rel), html_escape(plot.title), html_escape(plot.title), links);
-  }
-  return out;
-}
-
-std::vector<fs::path> sorted_files(const fs::path& dir, const std::string& extension) {
-  std::vector<fs::path> out;
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) return out;
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    if (entry.is_regular_file(ec) && entry.path().extension() == extension) {
-      out.push_back(entry.path());
-    }
-  }
-  std::sort(out.begin(), out.end());
+  for (const RunPlot& plot : plots) out += html_figure(plot.files, plot.title, "plots");
   return out;
 }
 

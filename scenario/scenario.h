@@ -63,6 +63,52 @@ struct ToolConfig {
   }
 };
 
+// One force sensor's measurement chain (sensing/sensor_model.h), simulated by the sim backend on
+// top of the true force: bias, white noise, the Arduino's ADC, moving average, transport delay.
+struct SensorModelConfig {
+  double sample_rate_hz = 0.0;  // 0: once per control cycle; at most the physics rate
+  double bias_N = 0.0;
+  double noise_variance_N2 = 0.0;  // the thesis simulates 0.01 N^2
+  bool arduino_adc = false;        // the 10-bit ADC and calibration of thesis 3.5.2
+  int moving_average_window = 1;   // sensor samples; 1 = no filter
+  int delay_samples = 0;           // sensor samples of transport delay
+  template <class V>
+  void visit(V& v) {
+    v.field("sample_rate_hz", sample_rate_hz, checks::in_range(0.0, 1e6));
+    v.field("bias_N", bias_N, checks::in_range(-1e3, 1e3));
+    v.field("noise_variance_N2", noise_variance_N2, checks::in_range(0.0, 100.0));
+    v.field("arduino_adc", arduino_adc);
+    v.field("moving_average_window", moving_average_window, checks::at_least(1));
+    v.field("delay_samples", delay_samples, checks::at_least(0));
+  }
+};
+
+// The force sensors of the IRB120 cell: the load cell under the sensor plate and a 3-axis
+// sensor between the flange and the probe (force in the tool frame).
+struct SensorsConfig {
+  SensorModelConfig plate;
+  SensorModelConfig wrist;
+  template <class V>
+  void visit(V& v) {
+    v.field("plate", plate);
+    v.field("wrist", wrist);
+  }
+};
+
+// The sim's compliant contact in the IRB120 cell; 0 keeps the model's value. Changing the
+// plate stiffness keeps the load cell tared (its spring still carries the plate's weight).
+struct SurfaceConfig {
+  double probe_stiffness_N_m = 0.0;  // rubber probe (model: 2000)
+  double probe_damping_N_s_m = 0.0;  // (model: 5)
+  double plate_stiffness_N_m = 0.0;  // load-cell spring (model: 20000)
+  template <class V>
+  void visit(V& v) {
+    v.field("probe_stiffness_N_m", probe_stiffness_N_m, checks::in_range(0.0, 1e7));
+    v.field("probe_damping_N_s_m", probe_damping_N_s_m, checks::in_range(0.0, 1e4));
+    v.field("plate_stiffness_N_m", plate_stiffness_N_m, checks::in_range(0.0, 1e7));
+  }
+};
+
 // The sheet being drawn on, in the robot base frame.
 struct PaperConfig {
   // Defaults: the A4 sheet of models/ur5_draw.xml, 0.45 m in front of the base, long side
@@ -130,21 +176,77 @@ struct LinesConfig {
   }
 };
 
+// The force reference of a force-control experiment, from the start of force control.
+struct ForceReferenceConfig {
+  // step: low_N, then high_N from step_time_s on. square: low_N, then high_N and low_N for
+  // period_s / 2 each. random_steps: the thesis's identification signal, toggling between the
+  // two levels with holds uniform in [min_hold_s, max_hold_s] (seeded by the scenario seed).
+  std::string type = "step";  // step | square | random_steps
+  double low_N = 0.0;
+  double high_N = 5.0;
+  double step_time_s = 0.0;
+  double period_s = 10.0;  // square: 0.1 Hz (thesis figure 3.3)
+  double min_hold_s = 0.1;
+  double max_hold_s = 1.0;
+  template <class V>
+  void visit(V& v) {
+    v.field("type", type, checks::one_of({"step", "square", "random_steps"}));
+    v.field("low_N", low_N, checks::in_range(0.0, 1e3));
+    v.field("high_N", high_N, checks::in_range(0.0, 1e3));
+    v.field("step_time_s", step_time_s, checks::non_negative());
+    v.field("period_s", period_s, checks::in_range(1e-3, 1e5));
+    v.field("min_hold_s", min_hold_s, checks::in_range(1e-3, 1e5));
+    v.field("max_hold_s", max_hold_s, checks::in_range(1e-3, 1e5));
+  }
+};
+
+// Seed 2's task: approach the surface along the tool axis, then press with a commanded force.
+struct ForceTaskConfig {
+  std::string sensor = "plate";  // plate | wrist: the sensor that closes the loop
+  // The plant: the MuJoCo cell through the HAL, or the linear model force_controller.plant
+  // (as the thesis simulated).
+  std::string plant = "cell";        // cell | linear_model
+  double tare_s = 0.2;               // offset removal: mean reading, still, before the approach
+  double approach_speed_m_s = 0.01;  // "searching for the surface" along the tool axis
+  double approach_max_travel_m = 0.05;
+  double contact_threshold_N = 0.5;  // contact when the tared force passes this
+  double control_s = 3.0;            // force control, from contact
+  double retract_m = 0.02;           // then back along the tool axis
+  double retract_speed_m_s = 0.02;
+  ForceReferenceConfig reference;
+  template <class V>
+  void visit(V& v) {
+    v.field("sensor", sensor, checks::one_of({"plate", "wrist"}));
+    v.field("plant", plant, checks::one_of({"cell", "linear_model"}));
+    v.field("tare_s", tare_s, checks::in_range(0.0, 60.0));
+    v.field("approach_speed_m_s", approach_speed_m_s, checks::in_range(1e-4, 0.1));
+    v.field("approach_max_travel_m", approach_max_travel_m, checks::in_range(1e-4, 0.5));
+    v.field("contact_threshold_N", contact_threshold_N, checks::in_range(1e-3, 100.0));
+    v.field("control_s", control_s, checks::in_range(0.0, 86400.0));
+    v.field("retract_m", retract_m, checks::in_range(0.0, 0.5));
+    v.field("retract_speed_m_s", retract_speed_m_s, checks::in_range(1e-4, 0.5));
+    v.field("reference", reference);
+  }
+};
+
 struct TaskConfig {
-  std::string type = "draw_square";  // draw_square | parallel_lines | hold
+  std::string type = "draw_square";  // draw_square | parallel_lines | hold | force_control
   std::vector<double> home_q_rad;    // empty: the model's "home" keyframe (sim) / required on hw
   double home_speed_fraction = 0.3;  // of each joint's speed limit, for moves to/from home
   double hold_s = 1.0;               // hold: how long to hold the home pose
   SquareConfig square;
   LinesConfig lines;
+  ForceTaskConfig force;
   template <class V>
   void visit(V& v) {
-    v.field("type", type, checks::one_of({"draw_square", "parallel_lines", "hold"}));
+    v.field("type", type,
+            checks::one_of({"draw_square", "parallel_lines", "hold", "force_control"}));
     v.field("home_q_rad", home_q_rad);
     v.field("home_speed_fraction", home_speed_fraction, checks::in_range(0.01, 1.0));
     v.field("hold_s", hold_s, checks::non_negative());
     v.field("square", square);
     v.field("lines", lines);
+    v.field("force", force);
   }
 };
 
@@ -169,6 +271,130 @@ struct ControllerConfig {
     v.field("damping_m", damping_m, checks::in_range(0.0, 1.0));
     v.field("jacobian_transpose_gain", jacobian_transpose_gain, checks::in_range(0.0, 1e5));
     v.field("jacobian_transpose_feed_forward", jacobian_transpose_feed_forward);
+  }
+};
+
+// Force controllers (seed 2, chapter 3): gains in SI units of the loop force (N) -> velocity
+// along the tool axis (m/s).
+struct PidConfig {
+  // custom: the gains below. thesis_simulation: P 1, I 0.1, D 0.05, N 106; thesis_real_robot:
+  // P 0.4, I 0.15, D 1, N 1 (thesis 3.1.3, in the units of its identified model).
+  std::string preset = "custom";
+  double p = 0.004;                      // (m/s)/N
+  double i = 0.0;                        // (m/s)/(N s)
+  double d = 0.0;                        // m/N
+  double n_rad_s = 0.0;                  // derivative filter pole; 0: no D term
+  std::string anti_windup = "clamping";  // none | clamping | back_calculation
+  std::string filter = "forward_euler";  // forward_euler | backward_euler
+  template <class V>
+  void visit(V& v) {
+    v.field("preset", preset, checks::one_of({"custom", "thesis_simulation", "thesis_real_robot"}));
+    v.field("p", p, checks::in_range(0.0, 1e3));
+    v.field("i", i, checks::in_range(0.0, 1e3));
+    v.field("d", d, checks::in_range(0.0, 1e3));
+    v.field("n_rad_s", n_rad_s, checks::in_range(0.0, 1e7));
+    v.field("anti_windup", anti_windup, checks::one_of({"none", "clamping", "back_calculation"}));
+    v.field("filter", filter, checks::one_of({"forward_euler", "backward_euler"}));
+  }
+};
+
+struct ImpedanceConfig {
+  double omega_rad_s = 10.0;  // closed-loop poles at -omega (zeta 1); thesis: 5
+  double zeta = 1.0;
+  double forgetting_factor = 0.999;
+  double initial_stiffness_N_m = 5000.0;  // RLS start (an overestimate only slows the start)
+  double initial_damping_N_s_m = 10.0;
+  double min_contact_force_N = 0.2;  // RLS runs above this force
+  template <class V>
+  void visit(V& v) {
+    v.field("omega_rad_s", omega_rad_s, checks::in_range(1e-3, 1e4));
+    v.field("zeta", zeta, checks::in_range(0.1, 10.0));
+    v.field("forgetting_factor", forgetting_factor, checks::in_range(0.5, 1.0));
+    v.field("initial_stiffness_N_m", initial_stiffness_N_m, checks::in_range(1.0, 1e7));
+    v.field("initial_damping_N_s_m", initial_damping_N_s_m, checks::in_range(0.0, 1e5));
+    v.field("min_contact_force_N", min_contact_force_N, checks::non_negative());
+  }
+};
+
+struct LqgConfig {
+  double output_weight = 1.0;     // 1/N^2
+  double integral_weight = 10.0;  // 1/(N s)^2
+  double input_weight = 1e4;      // (s/m)^2
+  double process_noise = 1e-6;    // (m/s)^2 through B
+  double measurement_noise_N2 = 0.01;
+  template <class V>
+  void visit(V& v) {
+    v.field("output_weight", output_weight, checks::in_range(0.0, 1e9));
+    v.field("integral_weight", integral_weight, checks::in_range(0.0, 1e9));
+    v.field("input_weight", input_weight, checks::in_range(1e-12, 1e12));
+    v.field("process_noise", process_noise, checks::in_range(0.0, 1e3));
+    v.field("measurement_noise_N2", measurement_noise_N2, checks::in_range(1e-12, 1e3));
+  }
+};
+
+struct MpcConfig {
+  int prediction_horizon = 20;  // thesis: 20
+  int control_horizon = 10;     // thesis: 10
+  double output_weight = 1.0;
+  double input_weight = 1.0;
+  double input_rate_weight = 1e4;
+  double max_acceleration_m_s2 = 1.0;
+  double measurement_noise_N2 = 0.01;
+  template <class V>
+  void visit(V& v) {
+    v.field("prediction_horizon", prediction_horizon, checks::at_least(1));
+    v.field("control_horizon", control_horizon, checks::at_least(1));
+    v.field("output_weight", output_weight, checks::in_range(0.0, 1e9));
+    v.field("input_weight", input_weight, checks::in_range(0.0, 1e12));
+    v.field("input_rate_weight", input_rate_weight, checks::in_range(0.0, 1e12));
+    v.field("max_acceleration_m_s2", max_acceleration_m_s2, checks::in_range(1e-6, 1e3));
+    v.field("measurement_noise_N2", measurement_noise_N2, checks::in_range(1e-12, 1e3));
+  }
+};
+
+// A linear model of the loop, velocity reference (m/s) -> force (N): what LQG and MPC are
+// designed on, and the plant of `task.force.plant: linear_model`.
+struct ForceModelConfig {
+  // contact_servo: first-order velocity servo on a spring-damper contact, with input delay.
+  // arx: A(q) y = B(q) u, a = [a1..an], b = [b1..bm] (b0 = 0), at the control rate.
+  std::string type = "contact_servo";  // contact_servo | arx
+  double stiffness_N_m = 1818.0;       // probe 2000 in series with plate 20000
+  double damping_N_s_m = 4.5;
+  double servo_time_constant_s = 0.0;
+  int delay_samples = 1;
+  std::vector<double> a;
+  std::vector<double> b;
+  template <class V>
+  void visit(V& v) {
+    v.field("type", type, checks::one_of({"contact_servo", "arx"}));
+    v.field("stiffness_N_m", stiffness_N_m, checks::in_range(1e-3, 1e8));
+    v.field("damping_N_s_m", damping_N_s_m, checks::in_range(0.0, 1e6));
+    v.field("servo_time_constant_s", servo_time_constant_s, checks::in_range(0.0, 10.0));
+    v.field("delay_samples", delay_samples, checks::at_least(0));
+    v.field("a", a);
+    v.field("b", b);
+  }
+};
+
+struct ForceControllerConfig {
+  std::string type = "pid";        // pid | impedance_rls | lqg | mpc
+  double max_velocity_m_s = 0.05;  // output limit along the tool axis (both directions)
+  PidConfig pid;
+  ImpedanceConfig impedance;
+  LqgConfig lqg;
+  MpcConfig mpc;
+  ForceModelConfig model;  // LQG / MPC design model
+  ForceModelConfig plant;  // plant of task.force.plant: linear_model
+  template <class V>
+  void visit(V& v) {
+    v.field("type", type, checks::one_of({"pid", "impedance_rls", "lqg", "mpc"}));
+    v.field("max_velocity_m_s", max_velocity_m_s, checks::in_range(1e-5, 1.0));
+    v.field("pid", pid);
+    v.field("impedance", impedance);
+    v.field("lqg", lqg);
+    v.field("mpc", mpc);
+    v.field("model", model);
+    v.field("plant", plant);
   }
 };
 
@@ -238,6 +464,9 @@ struct Scenario {
   PaperConfig paper;
   TaskConfig task;
   ControllerConfig controller;
+  ForceControllerConfig force_controller;
+  SensorsConfig sensors;
+  SurfaceConfig surface;
   SafetyConfig safety;
   OutputsConfig outputs;
 
@@ -255,6 +484,9 @@ struct Scenario {
     v.field("paper", paper);
     v.field("task", task);
     v.field("controller", controller);
+    v.field("force_controller", force_controller);
+    v.field("sensors", sensors);
+    v.field("surface", surface);
     v.field("safety", safety);
     v.field("outputs", outputs);
   }

@@ -9,6 +9,7 @@ add_library(testbed_sysid STATIC
   armax.cc
   validation.cc
   order_search.cc
-  experiment.cc)
+  experiment.cc
+  closed_loop_identification.cc)
 target_include_directories(testbed_sysid PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_sysid PUBLIC Eigen3::Eigen fmt::fmt PRIVATE Ceres::ceres testbed_warnings)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "hal/sim/sim_devices.h"
+#include "hal/sim/sim_force_sensors.h"
 
 namespace testbed::hal::sim {
 
@@ -23,6 +24,17 @@ SimBackend::SimBackend(const SimCellSpec& spec)
     throw SimError(fmt::format("control period {} s is not a whole number of physics steps of {} s",
                                spec.control_period_s, m->opt.timestep));
   }
+  for (const SimCellSpec::JointSpring& spring : spec.joint_springs) {
+    const int j = world_->id(mjOBJ_JOINT, spring.joint);
+    const int dof = m->jnt_dofadr[j];
+    if (spring.stiffness_N_m > 0.0) {
+      if (spring.keep_tared && m->jnt_stiffness[j] > 0.0) {
+        m->qpos_spring[m->jnt_qposadr[j]] *= m->jnt_stiffness[j] / spring.stiffness_N_m;
+      }
+      m->jnt_stiffness[j] = spring.stiffness_N_m;
+    }
+    if (spring.damping_N_s_m > 0.0) m->dof_damping[dof] = spring.damping_N_s_m;
+  }
   if (!spec.initial_keyframe.empty() && world_->has(mjOBJ_KEY, spec.initial_keyframe)) {
     world_->reset_to_keyframe(spec.initial_keyframe);
   } else {
@@ -35,12 +47,44 @@ SimBackend::SimBackend(const SimCellSpec& spec)
     tool_force_ = std::make_shared<SimContactForceSensor>(
         "tool_force", world_, world_->id(mjOBJ_BODY, spec.tool_force_body));
   }
+  const double physics_rate_hz = 1.0 / m->opt.timestep;
+  auto sensor_params = [&](sensing::SensorModelParams p) {
+    p.update_rate_hz = physics_rate_hz;
+    if (p.sample_rate_hz <= 0.0) p.sample_rate_hz = 1.0 / spec.control_period_s;
+    return p;  // SensorModel's constructor rejects a sample rate above the physics rate
+  };
+  try {
+    if (!spec.plate_load_cell_joint.empty()) {
+      plate_ = std::make_shared<SimModelledForceSensor>(
+          "plate", ForceSensorInfo{"plate", 1}, world_,
+          load_cell_force(*world_, world_->id(mjOBJ_JOINT, spec.plate_load_cell_joint)),
+          sensor_params(spec.plate_sensor), spec.sensor_seed);
+    }
+    if (!spec.wrist_force_sensor.empty()) {
+      wrist_ = std::make_shared<SimModelledForceSensor>(
+          "wrist", ForceSensorInfo{"tool0", 3}, world_,
+          wrist_force(*world_, world_->id(mjOBJ_SENSOR, spec.wrist_force_sensor)),
+          sensor_params(spec.wrist_sensor), spec.sensor_seed + 100u);
+    }
+  } catch (const std::invalid_argument& e) {
+    throw SimError(fmt::format("force sensor model: {}", e.what()));
+  }
+  if (plate_) clock_->add_physics_step_listener([s = plate_.get()] { s->on_physics_step(); });
+  if (wrist_) clock_->add_physics_step_listener([s = wrist_.get()] { s->on_physics_step(); });
+}
+
+double SimBackend::true_plate_force_N() const { return plate_ ? plate_->true_force_N().z() : 0.0; }
+double SimBackend::true_wrist_force_z_N() const {
+  return wrist_ ? wrist_->true_force_N().z() : 0.0;
 }
 
 SimBackend::~SimBackend() = default;
 
 std::unique_ptr<Rig> SimBackend::make_rig() {
-  return std::make_unique<Rig>(clock_, arm_, tool_force_);
+  auto rig = std::make_unique<Rig>(clock_, arm_, tool_force_);
+  if (plate_) rig->add_force_sensor("plate", plate_);
+  if (wrist_) rig->add_force_sensor("wrist", wrist_);
+  return rig;
 }
 
 void SimBackend::add_observer(std::function<void(const testbed::sim::World&)> observer) {

@@ -2,6 +2,7 @@
 // The MuJoCo backend: one sim::World shared by the devices of a rig. The clock's tick steps
 // the physics through one control period; the arm is a position servo with velocity
 // feed-forward and gravity/Coriolis compensation, as the real controllers do internally.
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "hal/rig.h"
+#include "sensing/sensor_model.h"
 #include "sim/world.h"
 
 namespace testbed::hal::sim {
@@ -23,11 +25,31 @@ struct SimCellSpec {
   std::string tool_force_body;            // contact force on this body = the tool force
   double timestep_s = 0.0;                // 0: the model's own
   double control_period_s = 0.008;
+
+  // Modelled force sensors (empty name: none). update_rate_hz of their params is set to the
+  // physics rate by the backend; sample_rate_hz 0 means once per control period.
+  std::string plate_load_cell_joint;  // rig sensor "plate": F = k q of this slide joint
+  std::string wrist_force_sensor;  // rig sensor "wrist": this MuJoCo <force> sensor (tool0 frame)
+  sensing::SensorModelParams plate_sensor;
+  sensing::SensorModelParams wrist_sensor;
+  std::uint32_t sensor_seed = 1;
+
+  // Spring changes of compliant joints after loading (the scenario's `surface`): stiffness
+  // (N/m) and damping (N s/m), <= 0 keeps the model's. keep_tared: scale springref with 1/k so
+  // a spring that carries a weight at q = 0 still does (a tared load cell stays tared).
+  struct JointSpring {
+    std::string joint;
+    double stiffness_N_m = 0.0;
+    double damping_N_s_m = 0.0;
+    bool keep_tared = false;
+  };
+  std::vector<JointSpring> joint_springs;
 };
 
 class SimClock;
 class SimArm;
 class SimContactForceSensor;
+class SimModelledForceSensor;
 
 class SimBackend {
  public:
@@ -39,6 +61,10 @@ class SimBackend {
   testbed::sim::World& mutable_world() { return *world_; }
   int substeps_per_tick() const { return substeps_; }
 
+  // Ground truth of the modelled sensors (sim only; zero when the sensor does not exist).
+  double true_plate_force_N() const;
+  double true_wrist_force_z_N() const;
+
   // Called after every tick with the world (renderer, ground-truth probes). Sim only.
   void add_observer(std::function<void(const testbed::sim::World&)> observer);
 
@@ -48,6 +74,7 @@ class SimBackend {
   std::shared_ptr<SimClock> clock_;
   std::shared_ptr<SimArm> arm_;
   std::shared_ptr<SimContactForceSensor> tool_force_;
+  std::shared_ptr<SimModelledForceSensor> plate_, wrist_;
   int substeps_ = 1;
 };
 

@@ -144,10 +144,17 @@ Result SimClock::wait_for_tick() {
       world_->step1();
       if (arm_) arm_->apply_servo(static_cast<double>(i + 1) / substeps_);
       world_->step2();
+      // The last step's listeners run after the refresh below, so the sample at the end of
+      // the period sees the same instant as the arm state. (In between, a sensor that reads
+      // accelerations sees them from the start of its step: half a physics step off.)
+      if (i + 1 < substeps_) {
+        for (auto& l : step_listeners_) l();
+      }
     }
     // mj_step2 leaves positions integrated but kinematics from before: refresh them so the
     // state, sites and contacts all belong to the same instant.
     world_->forward();
+    for (auto& l : step_listeners_) l();
   } catch (const SimError& e) {
     return Result::error(ErrorKind::fault, e.what());
   }

@@ -58,6 +58,10 @@ class SimClock : public Clock {
   void add_observer(std::function<void(const testbed::sim::World&)> o) {
     observers_.push_back(std::move(o));
   }
+  // Called after every physics step, with the world at the end of it (modelled sensors).
+  void add_physics_step_listener(std::function<void()> l) {
+    step_listeners_.push_back(std::move(l));
+  }
 
  private:
   std::shared_ptr<testbed::sim::World> world_;
@@ -65,6 +69,7 @@ class SimClock : public Clock {
   int substeps_;
   SimArm* arm_ = nullptr;
   std::vector<std::function<void(const testbed::sim::World&)>> observers_;
+  std::vector<std::function<void()>> step_listeners_;
 };
 
 }  // namespace testbed::hal::sim

@@ -4,6 +4,7 @@
 
 #include <sstream>
 
+#include "tests/report/markdown_rows.h"
 #include "tests/report/plot_checks.h"
 #include "tests/report/synthetic_run.h"
 
@@ -18,22 +19,10 @@ using testing::SyntheticRunOptions;
 using testing::TempDir;
 using testing::write_synthetic_run;
 
-// The cells of the Markdown table row that starts with `name`.
+// The cells of the first Markdown table row that starts with `name`.
 std::vector<std::string> md_row(const std::string& md, const std::string& name) {
-  std::istringstream in(md);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("| " + name + " |", 0) != 0) continue;
-    std::vector<std::string> cells;
-    size_t start = 2;
-    for (size_t bar = line.find(" |", start); bar != std::string::npos;
-         bar = line.find(" |", start)) {
-      cells.push_back(line.substr(start, bar - start));
-      start = bar + 3;
-    }
-    return cells;
-  }
-  return {};
+  const auto rows = testing::md_rows(md, name);
+  return rows.empty() ? std::vector<std::string>{} : rows.front();
 }
 
 std::vector<std::string> md_header(const std::string& md) {

@@ -4,3 +4,6 @@ testbed_add_test(NAME sysid_test
                  SOURCES polynomial_model_test.cc arx_test.cc armax_test.cc validation_test.cc
                          order_search_test.cc experiment_test.cc
                  LIBS testbed_sysid)
+testbed_add_test(NAME closed_loop_identification_test
+                 SOURCES closed_loop_identification_test.cc
+                 LIBS testbed_sysid)

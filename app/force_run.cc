@@ -1,0 +1,126 @@
+#include "app/force_run.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "tasks/force_controller_factory.h"
+#include "tasks/force_metrics.h"
+#include "tasks/force_task.h"
+#include "tasks/tracker_factory.h"
+
+namespace testbed::app {
+
+namespace {
+
+nlohmann::json step_json(const analysis::StepMetrics& m, double peak_N) {
+  return {
+      {"rise_time_10_90_s", m.rise_time_10_90_s},     {"rise_time_5_95_s", m.rise_time_5_95_s},
+      {"overshoot_percent", m.overshoot_percent},     {"undershoot_percent", m.undershoot_percent},
+      {"settling_time_5_s", m.settling_time_5_s},     {"settling_time_2_s", m.settling_time_2_s},
+      {"steady_state_error_N", m.steady_state_error}, {"peak_force_N", peak_N}};
+}
+
+double percent_error(double estimate, double truth) { return 100.0 * (estimate - truth) / truth; }
+
+}  // namespace
+
+ContactTruth contact_truth(const sim::World& world) {
+  const mjModel* m = world.model();
+  const int probe = world.id(mjOBJ_JOINT, "probe_rubber");
+  const int plate = world.id(mjOBJ_JOINT, "plate_load_cell");
+  const double k1 = m->jnt_stiffness[probe], d1 = m->dof_damping[m->jnt_dofadr[probe]];
+  const double k2 = m->jnt_stiffness[plate], d2 = m->dof_damping[m->jnt_dofadr[plate]];
+  // Two spring-dampers in series: Z(s) = (k1 + d1 s)(k2 + d2 s) / (k1 + k2 + (d1 + d2) s);
+  // Z(0) = k1 k2 / (k1 + k2), Z'(0) = (d1 k2^2 + d2 k1^2) / (k1 + k2)^2.
+  return {k1 * k2 / (k1 + k2), (d1 * k2 * k2 + d2 * k1 * k1) / ((k1 + k2) * (k1 + k2))};
+}
+
+ForceRunResult run_force_task(PreparedRun& run, const tasks::RunOptions& options) {
+  const scenario::Scenario& s = run.scenario();
+  const scenario::ForceTaskConfig& f = s.task.force;
+  const double dt = 1.0 / s.control.rate_hz;
+  tasks::ForceReferenceProfile reference(f.reference, s.control.rate_hz, f.control_s,
+                                         static_cast<std::uint32_t>(s.seed) + 11u);
+  tasks::ForceTaskSettings settings{f, run.home_q_rad, s.task.home_speed_fraction, f.sensor};
+  tasks::ForceGroundTruth truth;
+  if (run.sim) {
+    const hal::sim::SimBackend* sim = run.sim.get();
+    truth.plate_force_N = [sim] { return sim->true_plate_force_N(); };
+    truth.wrist_force_N = [sim] { return sim->true_wrist_force_z_N(); };
+    truth.loop_force_N = f.sensor == "plate" ? truth.plate_force_N : truth.wrist_force_N;
+  }
+  const tasks::SafetyMonitor safety(s.safety, run.cell.robot, -1e9, s.tool.travel_m);
+  tasks::ForceTask task(
+      run.rig(), run.cell.robot, run.tool, tasks::make_pose_tracker(s, run.cell.robot, run.tool),
+      safety, tasks::make_force_controller(s.force_controller, dt), reference, settings, truth);
+  ForceRunResult result;
+  result.outcome = task.run(options);
+  const tasks::ForceRunMetrics& m = task.metrics();
+  result.cycles = m.cycles;
+  result.t_end_s = m.t_end_s;
+  result.phases = m.phases;
+
+  const scenario::SensorModelConfig& sensor =
+      f.sensor == "plate" ? s.sensors.plate : s.sensors.wrist;
+  // 3 sigma of the white noise, shrunk by the 5-sample smoothing and the sensor's own filter.
+  const double noise_band_N =
+      3.0 * std::sqrt(sensor.noise_variance_N2 / 5.0 / sensor.moving_average_window);
+  const tasks::ForceRunSummary summary =
+      tasks::summarise_force_run(m.trace, reference.steps(), noise_band_N);
+
+  nlohmann::json j{
+      {"controller", s.force_controller.type},
+      {"rate_hz", s.control.rate_hz},
+      {"sensor", f.sensor},
+      {"plant", f.plant},
+      {"reference", f.reference.type},
+      {"tare_offset_N", m.tare_offset_N},
+      {"t_contact_s", m.t_contact_s},
+      {"t_control_start_s", m.t_control_start_s},
+      {"approach_travel_mm", m.approach_travel_m * 1e3},
+      {"force_max_measured_N", m.force_max_measured_N},
+      {"force_max_true_N", m.force_max_true_N},
+      {"rms_error_true_N", summary.rms_error_true_N},
+      {"speed_limited_cycles", m.speed_limited_cycles},
+      {"qp_not_converged_cycles", m.qp_not_converged},
+      {"solve_time_us",
+       {{"mean", m.solve_count ? m.solve_time_sum_us / static_cast<double>(m.solve_count) : 0.0},
+        {"max", m.solve_time_max_us},
+        {"updates", m.solve_count}}},
+  };
+  if (run.sim) {
+    const ContactTruth contact = contact_truth(run.sim->world());
+    j["true_stiffness_N_m"] = contact.stiffness_N_m;
+    j["true_damping_N_s_m"] = contact.damping_N_s_m;
+    if (summary.has_rls) {
+      j["rls"] = {{"stiffness_estimate_N_m", summary.stiffness_estimate_N_m},
+                  {"stiffness_error_percent",
+                   percent_error(summary.stiffness_estimate_N_m, contact.stiffness_N_m)},
+                  {"damping_estimate_N_s_m", summary.damping_estimate_N_s_m},
+                  {"damping_error_percent",
+                   percent_error(summary.damping_estimate_N_s_m, contact.damping_N_s_m)}};
+    }
+  } else if (summary.has_rls) {
+    j["rls"] = {{"stiffness_estimate_N_m", summary.stiffness_estimate_N_m},
+                {"damping_estimate_N_s_m", summary.damping_estimate_N_s_m}};
+  }
+  nlohmann::json steps = nlohmann::json::array();
+  for (const tasks::ForceStepResult& r : summary.steps) {
+    nlohmann::json e{{"t_s", r.step.t_s}, {"from_N", r.step.from_N}, {"to_N", r.step.to_N}};
+    if (r.has_true) e["true"] = step_json(r.on_true, r.peak_true_N);
+    e["measured"] = step_json(r.on_measured, r.peak_measured_N);
+    steps.push_back(e);
+  }
+  // The headline numbers: the first step, on the true force where there is one.
+  if (!summary.steps.empty()) {
+    const tasks::ForceStepResult& first = summary.steps.front();
+    j["step"] = first.has_true ? steps[0]["true"] : steps[0]["measured"];
+    j["step_measured"] = steps[0]["measured"];
+  }
+  j["steps"] = steps;
+  result.force_control = j;
+  return result;
+}
+
+}  // namespace testbed::app
