@@ -1,12 +1,16 @@
 #include "app/force_run.h"
 
+#include "app/cell.h"
+
 #include <fmt/format.h>
 
 #include <cmath>
+#include <memory>
 
 #include "tasks/force_controller_factory.h"
 #include "tasks/force_metrics.h"
 #include "tasks/force_task.h"
+#include "tasks/linear_plant_run.h"
 #include "tasks/tracker_factory.h"
 
 namespace testbed::app {
@@ -42,27 +46,53 @@ ForceRunResult run_force_task(PreparedRun& run, const tasks::RunOptions& options
   const double dt = 1.0 / s.control.rate_hz;
   tasks::ForceReferenceProfile reference(f.reference, s.control.rate_hz, f.control_s,
                                          static_cast<std::uint32_t>(s.seed) + 11u);
-  tasks::ForceTaskSettings settings{f, run.home_q_rad, s.task.home_speed_fraction, f.sensor};
-  tasks::ForceGroundTruth truth;
-  if (run.sim) {
-    const hal::sim::SimBackend* sim = run.sim.get();
-    truth.plate_force_N = [sim] { return sim->true_plate_force_N(); };
-    truth.wrist_force_N = [sim] { return sim->true_wrist_force_z_N(); };
-    truth.loop_force_N = f.sensor == "plate" ? truth.plate_force_N : truth.wrist_force_N;
-  }
-  const tasks::SafetyMonitor safety(s.safety, run.cell.robot, -1e9, s.tool.travel_m);
-  tasks::ForceTask task(
-      run.rig(), run.cell.robot, run.tool, tasks::make_pose_tracker(s, run.cell.robot, run.tool),
-      safety, tasks::make_force_controller(s.force_controller, dt), reference, settings, truth);
+  const scenario::SensorModelConfig& sensor =
+      f.sensor == "plate" ? s.sensors.plate : s.sensors.wrist;
   ForceRunResult result;
-  result.outcome = task.run(options);
-  const tasks::ForceRunMetrics& m = task.metrics();
+  tasks::ForceRunMetrics linear_metrics;
+  const tasks::ForceRunMetrics* metrics = &linear_metrics;
+  std::unique_ptr<tasks::ForceTask> task;
+  if (f.plant == "linear_model") {
+    // The thesis's simulation: the controller against a linear model, with the same sensor
+    // chain at the control rate; no robot moves.
+    sensing::SensorModelParams p = sensor_model_params(sensor);
+    p.update_rate_hz = s.control.rate_hz;
+    if (p.sample_rate_hz <= 0.0) p.sample_rate_hz = s.control.rate_hz;
+    sensing::SensorModel chain(p, static_cast<std::uint32_t>(s.seed) * 1000u + 7u);
+    auto controller = tasks::make_force_controller(s.force_controller, dt);
+    tasks::LinearPlantRunSettings settings{f.control_s, s.safety.max_tool_force_N,
+                                           run.cell.robot.joint_names};
+    const tasks::LinearPlantOutcome o =
+        tasks::run_linear_plant(tasks::make_force_model(s.force_controller.plant, dt), *controller,
+                                chain, reference, settings, dt, options.log_csv, linear_metrics);
+    result.outcome.status =
+        o.force_limit_hit ? tasks::RunStatus::safety_stop : tasks::RunStatus::completed;
+    result.outcome.message = o.message;
+    result.outcome.t_end_s = o.t_end_s;
+    if (o.force_limit_hit) {
+      result.outcome.violation = tasks::SafetyViolation{"tool_force", o.t_end_s, o.message};
+    }
+  } else {
+    tasks::ForceTaskSettings settings{f, run.home_q_rad, s.task.home_speed_fraction, f.sensor};
+    tasks::ForceGroundTruth truth;
+    if (run.sim) {
+      const hal::sim::SimBackend* sim = run.sim.get();
+      truth.plate_force_N = [sim] { return sim->true_plate_force_N(); };
+      truth.wrist_force_N = [sim] { return sim->true_wrist_force_z_N(); };
+      truth.loop_force_N = f.sensor == "plate" ? truth.plate_force_N : truth.wrist_force_N;
+    }
+    const tasks::SafetyMonitor safety(s.safety, run.cell.robot, -1e9, s.tool.travel_m);
+    task = std::make_unique<tasks::ForceTask>(
+        run.rig(), run.cell.robot, run.tool, tasks::make_pose_tracker(s, run.cell.robot, run.tool),
+        safety, tasks::make_force_controller(s.force_controller, dt), reference, settings, truth);
+    result.outcome = task->run(options);
+    metrics = &task->metrics();
+  }
+  const tasks::ForceRunMetrics& m = *metrics;
   result.cycles = m.cycles;
   result.t_end_s = m.t_end_s;
   result.phases = m.phases;
 
-  const scenario::SensorModelConfig& sensor =
-      f.sensor == "plate" ? s.sensors.plate : s.sensors.wrist;
   // 3 sigma of the white noise, shrunk by the 5-sample smoothing and the sensor's own filter.
   const double noise_band_N =
       3.0 * std::sqrt(sensor.noise_variance_N2 / 5.0 / sensor.moving_average_window);
@@ -89,7 +119,7 @@ ForceRunResult run_force_task(PreparedRun& run, const tasks::RunOptions& options
         {"max", m.solve_time_max_us},
         {"updates", m.solve_count}}},
   };
-  if (run.sim) {
+  if (run.sim && f.plant == "cell") {
     const ContactTruth contact = contact_truth(run.sim->world());
     j["true_stiffness_N_m"] = contact.stiffness_N_m;
     j["true_damping_N_s_m"] = contact.damping_N_s_m;
@@ -108,7 +138,10 @@ ForceRunResult run_force_task(PreparedRun& run, const tasks::RunOptions& options
   nlohmann::json steps = nlohmann::json::array();
   for (const tasks::ForceStepResult& r : summary.steps) {
     nlohmann::json e{{"t_s", r.step.t_s}, {"from_N", r.step.from_N}, {"to_N", r.step.to_N}};
-    if (r.has_true) e["true"] = step_json(r.on_true, r.peak_true_N);
+    if (r.has_true) {
+      e["true"] = step_json(r.on_true, r.peak_true_N);
+      e["true"]["noise_floor_N"] = r.noise_floor_N;
+    }
     e["measured"] = step_json(r.on_measured, r.peak_measured_N);
     steps.push_back(e);
   }

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "app/force_study_command.h"
 #include "app/run_command.h"
 
 #ifndef TESTBED_VERSION
@@ -50,6 +51,13 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   compare_cmd->add_option("--out", compare_out, "Output folder (default: renders/comparison)");
 
+  ForceStudyRequest study;
+  CLI::App* study_cmd = cli.add_subcommand(
+      "force-study", "Seed 2 in one command: identification, four controllers, Table 3.1, report");
+  study_cmd->add_option("--scenarios", study.scenarios_dir, "Folder of the irb120_* scenarios")
+      ->check(CLI::ExistingDirectory);
+  study_cmd->add_option("--out", study.out_dir, "Output folder (default: renders/force_study)");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -61,5 +69,6 @@ int main(int argc, char** argv) {
   if (*validate_cmd) return validate_command(validate_file, validate_overrides);
   if (*report_cmd) return report_command(report_dir);
   if (*compare_cmd) return compare_command(compare_dirs, compare_out);
+  if (*study_cmd) return force_study_command(study);
   return kExitBadInput;
 }

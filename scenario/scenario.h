@@ -388,7 +388,9 @@ struct ForceControllerConfig {
   template <class V>
   void visit(V& v) {
     v.field("type", type, checks::one_of({"pid", "impedance_rls", "lqg", "mpc"}));
-    v.field("max_velocity_m_s", max_velocity_m_s, checks::in_range(1e-5, 1.0));
+    // Up to 100: a linear_model plant's input is in its identification's units (the thesis's
+    // model is not in m/s); on the cell the joint speed limits bound the motion anyway.
+    v.field("max_velocity_m_s", max_velocity_m_s, checks::in_range(1e-5, 100.0));
     v.field("pid", pid);
     v.field("impedance", impedance);
     v.field("lqg", lqg);

@@ -1,5 +1,6 @@
 #include "tasks/force_metrics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -23,6 +24,17 @@ double mean_of_finite_tail(const std::vector<double>& v, double fraction) {
     }
   }
   return n ? sum / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
+}
+
+double tail_std(const std::vector<double>& v, double fraction) {
+  const size_t n = std::max<size_t>(2, static_cast<size_t>(std::ceil(fraction * v.size())));
+  const size_t begin = v.size() - std::min(n, v.size());
+  double mean = 0.0;
+  for (size_t i = begin; i < v.size(); ++i) mean += v[i];
+  mean /= static_cast<double>(v.size() - begin);
+  double sq = 0.0;
+  for (size_t i = begin; i < v.size(); ++i) sq += (v[i] - mean) * (v[i] - mean);
+  return std::sqrt(sq / static_cast<double>(v.size() - begin - 1));
 }
 
 }  // namespace
@@ -57,6 +69,13 @@ ForceRunSummary summarise_force_run(const ForceTrace& trace, const std::vector<F
       const std::vector<double> truth = slice(trace.true_N, a, b);
       analysis::StepMetricsOptions true_options;
       true_options.t_step_s = t_begin;
+      // The sensor noise fed back through the loop moves the true force too: the band is
+      // widened by 3 sigma of that floor, measured over the last 30 % of the window.
+      r.noise_floor_N = tail_std(truth, 0.3);
+      // Capped at 2 % of the step: a larger "floor" is an oscillation, not noise, and must not
+      // widen the band (at most to 4 % for the 2 % settling time).
+      true_options.noise_band =
+          std::min(3.0 * r.noise_floor_N, 0.02 * std::abs(steps[i].to_N - steps[i].from_N));
       r.on_true =
           analysis::compute_step_metrics(ts, truth, steps[i].from_N, steps[i].to_N, true_options);
       r.has_true = true;

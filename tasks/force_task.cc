@@ -8,6 +8,7 @@
 
 #include "controllers/joint_trajectory.h"
 #include "outputs/csv_writer.h"
+#include "tasks/force_log.h"
 
 namespace testbed::tasks {
 
@@ -51,28 +52,7 @@ ForceTask::ForceTask(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
       truth_(std::move(truth)) {}
 
 std::vector<std::string> ForceTask::log_columns() const {
-  std::vector<std::string> c{"t_s",
-                             "phase",
-                             "force_ref_N",
-                             "force_measured_N",
-                             "force_true_N",
-                             "velocity_cmd_m_s",
-                             "position_cmd_m",
-                             "position_measured_m",
-                             "rls_stiffness_N_m",
-                             "rls_damping_N_s_m",
-                             "rls_offset_N",
-                             "qp_iterations",
-                             "speed_scale",
-                             "plate_force_N",
-                             "wrist_force_z_N",
-                             "plate_force_true_N",
-                             "wrist_force_true_N"};
-  for (const char* what : {"q_{}_rad", "q_cmd_{}_rad"}) {
-    for (const auto& j : robot_.joint_names) c.push_back(fmt::format(fmt::runtime(what), j));
-  }
-  for (const char* a : {"x", "y", "z"}) c.push_back(fmt::format("tip_{}_m", a));
-  return c;
+  return force_log_columns(robot_.joint_names);
 }
 
 RunOutcome ForceTask::run(const RunOptions& options) {
@@ -213,9 +193,9 @@ RunOutcome ForceTask::run(const RunOptions& options) {
         metrics_.approach_travel_m = s_ref_m;
         x_contact_m = x_meas_m;
         x_prev_m = x_meas_m;
-        // Hand over from where the arm is: the reference stops here and the controller starts
-        // from rest.
-        s_ref_m = x_meas_m;
+        // The reference stays where it is (ahead of the measured tool by the servo's lag):
+        // pulling it back to the measured position would make the tracker retract under the
+        // new controller's feet. The controller starts from rest.
         controller_->reset();
         enter(ForcePhase::force_control);
         metrics_.t_control_start_s = t;
@@ -234,8 +214,8 @@ RunOutcome ForceTask::run(const RunOptions& options) {
     if (phase == ForcePhase::force_control) {
       const double t_control = t - metrics_.t_control_start_s;
       if (t_control >= cfg.control_s - 1e-9) {
-        retract_from_m = x_meas_m;
-        s_ref_m = x_meas_m;
+        // Back to retract_m above the surface, wherever the pressed tool is now.
+        retract_from_m = std::min(s_ref_m, x_contact_m);
         enter(ForcePhase::retract);
       } else {
         reference_N = reference_.at(t_control);
@@ -275,7 +255,7 @@ RunOutcome ForceTask::run(const RunOptions& options) {
           return finish(
               RunStatus::safety_stop,
               fmt::format("safety stop (tool_force) at t={:.3f} s: {}; retracted "
-                          "{:.1f} mm",
+                          "to {:.1f} mm above the surface",
                           force_violation->t_s, force_violation->message, cfg.retract_m * 1e3));
         }
         return finish(RunStatus::completed, "completed");
@@ -324,8 +304,10 @@ RunOutcome ForceTask::run(const RunOptions& options) {
       }
       // Force over the limit: stop pressing, retract from where the tool is now.
       force_violation = v;
-      retract_from_m = x_meas_m;
-      s_ref_m = x_meas_m;
+      // From the measured tool when the reference has run ahead of it (a loop pushing into the
+      // surface): backing off starts at once.
+      s_ref_m = std::min(s_ref_m, x_meas_m);
+      retract_from_m = std::isnan(metrics_.t_contact_s) ? s_ref_m : std::min(s_ref_m, x_contact_m);
       enter(ForcePhase::retract);
       u_m_s = -cfg.retract_speed_m_s;
       controllers::ToolReference ref;

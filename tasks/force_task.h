@@ -10,9 +10,10 @@
 //   force_control  the force controller turns (reference, tared force) into a velocity along
 //               the tool axis; the tool reference integrates it, the pose tracker turns it into
 //               joint commands within the joint speed limits
-//   retract     back along the tool axis by retract_m
+//   retract     back along the tool axis to retract_m above the surface (the contact point)
 // Safety, every cycle, as on hardware: the tared force above safety.max_tool_force_N stops the
-// controller and retracts, then the run ends as a safety stop (exit code 3); other checks
+// controller and retracts (to retract_m above the surface, from wherever the pressed tool is),
+// then the run ends as a safety stop (exit code 3); other checks
 // (joint window, speed, tracking, singularity) hold the arm at once. Backend-agnostic: the rig
 // is all it sees; ground truth (the simulator's true force) is an optional probe for logs.
 #include <Eigen/Geometry>

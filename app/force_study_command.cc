@@ -1,0 +1,193 @@
+#include "app/force_study_command.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "app/run_command.h"
+#include "report/csv_table.h"
+#include "report/force_study.h"
+#include "report/identification_plots.h"
+#include "sysid/closed_loop_identification.h"
+
+namespace testbed::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct StudyRun {
+  std::string label;
+  std::string folder;
+  std::string scenario;  // file name in scenarios_dir
+  std::vector<std::string> overrides;
+};
+
+// The identified model's B/A in the form of force_controller.model (type arx): a = [a1..an],
+// b = [b1..bm] with b_j multiplying u(k - j), i.e. the thesis's B shifted by its delay nk.
+std::vector<std::string> arx_model_overrides(const sysid::PolynomialModel& model) {
+  if (model.nk() < 1) {
+    throw std::runtime_error(fmt::format(
+        "the identified ARX model {} has direct feed-through (nk = 0): no controller design",
+        model.orders().to_string()));
+  }
+  std::vector<double> a(model.a().data() + 1, model.a().data() + model.a().size());
+  std::vector<double> b(static_cast<size_t>(model.nk() - 1), 0.0);
+  b.insert(b.end(), model.b().data(), model.b().data() + model.b().size());
+  const auto list = [](const std::vector<double>& v) {
+    std::string s = "[";
+    for (size_t i = 0; i < v.size(); ++i) s += fmt::format("{}{:.17g}", i ? ", " : "", v[i]);
+    return s + "]";
+  };
+  return {"force_controller.model.type=arx", "force_controller.model.a=" + list(a),
+          "force_controller.model.b=" + list(b)};
+}
+
+int run_one(const ForceStudyRequest& request, const StudyRun& run, const fs::path& runs_dir) {
+  RunRequest r;
+  r.scenario_file = request.scenarios_dir / run.scenario;
+  r.overrides = run.overrides;
+  r.out_dir = (runs_dir / run.folder).string();
+  r.no_render = true;
+  fmt::print("== {} ({}{}{})\n", run.label, run.scenario, run.overrides.empty() ? "" : " ",
+             fmt::join(run.overrides, " "));
+  return run_command(r);
+}
+
+}  // namespace
+
+int force_study_command(const ForceStudyRequest& request) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const fs::path runs_dir = request.out_dir / "runs";
+  const fs::path ident_dir = request.out_dir / "identification";
+  try {
+    fs::create_directories(runs_dir);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: {}: {}\n", request.out_dir.string(), e.what());
+    return kExitBadInput;
+  }
+
+  // 1. Identification experiment and order search.
+  const StudyRun sysid_run{
+      "identification experiment", "sysid_random_steps", "irb120_sysid.yaml", {}};
+  if (const int rc = run_one(request, sysid_run, runs_dir); rc != kExitOk) {
+    fmt::print(stderr, "error: the identification experiment ended with exit code {}\n", rc);
+    return rc;
+  }
+  std::vector<std::string> arx_overrides;
+  try {
+    const report::CsvTable log = report::CsvTable::read(runs_dir / sysid_run.folder / "log.csv");
+    const std::vector<double>& phase = log.column("phase");
+    const std::vector<double>& u_all = log.column("velocity_cmd_m_s");
+    const std::vector<double>& y_all = log.column("force_measured_N");
+    std::vector<double> u, y;
+    for (size_t k = 0; k < log.rows(); ++k) {
+      if (phase[k] == 3.0) {
+        u.push_back(u_all[k]);
+        y.push_back(y_all[k]);
+      }
+    }
+    const Eigen::VectorXd U =
+        Eigen::Map<const Eigen::VectorXd>(u.data(), static_cast<Eigen::Index>(u.size()));
+    const Eigen::VectorXd Y =
+        Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size()));
+    const double ts = log.column("t_s")[1] - log.column("t_s")[0];
+    const auto t0 = std::chrono::steady_clock::now();
+    const sysid::IdentificationReport ident = sysid::identify_force_loop(U, Y, ts);
+    const double search_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    report::write_identification_outputs(ident, U, Y, ts, ident_dir);
+    // The chosen model (residual tests, then fit): its deterministic part B/A is the design
+    // model; the noise model C only shapes the estimator, which has its own noise weights.
+    const sysid::FamilyIdentification& best =
+        ident.families[static_cast<size_t>(ident.best_family)];
+    arx_overrides = arx_model_overrides(best.model);
+    fmt::print("identification: {} samples, {} {} validation fit {:.1f} %, search {:.2f} s\n",
+               u.size(), sysid::to_string(best.family), best.model.orders().to_string(),
+               best.validation_fit.simulation_percent, search_s);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: identification: {}\n", e.what());
+    return kExitHardwareFault;
+  }
+  const auto with_arx = [&](std::vector<std::string> o) {
+    o.insert(o.end(), arx_overrides.begin(), arx_overrides.end());
+    return o;
+  };
+
+  // 2-3. The experiments.
+  struct Group {
+    std::string title;
+    std::vector<StudyRun> runs;
+  };
+  const std::vector<std::pair<std::string, std::string>> controllers = {
+      {"PID", "pid"},
+      {"Adaptive impedance (RLS)", "impedance_rls"},
+      {"LQG", "lqg"},
+      {"MPC", "mpc"}};
+  const auto group = [&](const std::string& title, const std::string& prefix,
+                         const std::string& scenario, const std::vector<std::string>& extra,
+                         bool identified_model) {
+    Group g{title, {}};
+    for (const auto& [label, type] : controllers) {
+      std::vector<std::string> o{"force_controller.type=" + type};
+      o.insert(o.end(), extra.begin(), extra.end());
+      if (identified_model && (type == "lqg" || type == "mpc")) o = with_arx(o);
+      g.runs.push_back({label, prefix + type, scenario, o});
+    }
+    return g;
+  };
+  std::vector<Group> groups;
+  groups.push_back(group("Step 0 -> 5 N at 50 Hz (noise 0.01 N^2, 1-sample delay)", "step50_",
+                         "irb120_force_step.yaml", {}, true));
+  groups.push_back(group("Step 0 -> 5 N at 250 Hz (ABB EGM rate)", "step250_",
+                         "irb120_force_step_250hz.yaml", {}, false));
+  groups.push_back(group("0.1 Hz square wave, 5 N amplitude, 50 Hz", "square50_",
+                         "irb120_force_square.yaml", {}, true));
+  groups.push_back(group("Soft contact: probe 550 N/m (series 535 N/m), same gains", "soft50_",
+                         "irb120_force_step.yaml", {"surface.probe_stiffness_N_m=550"}, true));
+  groups.push_back(group("Stiff contact: probe 9000 N/m (series 6207 N/m), same gains", "stiff50_",
+                         "irb120_force_step.yaml", {"surface.probe_stiffness_N_m=9000"}, true));
+  // Safety stops are results here (an unstable gain on a stiffer surface), not study failures.
+  for (const Group& g : groups) {
+    for (const StudyRun& r : g.runs) {
+      const int rc = run_one(request, r, runs_dir);
+      if (rc != kExitOk && rc != kExitSafetyStop) {
+        fmt::print(stderr, "error: {} ended with exit code {}\n", r.folder, rc);
+        return rc;
+      }
+    }
+  }
+
+  // 4. The report.
+  report::ForceStudyInput input;
+  input.title = "IRB120 force control: thesis Table 3.1 reproduced in the MuJoCo cell";
+  for (const StudyRun& r : groups.front().runs) {
+    input.controllers.push_back({r.label, runs_dir / r.folder});
+  }
+  for (size_t i = 1; i < groups.size(); ++i) {
+    report::ForceStudyTable table{groups[i].title, {}};
+    for (const StudyRun& r : groups[i].runs)
+      table.entries.push_back({r.label, runs_dir / r.folder});
+    input.extra_tables.push_back(table);
+  }
+  input.baseline = report::thesis_table_3_1();
+  input.identification_dir = ident_dir;
+  try {
+    for (const fs::path& f : report::write_force_study(input, request.out_dir)) {
+      fmt::print("{}\n", f.string());
+    }
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: study report: {}\n", e.what());
+    return kExitHardwareFault;
+  }
+  fmt::print("force study: {} runs in {:.1f} s wall; open {}\n",
+             1 + groups.size() * controllers.size(),
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(),
+             (request.out_dir / "report.html").string());
+  return kExitOk;
+}
+
+}  // namespace testbed::app

@@ -1,0 +1,71 @@
+# Seed 2, thesis figure 3.3: a 0.1 Hz square-wave force reference of 5 N amplitude, closing the
+# loop on the plate's load cell sampled at 50 Hz with the thesis's noise (variance 0.01 N^2) and
+# one sample of delay. Any of the four controllers: --set force_controller.type=impedance_rls
+# (or lqg, mpc).
+name: irb120_force_square
+cell: irb120_fingerprint
+seed: 1
+duration_s: 40
+
+control:
+  rate_hz: 50             # the thesis's loop (one sample = 0.02 s)
+
+tool:                     # the rubber probe in models/irb120_fingerprint.xml
+  tip_offset_m: [0, 0, 0.08]
+  spring_stiffness_N_m: 2000
+  spring_preload_N: 0
+  travel_m: 0.012
+  tip_mass_kg: 0.01
+
+sensors:
+  plate:
+    noise_variance_N2: 0.01
+    delay_samples: 1
+
+task:
+  type: force_control
+  force:
+    sensor: plate
+    control_s: 20.0
+    reference:            # thesis figure 3.3: 0.1 Hz, 5 N amplitude (here 1 <-> 6 N, so the
+      type: square        # probe never leaves the surface between the steps)
+      low_N: 1
+      high_N: 6
+      period_s: 10
+      step_time_s: 0.0
+
+# Gains for this loop (SI: force error in N -> velocity along the tool axis in m/s), tuned in
+# this cell at 50 Hz; see README "Force control" for how and for the other rates.
+force_controller:
+  type: pid
+  max_velocity_m_s: 0.05
+  pid:
+    p: 0.0084             # (m/s)/N: loop gain K dt P = 0.31 on the 1818 N/m contact
+    i: 0.003              # (m/s)/(N s)
+    d: 0.0
+  impedance:
+    omega_rad_s: 10       # closed-loop double pole at -10 rad/s (thesis: 5)
+    zeta: 1.0
+    forgetting_factor: 0.999
+  lqg:                    # designed on force_controller.model
+    output_weight: 1.0
+    integral_weight: 10.0
+    input_weight: 10000.0
+  mpc:
+    prediction_horizon: 20
+    control_horizon: 10
+    input_rate_weight: 10000.0
+  model:                  # LQG/MPC design model; the study replaces it by the identified ARX
+    type: contact_servo
+    stiffness_N_m: 1818
+    damping_N_s_m: 4.3
+    servo_time_constant_s: 0.02
+    delay_samples: 1
+
+safety:
+  max_tool_force_N: 20
+
+outputs:
+  render:
+    enabled: false
+    cameras: [overview, probe_closeup]
