@@ -8,7 +8,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 FUZZ_SECONDS ?= 45
 export FUZZ_SECONDS
 
-.PHONY: all deps configure build demo test test-unit test-asan fuzz format format-check tidy bench clean
+.PHONY: all deps configure build demo force-study test test-unit test-asan fuzz format format-check tidy bench clean
 
 all: build
 
@@ -25,6 +25,10 @@ build: configure
 
 demo: build
 	./$(BUILD)/testbed run scenarios/demo.yaml --out renders/demo
+
+# Seed 2 in one command: identification, the four force controllers, Table 3.1, report.html.
+force-study: build
+	./$(BUILD)/testbed force-study --out renders/force_study
 
 # Everything CI checks: the unit and end-to-end tests, formatting, the same tests under
 # AddressSanitizer + UndefinedBehaviorSanitizer, and a bounded run of every fuzz target.

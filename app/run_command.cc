@@ -71,9 +71,20 @@ void clear_run_outputs(const fs::path& dir, const std::vector<std::string>& came
 int validate_command(const fs::path& scenario_file, const std::vector<std::string>& overrides) {
   try {
     const PreparedRun run = prepare_run(scenario_file, overrides, /*render=*/true);
+    const scenario::Scenario& s = run.scenario();
+    if (s.task.type == "force_control") {
+      fmt::print(
+          "{}: ok ({} cell, force_control on the {}: {} controller, {} reference, {} s "
+          "at {} Hz, force limit {} N)\n",
+          scenario_file.string(), s.cell,
+          s.task.force.plant == "cell" ? s.task.force.sensor + " sensor" : "linear model",
+          s.force_controller.type, s.task.force.reference.type, s.task.force.control_s,
+          s.control.rate_hz, s.safety.max_tool_force_N);
+      return kExitOk;
+    }
     fmt::print("{}: ok ({} cell, {} task, {} phases, about {:.1f} s of motion)\n",
-               scenario_file.string(), run.scenario().cell, run.scenario().task.type,
-               run.plan.phases.size(), run.plan.expected_duration_s);
+               scenario_file.string(), s.cell, s.task.type, run.plan.phases.size(),
+               run.plan.expected_duration_s);
     return kExitOk;
   } catch (const scenario::ScenarioError& e) {
     fmt::print(stderr, "error: {}\n", e.what());

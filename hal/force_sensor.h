@@ -11,6 +11,9 @@ namespace testbed::hal {
 struct ForceSensorInfo {
   std::string frame;  // e.g. "tool0" (force along +z = pressing on the tip), "plate"
   int axes = 1;       // 1: force along the frame's z only; 3: force; 6: force and torque
+  // How old a reading is when read (transport delay and filter group delay; the datasheet's
+  // latency on hardware), so motion can be matched to the force it caused.
+  double latency_s = 0.0;
 };
 
 struct ForceReading {

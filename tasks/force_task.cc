@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -17,6 +18,27 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double call_or_nan(const std::function<double()>& f) { return f ? f() : kNaN; }
+
+// The last few measured axis positions, newest first (at(0)); before enough cycles, the oldest.
+class MotionHistory {
+ public:
+  explicit MotionHistory(size_t size) : values_(size, 0.0) {}
+  void push(double x) {
+    if (count_ == 0) std::fill(values_.begin(), values_.end(), x);
+    head_ = (head_ + 1) % values_.size();
+    values_[head_] = x;
+    ++count_;
+  }
+  double at(int age) const {
+    const size_t a = std::min(static_cast<size_t>(age), values_.size() - 1);
+    return values_[(head_ + values_.size() - a) % values_.size()];
+  }
+
+ private:
+  std::vector<double> values_;
+  size_t head_ = 0;
+  size_t count_ = 0;
+};
 
 }  // namespace
 
@@ -117,9 +139,11 @@ RunOutcome ForceTask::run(const RunOptions& options) {
   double s_ref_m = 0.0;
   double u_m_s = 0.0;
   double x_contact_m = 0.0;  // measured axis position at contact
-  double x_prev_m = 0.0;
+  const int latency_cycles = static_cast<int>(std::lround(loop_sensor->info().latency_s / dt));
+  MotionHistory motion_history(static_cast<size_t>(latency_cycles) + 2);
   double retract_from_m = 0.0;
   double tare_sum_N = 0.0;
+  double true_tare_sum_N = 0.0;
   long tare_count = 0;
   int contact_readings = 0;
   std::optional<SafetyViolation> force_violation;
@@ -142,10 +166,14 @@ RunOutcome ForceTask::run(const RunOptions& options) {
     if (plate) plate->read(plate_reading);
     if (wrist) wrist->read(wrist_reading);
     const double force_N = loop_reading.force_N.z() - metrics_.tare_offset_N;
-    const double true_N = call_or_nan(truth_.loop_force_N);
+    // The truth is tared like the reading (the wrist sensor carries the probe's weight): the
+    // true contact force, whatever the sensor's frame holds at rest.
+    const double true_raw_N = call_or_nan(truth_.loop_force_N);
+    const double true_N = true_raw_N - metrics_.true_tare_offset_N;
     const Eigen::Isometry3d X_base_tip = state.X_base_tool0 * tool_.X_tool0_tip;
     const double x_meas_m = (X_base_tip.translation() - X_base_axis.translation()).dot(axis_base);
     const double t_phase = t - t_phase_start;
+    motion_history.push(x_meas_m);
     ++metrics_.cycles;
     if (phase >= ForcePhase::tare) {
       metrics_.force_max_measured_N = std::max(metrics_.force_max_measured_N, force_N);
@@ -177,10 +205,13 @@ RunOutcome ForceTask::run(const RunOptions& options) {
       // The second half only: the sensor's filter and delay line start empty.
       if (t - t_phase_start >= cfg.tare_s / 2.0) {
         tare_sum_N += loop_reading.force_N.z();
+        true_tare_sum_N += std::isnan(true_raw_N) ? 0.0 : true_raw_N;
         ++tare_count;
       }
       if (t - t_phase_start >= cfg.tare_s - 1e-9) {
         metrics_.tare_offset_N = tare_count ? tare_sum_N / static_cast<double>(tare_count) : 0.0;
+        metrics_.true_tare_offset_N =
+            tare_count ? true_tare_sum_N / static_cast<double>(tare_count) : 0.0;
         enter(ForcePhase::approach);
       }
     }
@@ -192,7 +223,6 @@ RunOutcome ForceTask::run(const RunOptions& options) {
         metrics_.t_contact_s = t;
         metrics_.approach_travel_m = s_ref_m;
         x_contact_m = x_meas_m;
-        x_prev_m = x_meas_m;
         // The reference stays where it is (ahead of the measured tool by the servo's lag):
         // pulling it back to the measured position would make the tracker retract under the
         // new controller's feet. The controller starts from rest.
@@ -222,9 +252,12 @@ RunOutcome ForceTask::run(const RunOptions& options) {
         controllers::force::ForceMeasurement m;
         m.force_N = force_N;
         m.has_motion = true;
-        m.position_m = x_meas_m - x_contact_m;
-        m.velocity_m_s = (x_meas_m - x_prev_m) / dt;
-        x_prev_m = x_meas_m;
+        // The motion that goes with the force reading is as old as the reading (the sensor's
+        // latency): the RLS regressor of the impedance controller pairs them.
+        const double x_m = motion_history.at(latency_cycles);
+        const double x_before_m = motion_history.at(latency_cycles + 1);
+        m.position_m = x_m - x_contact_m;
+        m.velocity_m_s = (x_m - x_before_m) / dt;
         const auto t0 = std::chrono::steady_clock::now();
         const controllers::force::ForceCommand cmd = controller_->update(m, {reference_N}, dt);
         const double us =

@@ -57,7 +57,8 @@ struct ForceRunMetrics {
   long cycles = 0;
   double t_end_s = 0.0;
   std::vector<PhaseRecord> phases;
-  double tare_offset_N = 0.0;
+  double tare_offset_N = 0.0;       // the loop sensor's mean reading at rest, removed
+  double true_tare_offset_N = 0.0;  // the same of the true force (the tool's weight on a wrist)
   double t_contact_s = std::numeric_limits<double>::quiet_NaN();  // absolute sim time
   double t_control_start_s = std::numeric_limits<double>::quiet_NaN();
   double approach_travel_m = 0.0;

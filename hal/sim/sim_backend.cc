@@ -53,16 +53,21 @@ SimBackend::SimBackend(const SimCellSpec& spec)
     if (p.sample_rate_hz <= 0.0) p.sample_rate_hz = 1.0 / spec.control_period_s;
     return p;  // SensorModel's constructor rejects a sample rate above the physics rate
   };
+  // A moving average of W samples lags by (W - 1) / 2 of them, the delay line by D.
+  const auto latency_s = [&](const sensing::SensorModelParams& p) {
+    const sensing::SensorModelParams q = sensor_params(p);
+    return (q.delay_samples + (q.filter_window_samples - 1) / 2.0) / q.sample_rate_hz;
+  };
   try {
     if (!spec.plate_load_cell_joint.empty()) {
       plate_ = std::make_shared<SimModelledForceSensor>(
-          "plate", ForceSensorInfo{"plate", 1}, world_,
+          "plate", ForceSensorInfo{"plate", 1, latency_s(spec.plate_sensor)}, world_,
           load_cell_force(*world_, world_->id(mjOBJ_JOINT, spec.plate_load_cell_joint)),
           sensor_params(spec.plate_sensor), spec.sensor_seed);
     }
     if (!spec.wrist_force_sensor.empty()) {
       wrist_ = std::make_shared<SimModelledForceSensor>(
-          "wrist", ForceSensorInfo{"tool0", 3}, world_,
+          "wrist", ForceSensorInfo{"tool0", 3, latency_s(spec.wrist_sensor)}, world_,
           wrist_force(*world_, world_->id(mjOBJ_SENSOR, spec.wrist_force_sensor)),
           sensor_params(spec.wrist_sensor), spec.sensor_seed + 100u);
     }
