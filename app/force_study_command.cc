@@ -26,8 +26,9 @@ struct StudyRun {
   std::vector<std::string> overrides;
 };
 
-// The identified model's B/A in the form of force_controller.model (type arx): a = [a1..an],
-// b = [b1..bm] with b_j multiplying u(k - j), i.e. the thesis's B shifted by its delay nk.
+// The identified model's B/A in the form of force_controller.lqg.model / mpc.model (type arx): a =
+// [a1..an], b = [b1..bm] with b_j multiplying u(k - j), i.e. the thesis's B shifted by its delay
+// nk.
 std::vector<std::string> arx_model_overrides(const sysid::PolynomialModel& model) {
   if (model.nk() < 1) {
     throw std::runtime_error(fmt::format(
@@ -42,8 +43,13 @@ std::vector<std::string> arx_model_overrides(const sysid::PolynomialModel& model
     for (size_t i = 0; i < v.size(); ++i) s += fmt::format("{}{:.17g}", i ? ", " : "", v[i]);
     return s + "]";
   };
-  return {"force_controller.model.type=arx", "force_controller.model.a=" + list(a),
-          "force_controller.model.b=" + list(b)};
+  std::vector<std::string> o;
+  for (const char* c : {"lqg", "mpc"}) {
+    o.push_back(fmt::format("force_controller.{}.model.type=arx", c));
+    o.push_back(fmt::format("force_controller.{}.model.a={}", c, list(a)));
+    o.push_back(fmt::format("force_controller.{}.model.b={}", c, list(b)));
+  }
+  return o;
 }
 
 int run_one(const ForceStudyRequest& request, const StudyRun& run, const fs::path& runs_dir) {
@@ -134,8 +140,15 @@ int force_study_command(const ForceStudyRequest& request) {
     for (const auto& [label, type] : controllers) {
       std::vector<std::string> o{"force_controller.type=" + type};
       o.insert(o.end(), extra.begin(), extra.end());
-      if (identified_model && (type == "lqg" || type == "mpc")) o = with_arx(o);
-      g.runs.push_back({label, prefix + type, scenario, o});
+      const bool model_based = type == "lqg" || type == "mpc";
+      if (identified_model && model_based) {
+        // As the thesis: designed on the model identified from the cell's own data ...
+        g.runs.push_back({label + " (identified model)", prefix + type, scenario, with_arx(o)});
+        // ... and, beside it, on the physical model of the scenario (contact + servo lag).
+        g.runs.push_back({label + " (physical model)", prefix + type + "_physical", scenario, o});
+      } else {
+        g.runs.push_back({label, prefix + type, scenario, o});
+      }
     }
     return g;
   };
@@ -144,15 +157,15 @@ int force_study_command(const ForceStudyRequest& request) {
                          "irb120_force_step.yaml", {}, true));
   groups.push_back(group("Step 0 -> 5 N at 50 Hz, sensor noise off (the deterministic response)",
                          "step50_quiet_", "irb120_force_step.yaml",
-                         {"sensors.plate.noise_variance_N2=0"}, true));
+                         {"sensors.plate.noise_variance_N2=0"}, false));
   groups.push_back(group("Step 0 -> 5 N at 250 Hz (ABB EGM rate)", "step250_",
                          "irb120_force_step_250hz.yaml", {}, false));
   groups.push_back(group("0.1 Hz square wave, 5 N amplitude, 50 Hz", "square50_",
-                         "irb120_force_square.yaml", {}, true));
+                         "irb120_force_square.yaml", {}, false));
   groups.push_back(group("Soft contact: probe 550 N/m (series 535 N/m), same gains", "soft50_",
-                         "irb120_force_step.yaml", {"surface.probe_stiffness_N_m=550"}, true));
+                         "irb120_force_step.yaml", {"surface.probe_stiffness_N_m=550"}, false));
   groups.push_back(group("Stiff contact: probe 9000 N/m (series 6207 N/m), same gains", "stiff50_",
-                         "irb120_force_step.yaml", {"surface.probe_stiffness_N_m=9000"}, true));
+                         "irb120_force_step.yaml", {"surface.probe_stiffness_N_m=9000"}, false));
   groups.push_back(
       group("As the thesis simulated: on its identified model (eq. 4.1), 50 Hz, noise "
             "0.01 N^2 (model units, not m/s)",
@@ -190,8 +203,9 @@ int force_study_command(const ForceStudyRequest& request) {
     fmt::print(stderr, "error: study report: {}\n", e.what());
     return kExitHardwareFault;
   }
-  fmt::print("force study: {} runs in {:.1f} s wall; open {}\n",
-             1 + groups.size() * controllers.size(),
+  size_t runs = 1;
+  for (const Group& g : groups) runs += g.runs.size();
+  fmt::print("force study: {} runs in {:.1f} s wall; open {}\n", runs,
              std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(),
              (request.out_dir / "report.html").string());
   return kExitOk;

@@ -316,44 +316,9 @@ struct ImpedanceConfig {
   }
 };
 
-struct LqgConfig {
-  double output_weight = 1.0;     // 1/N^2
-  double integral_weight = 10.0;  // 1/(N s)^2
-  double input_weight = 1e4;      // (s/m)^2
-  double process_noise = 1e-6;    // (m/s)^2 through B
-  double measurement_noise_N2 = 0.01;
-  template <class V>
-  void visit(V& v) {
-    v.field("output_weight", output_weight, checks::in_range(0.0, 1e9));
-    v.field("integral_weight", integral_weight, checks::in_range(0.0, 1e9));
-    v.field("input_weight", input_weight, checks::in_range(1e-12, 1e12));
-    v.field("process_noise", process_noise, checks::in_range(0.0, 1e3));
-    v.field("measurement_noise_N2", measurement_noise_N2, checks::in_range(1e-12, 1e3));
-  }
-};
-
-struct MpcConfig {
-  int prediction_horizon = 20;  // thesis: 20
-  int control_horizon = 10;     // thesis: 10
-  double output_weight = 1.0;
-  double input_weight = 1.0;
-  double input_rate_weight = 1e4;
-  double max_acceleration_m_s2 = 1.0;
-  double measurement_noise_N2 = 0.01;
-  template <class V>
-  void visit(V& v) {
-    v.field("prediction_horizon", prediction_horizon, checks::at_least(1));
-    v.field("control_horizon", control_horizon, checks::at_least(1));
-    v.field("output_weight", output_weight, checks::in_range(0.0, 1e9));
-    v.field("input_weight", input_weight, checks::in_range(0.0, 1e12));
-    v.field("input_rate_weight", input_rate_weight, checks::in_range(0.0, 1e12));
-    v.field("max_acceleration_m_s2", max_acceleration_m_s2, checks::in_range(1e-6, 1e3));
-    v.field("measurement_noise_N2", measurement_noise_N2, checks::in_range(1e-12, 1e3));
-  }
-};
-
 // A linear model of the loop, velocity reference (m/s) -> force (N): what LQG and MPC are
-// designed on, and the plant of `task.force.plant: linear_model`.
+// designed on (each its own: they need different servo lags and delays to do their best), and
+// the plant of `task.force.plant: linear_model`.
 struct ForceModelConfig {
   // contact_servo: first-order velocity servo on a spring-damper contact, with input delay.
   // arx: A(q) y = B(q) u, a = [a1..an], b = [b1..bm] (b0 = 0), at the control rate.
@@ -376,6 +341,46 @@ struct ForceModelConfig {
   }
 };
 
+struct LqgConfig {
+  ForceModelConfig model;         // the design model
+  double output_weight = 1.0;     // 1/N^2
+  double integral_weight = 10.0;  // 1/(N s)^2
+  double input_weight = 1e4;      // (s/m)^2
+  double process_noise = 1e-6;    // (m/s)^2 through B
+  double measurement_noise_N2 = 0.01;
+  template <class V>
+  void visit(V& v) {
+    v.field("model", model);
+    v.field("output_weight", output_weight, checks::in_range(0.0, 1e9));
+    v.field("integral_weight", integral_weight, checks::in_range(0.0, 1e9));
+    v.field("input_weight", input_weight, checks::in_range(1e-12, 1e12));
+    v.field("process_noise", process_noise, checks::in_range(0.0, 1e3));
+    v.field("measurement_noise_N2", measurement_noise_N2, checks::in_range(1e-12, 1e3));
+  }
+};
+
+struct MpcConfig {
+  ForceModelConfig model;       // the prediction model
+  int prediction_horizon = 20;  // thesis: 20
+  int control_horizon = 10;     // thesis: 10
+  double output_weight = 1.0;
+  double input_weight = 1.0;
+  double input_rate_weight = 1e4;
+  double max_acceleration_m_s2 = 1.0;
+  double measurement_noise_N2 = 0.01;
+  template <class V>
+  void visit(V& v) {
+    v.field("model", model);
+    v.field("prediction_horizon", prediction_horizon, checks::at_least(1));
+    v.field("control_horizon", control_horizon, checks::at_least(1));
+    v.field("output_weight", output_weight, checks::in_range(0.0, 1e9));
+    v.field("input_weight", input_weight, checks::in_range(0.0, 1e12));
+    v.field("input_rate_weight", input_rate_weight, checks::in_range(0.0, 1e12));
+    v.field("max_acceleration_m_s2", max_acceleration_m_s2, checks::in_range(1e-6, 1e3));
+    v.field("measurement_noise_N2", measurement_noise_N2, checks::in_range(1e-12, 1e3));
+  }
+};
+
 struct ForceControllerConfig {
   std::string type = "pid";        // pid | impedance_rls | lqg | mpc
   double max_velocity_m_s = 0.05;  // output limit along the tool axis (both directions)
@@ -383,7 +388,7 @@ struct ForceControllerConfig {
   ImpedanceConfig impedance;
   LqgConfig lqg;
   MpcConfig mpc;
-  ForceModelConfig model;  // LQG / MPC design model
+
   ForceModelConfig plant;  // plant of task.force.plant: linear_model
   template <class V>
   void visit(V& v) {
@@ -395,7 +400,6 @@ struct ForceControllerConfig {
     v.field("impedance", impedance);
     v.field("lqg", lqg);
     v.field("mpc", mpc);
-    v.field("model", model);
     v.field("plant", plant);
   }
 };

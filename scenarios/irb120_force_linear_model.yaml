@@ -34,13 +34,11 @@ force_controller:
     type: arx
     a: [-1.295, 0.003601, 0.2912]
     b: [0, 0.09522, 0.04814]
-  model:                  # LQG / MPC designed on the same model, as in the thesis
-    type: arx
-    a: [-1.295, 0.003601, 0.2912]
-    b: [0, 0.09522, 0.04814]
-  lqg:
-    input_weight: 1.0     # the model's input is ~40x m/s: weights scaled accordingly
+  lqg:                    # LQG / MPC designed on the same model, as in the thesis
+    model: {type: arx, a: [-1.295, 0.003601, 0.2912], b: [0, 0.09522, 0.04814]}
+    input_weight: 1.0     # the model's input is not m/s: weights scaled to it
   mpc:
+    model: {type: arx, a: [-1.295, 0.003601, 0.2912], b: [0, 0.09522, 0.04814]}
     input_weight: 0.001
     input_rate_weight: 1.0
     max_acceleration_m_s2: 1000

@@ -34,33 +34,34 @@ task:
       period_s: 10
       step_time_s: 0.0
 
-# Gains for this loop (SI: force error in N -> velocity along the tool axis in m/s), tuned in
-# this cell at 50 Hz; see README "Force control" for how and for the other rates.
+# Gains for this loop (SI: force error in N -> velocity along the tool axis in m/s), found by a
+# random search in this cell at 50 Hz with the noise and delay above (README, "Seed 2").
 force_controller:
   type: pid
   max_velocity_m_s: 0.05
-  pid:
-    p: 0.0084             # (m/s)/N: loop gain K dt P = 0.31 on the 1818 N/m contact
-    i: 0.003              # (m/s)/(N s)
-    d: 0.0
+  pid:                    # loop gain K dt P = 1818 * 0.02 * 0.0086 = 0.31 per sample
+    p: 0.0086             # (m/s)/N
+    i: 0.00013            # (m/s)/(N s)
+    d: 0.0                # m/N: a D term only slowed the search's best down
   impedance:
-    omega_rad_s: 10       # closed-loop double pole at -10 rad/s (thesis: 5)
+    omega_rad_s: 23       # closed-loop double pole at -23 rad/s (thesis: 5)
     zeta: 1.0
-    forgetting_factor: 0.999
-  lqg:                    # designed on force_controller.model
-    output_weight: 1.0
-    integral_weight: 10.0
-    input_weight: 10000.0
-  mpc:
+    forgetting_factor: 0.985
+  lqg:                    # design model: the contact on a first-order servo, one sample of delay
+    model: {type: contact_servo, stiffness_N_m: 1818, damping_N_s_m: 4.3,
+            servo_time_constant_s: 0.0177, delay_samples: 1}
+    integral_weight: 0.4
+    input_weight: 10820
+    process_noise: 2.1e-8
+    measurement_noise_N2: 0.0134
+  mpc:                    # thesis horizons 20 / 10
+    model: {type: contact_servo, stiffness_N_m: 1818, damping_N_s_m: 4.3,
+            servo_time_constant_s: 0.0036, delay_samples: 1}
     prediction_horizon: 20
     control_horizon: 10
-    input_rate_weight: 10000.0
-  model:                  # LQG/MPC design model; the study replaces it by the identified ARX
-    type: contact_servo
-    stiffness_N_m: 1818
-    damping_N_s_m: 4.3
-    servo_time_constant_s: 0.02
-    delay_samples: 1
+    input_weight: 2039
+    input_rate_weight: 509
+    measurement_noise_N2: 0.0047
 
 safety:
   max_tool_force_N: 20

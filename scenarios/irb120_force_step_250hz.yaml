@@ -33,33 +33,34 @@ task:
       high_N: 5
       step_time_s: 0.0       # at contact
 
-# Gains for this loop (SI: force error in N -> velocity along the tool axis in m/s), tuned in
-# this cell at 50 Hz; see README "Force control" for how and for the other rates.
+# Gains for this loop (SI: force error in N -> velocity along the tool axis in m/s), found by a
+# random search in this cell at 250 Hz with the noise and delay above (README, "Seed 2").
 force_controller:
   type: pid
   max_velocity_m_s: 0.05
   pid:
-    p: 0.0084             # (m/s)/N: loop gain K dt P = 0.31 on the 1818 N/m contact
-    i: 0.003              # (m/s)/(N s)
+    p: 0.015              # (m/s)/N: K dt P = 0.11 per sample, 27 1/s
+    i: 0.00011            # (m/s)/(N s)
     d: 0.0
   impedance:
-    omega_rad_s: 10       # closed-loop double pole at -10 rad/s (thesis: 5)
+    omega_rad_s: 55       # closed-loop double pole at -55 rad/s
     zeta: 1.0
-    forgetting_factor: 0.999
-  lqg:                    # designed on force_controller.model
-    output_weight: 1.0
-    integral_weight: 10.0
-    input_weight: 10000.0
+    forgetting_factor: 0.991
+  lqg:                    # the arm's lag as 5 samples of delay on a near-ideal servo
+    model: {type: contact_servo, stiffness_N_m: 1818, damping_N_s_m: 4.3,
+            servo_time_constant_s: 0.0044, delay_samples: 5}
+    integral_weight: 3.42
+    input_weight: 5409
+    process_noise: 7.4e-8
+    measurement_noise_N2: 0.134
   mpc:
+    model: {type: contact_servo, stiffness_N_m: 1818, damping_N_s_m: 4.3,
+            servo_time_constant_s: 0.00015, delay_samples: 2}
     prediction_horizon: 20
     control_horizon: 10
-    input_rate_weight: 10000.0
-  model:                  # LQG/MPC design model; the study replaces it by the identified ARX
-    type: contact_servo
-    stiffness_N_m: 1818
-    damping_N_s_m: 4.3
-    servo_time_constant_s: 0.02
-    delay_samples: 1
+    input_weight: 10.4
+    input_rate_weight: 16.1
+    measurement_noise_N2: 0.0327
 
 safety:
   max_tool_force_N: 20

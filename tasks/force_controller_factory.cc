@@ -59,8 +59,8 @@ std::unique_ptr<cf::ForceController> make_force_controller(const scenario::Force
     return std::make_unique<cf::ForceControllerAdapter<cf::ImpedanceRls>>(cf::ImpedanceRls(p),
                                                                           "impedance_rls");
   }
-  const cf::DiscreteModel model = make_force_model(c.model, dt_s);
   if (c.type == "lqg") {
+    const cf::DiscreteModel model = make_force_model(c.lqg.model, dt_s);
     cf::LqgWeights w;
     w.output_weight = c.lqg.output_weight;
     w.integral_weight = c.lqg.integral_weight;
@@ -71,6 +71,7 @@ std::unique_ptr<cf::ForceController> make_force_controller(const scenario::Force
         cf::design_lqg(model, w, {-c.max_velocity_m_s, c.max_velocity_m_s}), "lqg");
   }
   if (c.type == "mpc") {
+    const cf::DiscreteModel model = make_force_model(c.mpc.model, dt_s);
     cf::MpcParams p;
     p.prediction_horizon = c.mpc.prediction_horizon;
     p.control_horizon = c.mpc.control_horizon;
