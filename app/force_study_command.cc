@@ -6,6 +6,8 @@
 #include <chrono>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <tuple>
 
 #include "app/run_command.h"
 #include "report/csv_table.h"
@@ -24,6 +26,7 @@ struct StudyRun {
   std::string folder;
   std::string scenario;  // file name in scenarios_dir
   std::vector<std::string> overrides;
+  std::optional<int64_t> seed;  // empty: the scenario's
 };
 
 // The identified model's B/A in the form of force_controller.lqg.model / mpc.model (type arx): a =
@@ -58,6 +61,7 @@ int run_one(const ForceStudyRequest& request, const StudyRun& run, const fs::pat
   r.overrides = run.overrides;
   r.out_dir = (runs_dir / run.folder).string();
   r.no_render = true;
+  r.seed = run.seed;
   fmt::print("== {} ({}{}{})\n", run.label, run.scenario, run.overrides.empty() ? "" : " ",
              fmt::join(run.overrides, " "));
   return run_command(r);
@@ -170,6 +174,26 @@ int force_study_command(const ForceStudyRequest& request) {
       group("As the thesis simulated: on its identified model (eq. 4.1), 50 Hz, noise "
             "0.01 N^2 (model units, not m/s)",
             "thesis_model_", "irb120_force_linear_model.yaml", {}, false));
+  // The same steps with other seeds: the sensor noise differs, and with it the instant the
+  // approach detects the surface, so the hand-over transient differs too. Tuned on seed 1, the
+  // gains are judged on the spread.
+  for (const auto& [rate, scenario, prefix] :
+       {std::tuple{"50 Hz", "irb120_force_step.yaml", "seeds50_"},
+        std::tuple{"250 Hz", "irb120_force_step_250hz.yaml", "seeds250_"}}) {
+    Group g{fmt::format("Seed spread of the step at {} (seeds 1-5; the scenario's design models)",
+                        rate),
+            {}};
+    for (const auto& [label, type] : controllers) {
+      for (int seed = 1; seed <= 5; ++seed) {
+        g.runs.push_back({fmt::format("{}, seed {}", label, seed),
+                          fmt::format("{}{}_seed{}", prefix, type, seed),
+                          scenario,
+                          {"force_controller.type=" + type},
+                          seed});
+      }
+    }
+    groups.push_back(g);
+  }
   // Safety stops are results here (an unstable gain on a stiffer surface), not study failures.
   for (const Group& g : groups) {
     for (const StudyRun& r : g.runs) {

@@ -90,11 +90,14 @@ std::vector<fs::path> rls_convergence(const std::vector<const Entry*>& entries,
   std::vector<Series> truths;
   std::set<double> true_values;
   for (const Entry* e : entries) {
-    auto s = control_series(e->run, "rls_stiffness_N_m", e->label);
+    // Only runs with a true stiffness to compare with (a linear-model plant has none), each
+    // named by its folder: the same controller appears in several tables.
+    const auto truth = metric_number(e->run.flat, "force_control.true_stiffness_N_m");
+    if (!truth) continue;
+    auto s = control_series(e->run, "rls_stiffness_N_m", e->run.folder);
     if (!s) continue;
     s->colour = series_colour(chart.series.size());
     chart.series.push_back(*s);
-    const auto truth = metric_number(e->run.flat, "force_control.true_stiffness_N_m");
     // One dashed line per distinct plate, in the colour of its first run.
     if (truth && true_values.insert(*truth).second) {
       truths.push_back(level_line("true " + format_number(*truth) + " N/m", *s, *truth, s->colour));

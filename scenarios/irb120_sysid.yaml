@@ -37,13 +37,14 @@ task:
       step_time_s: 0.5
 
 # Gains for this loop (SI: force error in N -> velocity along the tool axis in m/s), found by a
-# random search in this cell at 50 Hz with the noise and delay above (README, "Seed 2").
+# random search in this cell at 50 Hz with the noise and delay above, over seeds 1-5 for the
+# PID (README, "Seed 2").
 force_controller:
   type: pid
   max_velocity_m_s: 0.05
-  pid:                    # loop gain K dt P = 1818 * 0.02 * 0.0086 = 0.31 per sample
-    p: 0.0086             # (m/s)/N
-    i: 0.00013            # (m/s)/(N s)
+  pid:                    # loop gain K dt P = 1818 * 0.02 * 0.0077 = 0.28 per sample
+    p: 0.0077             # (m/s)/N
+    i: 0.000085           # (m/s)/(N s)
     d: 0.0                # m/N: a D term only slowed the search's best down
   impedance:
     omega_rad_s: 23       # closed-loop double pole at -23 rad/s (thesis: 5)

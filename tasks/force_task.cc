@@ -147,6 +147,7 @@ RunOutcome ForceTask::run(const RunOptions& options) {
   long tare_count = 0;
   int contact_readings = 0;
   std::optional<SafetyViolation> force_violation;
+  std::optional<double> interrupted_at_s;  // Ctrl-C: retract, then end as interrupted
   controllers::force::ForceControllerDiagnostics diag;
   double reference_N = kNaN;
   int qp_iterations = 0;
@@ -291,6 +292,12 @@ RunOutcome ForceTask::run(const RunOptions& options) {
                           "to {:.1f} mm above the surface",
                           force_violation->t_s, force_violation->message, cfg.retract_m * 1e3));
         }
+        if (interrupted_at_s) {
+          return finish(RunStatus::interrupted,
+                        fmt::format("interrupted at t={:.3f} s; retracted to {:.1f} mm above the "
+                                    "surface",
+                                    *interrupted_at_s, cfg.retract_m * 1e3));
+        }
         return finish(RunStatus::completed, "completed");
       }
     }
@@ -381,8 +388,20 @@ RunOutcome ForceTask::run(const RunOptions& options) {
       log->row(row);
     }
     if (options.progress) options.progress(t, options.duration_cap_s);
-    if (options.stop_requested && options.stop_requested->load()) {
-      return finish(RunStatus::interrupted, fmt::format("interrupted at t={:.3f} s", t));
+    if (options.stop_requested && options.stop_requested->load() && !interrupted_at_s) {
+      // Pressing on a fragile sensor, the safe stop lifts the tool first (as after a force
+      // stop); before the approach there is nothing to lift.
+      if (phase == ForcePhase::approach || phase == ForcePhase::force_control) {
+        interrupted_at_s = t;
+        s_ref_m = std::min(s_ref_m, x_meas_m);
+        retract_from_m =
+            std::isnan(metrics_.t_contact_s) ? s_ref_m : std::min(s_ref_m, x_contact_m);
+        enter(ForcePhase::retract);
+      } else if (phase != ForcePhase::retract) {
+        return finish(RunStatus::interrupted, fmt::format("interrupted at t={:.3f} s", t));
+      } else {
+        interrupted_at_s = t;
+      }
     }
     if (t >= options.duration_cap_s) {
       return finish(RunStatus::safety_stop,

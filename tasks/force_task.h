@@ -14,7 +14,8 @@
 // Safety, every cycle, as on hardware: the tared force above safety.max_tool_force_N stops the
 // controller and retracts (to retract_m above the surface, from wherever the pressed tool is),
 // then the run ends as a safety stop (exit code 3); other checks
-// (joint window, speed, tracking, singularity) hold the arm at once. Backend-agnostic: the rig
+// (joint window, speed, tracking, singularity) hold the arm at once. Ctrl-C while approaching or
+// pressing also retracts first, then ends as interrupted. Backend-agnostic: the rig
 // is all it sees; ground truth (the simulator's true force) is an optional probe for logs.
 #include <Eigen/Geometry>
 #include <atomic>

@@ -4,9 +4,13 @@
 // Heights and stiffnesses come from the MuJoCo model itself, not from the run's metrics.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <thread>
 #include <vector>
 
 #include "sim/world.h"
@@ -190,6 +194,47 @@ TEST(ForceRun, ForceStopEndsRetractMAboveTheContact) {
   RecordProperty("end_true_force_N", std::to_string(r.log.last("force_true_N")));
   EXPECT_GE(r.log.last("tip_z_m") - r.log.at(contact, "tip_z_m"), 0.002 - 0.1e-3);
   EXPECT_NEAR(r.log.last("force_true_N"), 0.0, 0.05);  // the probe is off the plate
+}
+
+TEST(ForceRun, CtrlCWhilePressingLiftsTheProbeThenStops) {
+  // A step held for an hour: interrupted while pressing, the safe stop lifts the probe off the
+  // sensor before it ends (exit 130), with the log on disk.
+  const fs::path dir = out_dir("force_sigint");
+  const std::string cmd = std::string(TESTBED_BINARY) + " run " +
+                          scenario("irb120_force_step.yaml") +
+                          " --no-render --set task.force.control_s=3600 --set duration_s=4000"
+                          " --out " +
+                          dir.string() + " > /dev/null 2>&1 & echo $!";
+  FILE* p = popen(cmd.c_str(), "r");
+  int pid = 0;
+  ASSERT_EQ(fscanf(p, "%d", &pid), 1);
+  pclose(p);
+  // At ~50x real time the probe is on the plate after ~0.1 s of wall time; the log is flushed
+  // every 100 rows, so wait for rows of the force_control phase (3) to show.
+  bool pressing = false;
+  for (int i = 0; i < 200 && !pressing; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (fs::exists(dir / "log.csv")) {
+      const Log partial = read_log(dir / "log.csv");
+      pressing = !partial.rows.empty() && partial.rows.back().size() == partial.column.size() &&
+                 partial.last("phase") == 3.0;
+    }
+  }
+  ASSERT_TRUE(pressing);
+  ASSERT_EQ(kill(pid, SIGINT), 0);
+  for (int i = 0; i < 200 && !fs::exists(dir / "metrics.json"); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ASSERT_TRUE(fs::exists(dir / "metrics.json"));
+  const nlohmann::json m = read_json(dir / "metrics.json");
+  EXPECT_EQ(m["outcome"]["status"], "interrupted");
+  const Log log = read_log(dir / "log.csv");
+  ASSERT_FALSE(log.rows.empty());
+  const size_t contact = row_at(log, m["force_control"]["t_contact_s"].get<double>());
+  EXPECT_EQ(log.last("phase"), 4.0);                 // it ended retracting
+  EXPECT_NEAR(log.last("force_true_N"), 0.0, 0.05);  // off the plate
+  EXPECT_GE(log.last("tip_z_m") - log.at(contact, "tip_z_m"), kRetractM - 1e-3);
 }
 
 TEST(ForceRun, NoSurfaceWithinTheApproachTravelIsASafetyStop) {
