@@ -46,6 +46,7 @@ fs::path resolve_model_path(const scenario::LoadedScenario& loaded) {
 sensing::SensorModelParams sensor_model_params(const scenario::SensorModelConfig& c) {
   sensing::SensorModelParams p;
   p.sample_rate_hz = c.sample_rate_hz;  // 0: the backend uses the control rate
+  p.gain = c.gain;
   p.bias_n = c.bias_N;
   p.noise_variance_n2 = c.noise_variance_N2;
   if (c.arduino_adc) p.adc = sensing::AdcParams::arduino();

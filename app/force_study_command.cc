@@ -8,11 +8,13 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <tuple>
+#include <utility>
 
 #include "app/run_command.h"
 #include "report/csv_table.h"
 #include "report/force_study.h"
 #include "report/identification_plots.h"
+#include "sensing/polynomial_calibration.h"
 #include "sysid/closed_loop_identification.h"
 
 namespace testbed::app {
@@ -55,6 +57,49 @@ std::vector<std::string> arx_model_overrides(const sysid::PolynomialModel& model
   return o;
 }
 
+// Two columns of a force run's log over its force_control phase (3).
+std::pair<std::vector<double>, std::vector<double>> force_control_rows(const report::CsvTable& log,
+                                                                       const std::string& a,
+                                                                       const std::string& b) {
+  const std::vector<double>& phase = log.column("phase");
+  const std::vector<double>& a_all = log.column(a);
+  const std::vector<double>& b_all = log.column(b);
+  std::pair<std::vector<double>, std::vector<double>> out;
+  for (size_t k = 0; k < log.rows(); ++k) {
+    if (phase[k] == 3.0) {
+      out.first.push_back(a_all[k]);
+      out.second.push_back(b_all[k]);
+    }
+  }
+  return out;
+}
+
+// Thesis 3.5 on the same record: the wrist sensor's readings (raw, as the sensor reports them)
+// fitted by least squares to the plate's load cell as the reference scale (its true reading: an
+// ideal scale), first degree as the thesis fitted its Arduino sensor. The fitted slope is the
+// inverse of the sensor's gain error; the offset holds its bias and the probe's weight.
+void write_calibration(const report::CsvTable& log, const fs::path& dir) {
+  const auto [raw, reference] = force_control_rows(log, "wrist_force_z_N", "plate_force_true_N");
+  const sensing::PolynomialCalibration fit = sensing::PolynomialCalibration::fit(raw, reference, 1);
+  const Eigen::VectorXd c = fit.power_coefficients();
+  const nlohmann::json j{{"sensor", "wrist"},
+                         {"reference", "plate load cell (true reading)"},
+                         {"degree", 1},
+                         {"samples", raw.size()},
+                         {"offset_N", c[0]},
+                         {"slope", c[1]},
+                         {"sensor_gain_estimate", 1.0 / c[1]},
+                         {"residual_rms_N", fit.fit_residual_rms_n()}};
+  std::ofstream(dir / "calibration.json") << j.dump(2) << "\n";
+  std::ofstream(dir / "summary.md", std::ios::app) << fmt::format(
+      "\n## Calibration (thesis 3.5)\n\nThe wrist sensor's readings against the plate's "
+      "load cell as the reference, {} samples, first degree: force = {:.4f} + {:.5f} "
+      "reading (the sensor's gain {:.4f}), residual {:.4f} N RMS.\n",
+      raw.size(), c[0], c[1], 1.0 / c[1], fit.fit_residual_rms_n());
+  fmt::print("calibration: wrist = {:.4f} x true force + offset (residual {:.4f} N RMS)\n",
+             1.0 / c[1], fit.fit_residual_rms_n());
+}
+
 int run_one(const ForceStudyRequest& request, const StudyRun& run, const fs::path& runs_dir) {
   RunRequest r;
   r.scenario_file = request.scenarios_dir / run.scenario;
@@ -82,7 +127,7 @@ int force_study_command(const ForceStudyRequest& request) {
 
   // 1. Identification experiment and order search.
   const StudyRun sysid_run{
-      "identification experiment", "sysid_random_steps", "irb120_sysid.yaml", {}};
+      "identification experiment", "sysid_random_steps", "irb120_sysid.yaml", {}, {}};
   if (const int rc = run_one(request, sysid_run, runs_dir); rc != kExitOk) {
     fmt::print(stderr, "error: the identification experiment ended with exit code {}\n", rc);
     return rc;
@@ -90,16 +135,7 @@ int force_study_command(const ForceStudyRequest& request) {
   std::vector<std::string> arx_overrides;
   try {
     const report::CsvTable log = report::CsvTable::read(runs_dir / sysid_run.folder / "log.csv");
-    const std::vector<double>& phase = log.column("phase");
-    const std::vector<double>& u_all = log.column("velocity_cmd_m_s");
-    const std::vector<double>& y_all = log.column("force_measured_N");
-    std::vector<double> u, y;
-    for (size_t k = 0; k < log.rows(); ++k) {
-      if (phase[k] == 3.0) {
-        u.push_back(u_all[k]);
-        y.push_back(y_all[k]);
-      }
-    }
+    const auto [u, y] = force_control_rows(log, "velocity_cmd_m_s", "force_measured_N");
     const Eigen::VectorXd U =
         Eigen::Map<const Eigen::VectorXd>(u.data(), static_cast<Eigen::Index>(u.size()));
     const Eigen::VectorXd Y =
@@ -118,6 +154,7 @@ int force_study_command(const ForceStudyRequest& request) {
     fmt::print("identification: {} samples, {} {} validation fit {:.1f} %, search {:.2f} s\n",
                u.size(), sysid::to_string(best.family), best.model.orders().to_string(),
                best.validation_fit.simulation_percent, search_s);
+    write_calibration(log, ident_dir);
   } catch (const std::exception& e) {
     fmt::print(stderr, "error: identification: {}\n", e.what());
     return kExitHardwareFault;
@@ -147,11 +184,12 @@ int force_study_command(const ForceStudyRequest& request) {
       const bool model_based = type == "lqg" || type == "mpc";
       if (identified_model && model_based) {
         // As the thesis: designed on the model identified from the cell's own data ...
-        g.runs.push_back({label + " (identified model)", prefix + type, scenario, with_arx(o)});
+        g.runs.push_back({label + " (identified model)", prefix + type, scenario, with_arx(o), {}});
         // ... and, beside it, on the physical model of the scenario (contact + servo lag).
-        g.runs.push_back({label + " (physical model)", prefix + type + "_physical", scenario, o});
+        g.runs.push_back(
+            {label + " (physical model)", prefix + type + "_physical", scenario, o, {}});
       } else {
-        g.runs.push_back({label, prefix + type, scenario, o});
+        g.runs.push_back({label, prefix + type, scenario, o, {}});
       }
     }
     return g;

@@ -67,6 +67,7 @@ struct ToolConfig {
 // top of the true force: bias, white noise, the Arduino's ADC, moving average, transport delay.
 struct SensorModelConfig {
   double sample_rate_hz = 0.0;  // 0: once per control cycle; at most the physics rate
+  double gain = 1.0;  // true sensitivity / the one its calibration assumes (a miscalibration)
   double bias_N = 0.0;
   double noise_variance_N2 = 0.0;  // the thesis simulates 0.01 N^2
   bool arduino_adc = false;        // the 10-bit ADC and calibration of thesis 3.5.2
@@ -75,6 +76,7 @@ struct SensorModelConfig {
   template <class V>
   void visit(V& v) {
     v.field("sample_rate_hz", sample_rate_hz, checks::in_range(0.0, 1e6));
+    v.field("gain", gain, checks::in_range(0.1, 10.0));
     v.field("bias_N", bias_N, checks::in_range(-1e3, 1e3));
     v.field("noise_variance_N2", noise_variance_N2, checks::in_range(0.0, 100.0));
     v.field("arduino_adc", arduino_adc);

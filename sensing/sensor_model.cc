@@ -44,6 +44,7 @@ void validate(const SensorModelParams& p) {
           "sample_rate_hz (" + std::to_string(p.sample_rate_hz) +
               ") must not exceed update_rate_hz (" + std::to_string(p.update_rate_hz) + ")");
   require(std::isfinite(p.bias_n), "bias_n must be finite");
+  require(std::isfinite(p.gain) && p.gain > 0.0, "gain must be finite and > 0");
   require(std::isfinite(p.noise_variance_n2) && p.noise_variance_n2 >= 0.0,
           "noise_variance_n2 must be finite and >= 0, got " + std::to_string(p.noise_variance_n2));
   require(p.filter_window_samples >= 1,
@@ -93,7 +94,7 @@ double SensorModel::standard_normal() {
 }
 
 double SensorModel::sample(double true_force_n) {
-  double x_n = true_force_n + params_.bias_n;
+  double x_n = params_.gain * true_force_n + params_.bias_n;
   if (noise_stddev_n_ > 0.0) x_n += noise_stddev_n_ * standard_normal();
 
   double q_n = x_n;

@@ -6,7 +6,7 @@
 // when phi >= 1, and always on the first call) and holds its last output between samples. At
 // sensor sample k, with true force f_k (the caller's value at that update):
 //
-//   x_k = f_k + bias_n + w_k,             w_k ~ N(0, noise_variance_n2)       (white, Gaussian)
+//   x_k = gain f_k + bias_n + w_k,        w_k ~ N(0, noise_variance_n2)       (white, Gaussian)
 //   c_k = clamp(round(zero_force_counts + counts_per_newton * x_k), 0, 2^bits - 1)   (ADC)
 //   q_k = (c_k - zero_force_counts) / counts_per_newton                     (calibration)
 //   a_k = (1 / W) * sum_{j=0}^{W-1} q_{k-j},  W = filter_window_samples   (moving average)
@@ -63,6 +63,7 @@ struct AdcParams {
 struct SensorModelParams {
   double update_rate_hz = 1000.0;  // rate of step() calls
   double sample_rate_hz = 1000.0;  // sensor sample rate, 0 < sample_rate_hz <= update_rate_hz
+  double gain = 1.0;               // sensitivity against the calibration the reading assumes (> 0)
   double bias_n = 0.0;
   double noise_variance_n2 = 0.0;  // >= 0; the thesis simulates 0.01
   AdcParams adc;

@@ -74,6 +74,19 @@ TEST(ForceStudy, OneCommandIdentifiesRunsEveryControllerAndReports) {
     EXPECT_NEAR(ramp_slope(family, u), k_N_m * dt_s * u, 0.10 * k_N_m * dt_s * u);
   }
 
+  // The wrist sensor of the identification run is miscalibrated on purpose
+  // (scenarios/irb120_sysid.yaml: gain 1.08, bias 0.3 N); fitted against the plate as the
+  // reference, the gain comes back, and the offset is the probe's weight (it hangs below the
+  // sensor, from the model's bodies) less the bias seen through the gain.
+  const nlohmann::json cal = read_json(dir / "identification/calibration.json");
+  EXPECT_NEAR(cal["sensor_gain_estimate"].get<double>(), 1.08, 0.01 * 1.08);
+  const sim::World world(fs::path(TESTBED_SOURCE_DIR) / "models/irb120_fingerprint.xml");
+  const double probe_weight_N = (world.model()->body_mass[world.id(mjOBJ_BODY, "probe_holder")] +
+                                 world.model()->body_mass[world.id(mjOBJ_BODY, "probe_tip")]) *
+                                -world.model()->opt.gravity[2];
+  EXPECT_NEAR(cal["offset_N"].get<double>(), probe_weight_N - 0.3 / 1.08, 0.03);
+  EXPECT_LT(cal["residual_rms_N"].get<double>(), 0.15);  // the sensor's noise is 0.1 N
+
   // Every controller holds 5 N at the end of the 50 Hz step, and the RLS estimate is the
   // series stiffness within 5 %.
   for (const char* c : {"pid", "impedance_rls", "lqg", "mpc"}) {

@@ -30,6 +30,16 @@ void expect_invalid(const SensorModelParams& params, const std::string& name) {
   }
 }
 
+TEST(SensorModel, GainAndBiasMakeAnAffineMiscalibration) {
+  SensorModelParams p;
+  p.gain = 1.08;
+  p.bias_n = 0.3;
+  SensorModel model(p);
+  for (double f : {0.0, 2.0, 5.5, -1.0}) EXPECT_DOUBLE_EQ(model.step(f), 1.08 * f + 0.3);
+  p.gain = 0.0;
+  expect_invalid(p, "gain");
+}
+
 TEST(SensorModel, NoiseVarianceMatchesTheSettingOver20000Samples) {
   SensorModelParams params;
   params.noise_variance_n2 = kThesisNoiseVarianceN2;
