@@ -42,6 +42,24 @@ class MotionHistory {
 
 }  // namespace
 
+void record_control_update(ForceRunMetrics& metrics, double t_s, double reference_N,
+                           double measured_N, double true_N, double velocity_m_s,
+                           const controllers::force::ForceControllerDiagnostics& diag,
+                           double solve_us) {
+  metrics.solve_time_sum_us += solve_us;
+  metrics.solve_time_max_us = std::max(metrics.solve_time_max_us, solve_us);
+  ++metrics.solve_count;
+  if (!diag.qp_converged) ++metrics.qp_not_converged;
+  ForceTrace& tr = metrics.trace;
+  tr.t_s.push_back(t_s);
+  tr.reference_N.push_back(reference_N);
+  tr.measured_N.push_back(measured_N);
+  tr.true_N.push_back(true_N);
+  tr.velocity_m_s.push_back(velocity_m_s);
+  tr.stiffness_estimate_N_m.push_back(diag.stiffness_estimate_N_m);
+  tr.damping_estimate_N_s_m.push_back(diag.damping_estimate_N_s_m);
+}
+
 const char* to_string(ForcePhase p) {
   switch (p) {
     case ForcePhase::move_home:
@@ -264,21 +282,10 @@ RunOutcome ForceTask::run(const RunOptions& options) {
         const double us =
             std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
                 .count();
-        metrics_.solve_time_sum_us += us;
-        metrics_.solve_time_max_us = std::max(metrics_.solve_time_max_us, us);
-        ++metrics_.solve_count;
         diag = controller_->diagnostics();
         qp_iterations = diag.qp_iterations;
-        if (!diag.qp_converged) ++metrics_.qp_not_converged;
         u_m_s = cmd.velocity_m_s;
-        ForceTrace& tr = metrics_.trace;
-        tr.t_s.push_back(t_control);
-        tr.reference_N.push_back(reference_N);
-        tr.measured_N.push_back(force_N);
-        tr.true_N.push_back(true_N);
-        tr.velocity_m_s.push_back(u_m_s);
-        tr.stiffness_estimate_N_m.push_back(diag.stiffness_estimate_N_m);
-        tr.damping_estimate_N_s_m.push_back(diag.damping_estimate_N_s_m);
+        record_control_update(metrics_, t_control, reference_N, force_N, true_N, u_m_s, diag, us);
       }
     }
     if (phase == ForcePhase::retract) {

@@ -72,6 +72,13 @@ struct ForceRunMetrics {
   ForceTrace trace;
 };
 
+// One controller update of the force_control phase, on any plant: the solve-time statistics, the
+// QP's convergence and the trace sample (t_s since force control began).
+void record_control_update(ForceRunMetrics& metrics, double t_s, double reference_N,
+                           double measured_N, double true_N, double velocity_m_s,
+                           const controllers::force::ForceControllerDiagnostics& diag,
+                           double solve_us);
+
 struct ForceTaskSettings {
   scenario::ForceTaskConfig config;
   Eigen::VectorXd home_q_rad;

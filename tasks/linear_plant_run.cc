@@ -111,20 +111,9 @@ LinearPlantOutcome run_linear_plant(const controllers::force::DiscreteModel& pla
     position_cmd_m += u_m_s * dt_s;
 
     ++metrics.cycles;
-    metrics.solve_time_sum_us += us;
-    metrics.solve_time_max_us = std::max(metrics.solve_time_max_us, us);
-    ++metrics.solve_count;
-    if (!diag.qp_converged) ++metrics.qp_not_converged;
     metrics.force_max_measured_N = std::max(metrics.force_max_measured_N, measured_N);
     raise_max_true(true_N);
-    ForceTrace& tr = metrics.trace;
-    tr.t_s.push_back(t);
-    tr.reference_N.push_back(reference_N);
-    tr.measured_N.push_back(measured_N);
-    tr.true_N.push_back(true_N);
-    tr.velocity_m_s.push_back(u_m_s);
-    tr.stiffness_estimate_N_m.push_back(diag.stiffness_estimate_N_m);
-    tr.damping_estimate_N_s_m.push_back(diag.damping_estimate_N_s_m);
+    record_control_update(metrics, t, reference_N, measured_N, true_N, u_m_s, diag, us);
 
     if (log) {
       // The first 12 columns of force_log_columns(); the rest are the robot's and stay NaN.
