@@ -60,7 +60,22 @@ Cell make_cell(const scenario::LoadedScenario& loaded) {
   Cell cell{s.cell == "irb120_fingerprint" ? kinematics::irb120_spec() : kinematics::ur5_spec(),
             resolve_model_path(loaded),
             {},
-            s.cell == "irb120_fingerprint" ? "fp_sensor_0" : "paper_center"};
+            s.cell == "irb120_fingerprint" ? "fp_sensor_0" : "paper_center",
+            {},
+            {},
+            {},
+            {}};
+  if (s.cell == "irb120_fingerprint") {
+    cell.tool_joint = "probe_rubber";
+    cell.tool_tip_site = "probe_tip";
+    cell.tool_body = "probe_tip";
+    cell.force_sensors = {"tool_force", "plate", "wrist"};
+  } else {
+    cell.tool_joint = "pen_slide";
+    cell.tool_tip_site = "pen_tip";
+    cell.tool_body = "pen";
+    cell.force_sensors = {"tool_force"};
+  }
   hal::sim::SimCellSpec& spec = cell.sim_spec;
   spec.model_path = cell.model_path;
   spec.arm_joints = cell.robot.joint_names;
@@ -70,12 +85,16 @@ Cell make_cell(const scenario::LoadedScenario& loaded) {
   if (s.cell == "irb120_fingerprint") {
     spec.plate_load_cell_joint = "plate_load_cell";
     spec.wrist_force_sensor = "wrist_force";
-    spec.plate_sensor = sensor_model_params(s.sensors.plate);
-    spec.wrist_sensor = sensor_model_params(s.sensors.wrist);
+    spec.plate_sensor = sensor_model_params(s.world.sensors.plate);
+    spec.wrist_sensor = sensor_model_params(s.world.sensors.wrist);
     spec.sensor_seed = static_cast<std::uint32_t>(s.seed) * 1000u + 7u;
     spec.joint_springs = {
-        {"probe_rubber", s.surface.probe_stiffness_N_m, s.surface.probe_damping_N_s_m, false},
-        {"plate_load_cell", s.surface.plate_stiffness_N_m, 0.0, true}};
+        {"probe_rubber", s.world.tool.stiffness_N_m, s.world.tool.damping_N_s_m, false},
+        {"plate_load_cell", s.world.plate.stiffness_N_m, s.world.plate.damping_N_s_m, true}};
+  } else {
+    // The pen keeps its preload (its springref scales with 1/k).
+    spec.joint_springs = {{"pen_slide", s.world.tool.stiffness_N_m, s.world.tool.damping_N_s_m,
+                           true}};
   }
   return cell;
 }

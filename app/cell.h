@@ -3,6 +3,7 @@
 // devices. The one place that knows both the scenario names and the model names.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "hal/sim/sim_backend.h"
 #include "kinematics/robots.h"
@@ -16,6 +17,9 @@ struct Cell {
   std::filesystem::path model_path;
   hal::sim::SimCellSpec sim_spec;
   std::string paper_or_surface_site;  // where the work surface is, for checks against the model
+  // The tool in the model: its spring joint, the site at its tip at rest, its moving body.
+  std::string tool_joint, tool_tip_site, tool_body;
+  std::vector<std::string> force_sensors;  // the cell's sensor devices (devices: names)
 };
 
 // Finds the model file: the scenario's `model:` (relative to the scenario file, then the

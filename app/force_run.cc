@@ -47,7 +47,7 @@ ForceRunResult run_force_task(PreparedRun& run, const tasks::RunOptions& options
   tasks::ForceReferenceProfile reference(f.reference, s.control.rate_hz, f.control_s,
                                          static_cast<std::uint32_t>(s.seed) + 11u);
   const scenario::SensorModelConfig& sensor =
-      f.sensor == "plate" ? s.sensors.plate : s.sensors.wrist;
+      f.sensor == "plate" ? s.world.sensors.plate : s.world.sensors.wrist;
   ForceRunResult result;
   tasks::ForceRunMetrics linear_metrics;
   const tasks::ForceRunMetrics* metrics = &linear_metrics;
@@ -86,6 +86,7 @@ ForceRunResult run_force_task(PreparedRun& run, const tasks::RunOptions& options
         run.rig(), run.cell.robot, run.tool, tasks::make_pose_tracker(s, run.cell.robot, run.tool),
         safety, tasks::make_force_controller(s.force_controller, dt), reference, settings, truth);
     result.outcome = task->run(options);
+    result.loop = task->loop_stats();
     metrics = &task->metrics();
   }
   const tasks::ForceRunMetrics& m = *metrics;

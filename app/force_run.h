@@ -14,12 +14,13 @@ struct ForceRunResult {
   double t_end_s = 0.0;
   nlohmann::json force_control;  // the metrics.json "force_control" section
   std::vector<tasks::PhaseRecord> phases;
+  tasks::LoopStats loop;  // the control loop's timing (the linear plant has none)
 };
 
 ForceRunResult run_force_task(PreparedRun& run, const tasks::RunOptions& options);
 
 // The contact's true stiffness and damping in the sim (probe in series with the plate's load
-// cell, low-frequency limit), read off the model as loaded and changed by `surface`.
+// cell, low-frequency limit), read off the model as loaded and changed by `world`.
 struct ContactTruth {
   double stiffness_N_m = 0.0;
   double damping_N_s_m = 0.0;

@@ -199,15 +199,15 @@ int force_study_command(const ForceStudyRequest& request) {
                          "irb120_force_step.yaml", {}, true));
   groups.push_back(group("Step 0 -> 5 N at 50 Hz, sensor noise off (the deterministic response)",
                          "step50_quiet_", "irb120_force_step.yaml",
-                         {"sensors.plate.noise_variance_N2=0"}, false));
+                         {"world.sensors.plate.noise_variance_N2=0"}, false));
   groups.push_back(group("Step 0 -> 5 N at 250 Hz (ABB EGM rate)", "step250_",
                          "irb120_force_step_250hz.yaml", {}, false));
   groups.push_back(group("0.1 Hz square wave, 5 N amplitude, 50 Hz", "square50_",
                          "irb120_force_square.yaml", {}, false));
   groups.push_back(group("Soft contact: probe 550 N/m (series 535 N/m), same gains", "soft50_",
-                         "irb120_force_step.yaml", {"surface.probe_stiffness_N_m=550"}, false));
+                         "irb120_force_step.yaml", {"world.tool.stiffness_N_m=550"}, false));
   groups.push_back(group("Stiff contact: probe 9000 N/m (series 6207 N/m), same gains", "stiff50_",
-                         "irb120_force_step.yaml", {"surface.probe_stiffness_N_m=9000"}, false));
+                         "irb120_force_step.yaml", {"world.tool.stiffness_N_m=9000"}, false));
   groups.push_back(
       group("As the thesis simulated: on its identified model (eq. 4.1), 50 Hz, noise "
             "0.01 N^2 (model units, not m/s)",

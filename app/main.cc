@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "app/backends_command.h"
 #include "app/force_study_command.h"
 #include "app/run_command.h"
 
@@ -58,6 +59,9 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   study_cmd->add_option("--out", study.out_dir, "Output folder (default: renders/force_study)");
 
+  CLI::App* backends_cmd = cli.add_subcommand(
+      "backends", "List the HAL backends a scenario's devices can use, with their keys");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -70,5 +74,6 @@ int main(int argc, char** argv) {
   if (*report_cmd) return report_command(report_dir);
   if (*compare_cmd) return compare_command(compare_dirs, compare_out);
   if (*study_cmd) return force_study_command(study);
+  if (*backends_cmd) return backends_command();
   return kExitBadInput;
 }

@@ -15,6 +15,11 @@ nlohmann::json make_metrics_json(const scenario::Scenario& s, const tasks::RunOu
       {"cell", s.cell},
       {"seed", s.seed},
       {"backend", s.devices.arm.backend},
+      {"backends",
+       {{"arm", s.devices.arm.backend},
+        {"tool_force", s.devices.tool_force.backend},
+        {"plate", s.devices.plate.backend},
+        {"wrist", s.devices.wrist.backend}}},
       {"outcome",
        {{"status", tasks::to_string(outcome.status)},
         {"message", outcome.message},
@@ -62,6 +67,23 @@ nlohmann::json make_metrics_json(const scenario::Scenario& s, const tasks::RunOu
                    {"perimeter_error_mm", ink.length_m * 1e3 - 4 * side_mm}};
   }
   return j;
+}
+
+void add_loop_json(nlohmann::json& metrics, const tasks::LoopStats& loop) {
+  nlohmann::json& run = metrics["run"];
+  run["real_time"] = loop.real_time;
+  run["missed_cycles"] = loop.missed_cycles;
+  run["late_cycles"] = loop.late_cycles;
+  run["cycle_period_s"] = {{"nominal", loop.period_s},
+                           {"mean", loop.dt_mean_s},
+                           {"p99", loop.dt_p99_s},
+                           {"max", loop.dt_max_s}};
+  run["cycle_compute_s"] = {{"p99", loop.compute_p99_s}, {"max", loop.compute_max_s}};
+  run["log_queue"] = {{"capacity_rows", loop.log_queue.capacity_rows},
+                      {"high_water_rows", loop.log_queue.high_water_rows},
+                      {"full_events", loop.log_queue.full_events},
+                      {"dropped_rows", loop.log_queue.dropped_rows},
+                      {"rows_written", loop.log_queue.rows_written}};
 }
 
 nlohmann::json make_lines_json(const tasks::TwoLinesMetrics& m, const tasks::LinesTarget& target) {

@@ -14,6 +14,10 @@ nlohmann::json make_metrics_json(const scenario::Scenario& s, const tasks::RunOu
                                  const tasks::RunMetrics& run, const tasks::InkMetrics& ink,
                                  double wall_time_s);
 
+// The control loop's own figures (metrics.json run.*): missed and late cycles, the measured
+// cycle period and compute time, the log writer's queue.
+void add_loop_json(nlohmann::json& metrics, const tasks::LoopStats& loop);
+
 // The lines task measured from the ink (mm, degrees), with the seed's targets beside them.
 nlohmann::json make_lines_json(const tasks::TwoLinesMetrics& m, const tasks::LinesTarget& target);
 

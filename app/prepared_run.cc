@@ -103,8 +103,9 @@ void check_force_task(const PreparedRun& run) {
         fmt::format("{} s is less than two control periods at {} Hz", f.tare_s, s.control.rate_hz));
   }
   const double physics_hz = physics_rate_hz(s, run.cell.model_path);
-  for (const auto& [key, sensor] : {std::pair{"sensors.plate.sample_rate_hz", &s.sensors.plate},
-                                    std::pair{"sensors.wrist.sample_rate_hz", &s.sensors.wrist}}) {
+  for (const auto& [key, sensor] :
+       {std::pair{"world.sensors.plate.sample_rate_hz", &s.world.sensors.plate},
+        std::pair{"world.sensors.wrist.sample_rate_hz", &s.world.sensors.wrist}}) {
     if (sensor->sample_rate_hz > physics_hz + 1e-9) {
       throw ScenarioError(src.where(key), key,
                           fmt::format("{} Hz is above the physics rate {} Hz (the sim cannot "
@@ -125,6 +126,74 @@ void check_force_task(const PreparedRun& run) {
   }
 }
 
+// The robot side's tool (tool:, the belief) against the simulated one (the model with world:).
+std::vector<BeliefDifference> compare_tool_with_world(const PreparedRun& run,
+                                                      const sim::World& world) {
+  const auto& s = run.scenario();
+  const auto& src = run.loaded.sources;
+  const mjModel* m = world.model();
+  const int j = world.id(mjOBJ_JOINT, run.cell.tool_joint);
+  const double k_N_m = m->jnt_stiffness[j];
+  const double preload_N = -k_N_m * m->qpos_spring[m->jnt_qposadr[j]];
+  const double travel_m = m->jnt_range[2 * j + 1];
+  const double mass_kg = m->body_mass[world.id(mjOBJ_BODY, run.cell.tool_body)];
+  // The model's tip at rest in the flange frame (the tool joints rest at q = 0 at the keyframe).
+  const Eigen::Vector3d tip_world =
+      (world.site_pose_W("tool0").inverse() * world.site_pose_W(run.cell.tool_tip_site))
+          .translation();
+  const Eigen::Vector3d tip_belief(s.tool.tip_offset_m[0], s.tool.tip_offset_m[1],
+                                   s.tool.tip_offset_m[2]);
+  const double tip_error_m = (tip_belief - tip_world).norm();
+  // Millimetre resolution of micrometres: the model's float sums leave 1e-22 where 0 is meant.
+  const auto vec = [](const Eigen::Vector3d& v) {
+    const auto r = [](double x) { return std::abs(x) < 1e-9 ? 0.0 : x; };
+    return fmt::format("[{:.4g}, {:.4g}, {:.4g}] m", r(v.x()), r(v.y()), r(v.z()));
+  };
+  if (tip_error_m > travel_m) {
+    throw ScenarioError(
+        src.where("tool.tip_offset_m"), "tool.tip_offset_m",
+        fmt::format("{} puts the tip {:.1f} mm from the model's tool tip ({} from tool0), more "
+                    "than the tool's travel ({:.1f} mm): the tool would never touch, or be "
+                    "crushed",
+                    vec(tip_belief), tip_error_m * 1e3, vec(tip_world), travel_m * 1e3));
+  }
+  std::vector<BeliefDifference> d;
+  const auto differs = [](double a, double b) { return std::abs(a - b) > 1e-9 * (1 + std::abs(b)); };
+  if (tip_error_m > 1e-9) d.push_back({"tool.tip_offset_m", vec(tip_belief), vec(tip_world)});
+  if (differs(s.tool.spring_stiffness_N_m, k_N_m)) {
+    d.push_back({"tool.spring_stiffness_N_m", fmt::format("{} N/m", s.tool.spring_stiffness_N_m),
+                 fmt::format("{} N/m", k_N_m)});
+  }
+  if (differs(s.tool.spring_preload_N, preload_N)) {
+    d.push_back({"tool.spring_preload_N", fmt::format("{} N", s.tool.spring_preload_N),
+                 fmt::format("{:.6g} N", preload_N)});
+  }
+  if (differs(s.tool.travel_m, travel_m)) {
+    d.push_back({"tool.travel_m", fmt::format("{} m", s.tool.travel_m),
+                 fmt::format("{} m", travel_m)});
+  }
+  if (differs(s.tool.tip_mass_kg, mass_kg)) {
+    d.push_back({"tool.tip_mass_kg", fmt::format("{} kg", s.tool.tip_mass_kg),
+                 fmt::format("{} kg", mass_kg)});
+  }
+  return d;
+}
+
+// world: and physics: describe the simulation; with no simulated device they would configure
+// nothing, so giving one is an error rather than a key that silently does nothing.
+void check_sim_only_keys(const PreparedRun& run) {
+  const auto& s = run.scenario();
+  if (s.devices.arm.backend == "sim") return;
+  for (const char* section : {"world", "physics"}) {
+    if (const auto key = run.loaded.sources.first_given_under(section)) {
+      throw ScenarioError(run.loaded.sources.where(*key), *key,
+                          fmt::format("sim only (it configures the simulated world), and the arm "
+                                      "is on backend '{}': remove it or run the arm in sim",
+                                      s.devices.arm.backend));
+    }
+  }
+}
+
 }  // namespace
 
 PreparedRun prepare_run(const std::filesystem::path& scenario_file,
@@ -134,20 +203,34 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
   PreparedRun run{std::move(loaded), std::move(cell), {}, {}, {}, {}, {}, {}};
   const auto& s = run.scenario();
   const auto& src = run.loaded.sources;
-  if (s.devices.arm.backend != s.devices.tool_force.backend) {
-    throw ScenarioError(src.where("devices.tool_force.backend"), "devices.tool_force.backend",
-                        fmt::format("'{}' with an arm on '{}': mixing backends in one rig comes "
-                                    "with the hardware backends",
-                                    s.devices.tool_force.backend, s.devices.arm.backend));
+
+  hal::backends::CellContext context;
+  context.cell = s.cell;
+  context.arm_info = {run.cell.robot.joint_names, run.cell.robot.q_min_rad,
+                      run.cell.robot.q_max_rad, run.cell.robot.max_joint_speed_rad_s};
+  context.control_period_s = 1.0 / s.control.rate_hz;
+  context.watchdog_periods = s.control.watchdog_periods;
+  context.flange_pose = [chain = run.cell.robot.chain](const Eigen::VectorXd& q) {
+    return chain.flange_pose(q);
+  };
+  context.sim_spec = run.cell.sim_spec;
+  context.force_sensors = run.cell.force_sensors;
+  try {
+    hal::backends::check_devices(s.devices, context);
+  } catch (const hal::backends::BackendConfigError& e) {
+    throw ScenarioError(src.where(e.key()), e.key(), e.what());
   }
+  check_sim_only_keys(run);
 
   if (s.task.type == "force_control") check_force_task(run);
 
   // The model is loaded for every backend: it holds the home keyframe and the cameras.
   std::unique_ptr<sim::World> model_only;
+  hal::backends::AssembledRig assembled;
   try {
     if (s.devices.arm.backend == "sim") {
-      run.sim = std::make_unique<hal::sim::SimBackend>(run.cell.sim_spec);
+      assembled = hal::backends::assemble_rig(s.devices, context);
+      run.sim = assembled.sim;
     } else {
       model_only = std::make_unique<sim::World>(run.cell.model_path);
     }
@@ -157,6 +240,7 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
   }
   const sim::World& world = run.sim ? run.sim->world() : *model_only;
   check_against_model(run, world, render);
+  if (run.sim) run.belief_differences = compare_tool_with_world(run, world);
 
   run.tool = tasks::ToolModel::from(s.tool);
   if (s.task.home_q_rad.empty()) {
@@ -197,22 +281,20 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
     throw ScenarioError(src.where("controller"), "controller", e.what());
   }
 
-  if (run.sim) {
-    if (s.task.type == "parallel_lines" && s.task.lines.teach_in_freedrive) {
-      throw ScenarioError(src.where("task.lines.teach_in_freedrive"),
-                          "task.lines.teach_in_freedrive",
-                          "the sim arm backend has no freedrive; give the taught points "
-                          "(start_on_paper_m/end_on_paper_m or start_q_rad/end_q_rad)");
-    }
-    run.sim_rig = run.sim->make_rig();
-  } else {
-    const Eigen::VectorXd q0 = keyframe_joints(world, run.cell.robot.joint_names);
-    run.mock =
-        hal::mock::make_mock_rig({run.cell.robot.joint_names, run.cell.robot.q_min_rad,
-                                  run.cell.robot.q_max_rad, run.cell.robot.max_joint_speed_rad_s},
-                                 q0, 1.0 / s.control.rate_hz);
-    run.mock.arm->set_tool_pose_source(
-        [chain = run.cell.robot.chain](const Eigen::VectorXd& q) { return chain.flange_pose(q); });
+  if (!run.sim) {
+    // Arms without a model of their own start where the model's home keyframe stands.
+    context.q_initial_rad = keyframe_joints(world, run.cell.robot.joint_names);
+    assembled = hal::backends::assemble_rig(s.devices, context);
+  }
+  run.rig_ = std::move(assembled.rig);
+  if (s.task.type == "parallel_lines" && s.task.lines.teach_in_freedrive &&
+      !run.rig().arm().supports_freedrive()) {
+    throw ScenarioError(src.where("task.lines.teach_in_freedrive"),
+                        "task.lines.teach_in_freedrive",
+                        fmt::format("the arm's backend '{}' has no freedrive; give the taught "
+                                    "points (start_on_paper_m/end_on_paper_m or "
+                                    "start_q_rad/end_q_rad)",
+                                    s.devices.arm.backend));
   }
   return run;
 }

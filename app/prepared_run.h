@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "app/cell.h"
-#include "hal/mock/mock_backend.h"
+#include "hal/backends/backend_registry.h"
 #include "hal/sim/sim_backend.h"
 #include "scenario/loader.h"
 #include "tasks/motion_plan.h"
@@ -14,17 +14,24 @@
 
 namespace testbed::app {
 
+// Where the robot side's tool (the scenario's tool:, the belief) differs from the simulated
+// world's (the model, with world:): allowed, printed at the start and kept in metrics.json.
+struct BeliefDifference {
+  std::string key;  // tool.<key>
+  std::string belief, world;
+};
+
 struct PreparedRun {
   scenario::LoadedScenario loaded;
   Cell cell;
-  std::unique_ptr<hal::sim::SimBackend> sim;  // set when the backend is sim
-  hal::mock::MockRig mock;                    // set when the backend is mock
-  std::unique_ptr<hal::Rig> sim_rig;
+  std::unique_ptr<hal::Rig> rig_;
+  std::shared_ptr<hal::sim::SimBackend> sim;  // set when the arm is simulated
   tasks::ToolModel tool;
   Eigen::VectorXd home_q_rad;
   tasks::MotionPlan plan;
+  std::vector<BeliefDifference> belief_differences;
 
-  hal::Rig& rig() { return sim ? *sim_rig : *mock.rig; }
+  hal::Rig& rig() { return *rig_; }
   const scenario::Scenario& scenario() const { return loaded.scenario; }
 };
 

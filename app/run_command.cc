@@ -144,6 +144,12 @@ int run_command(const RunRequest& request) {
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
 
+  for (const BeliefDifference& d : run.belief_differences) {
+    fmt::print("note: {} = {} (what the robot side is told) differs from the simulated tool's {}\n",
+               d.key, d.belief, d.world);
+  }
+  options.watchdog_periods = s.control.watchdog_periods;
+
   if (const auto failed = teach_and_replan(run)) return *failed;
 
   nlohmann::json metrics;
@@ -171,11 +177,19 @@ int run_command(const RunRequest& request) {
     metrics.erase("tracking");
     metrics["force"] = {{"tool_force_max_N", force.force_control["force_max_measured_N"]}};
     metrics["force_control"] = force.force_control;
+    if (s.task.force.plant == "cell") add_loop_json(metrics, force.loop);
   } else {
     const tasks::SafetyMonitor safety(s.safety, run.cell.robot,
                                       drawing ? s.paper.center_m[2] : -1e9, s.tool.travel_m);
+    // A drawing must touch the paper: at every pen-down, near where the paper should be.
+    std::optional<tasks::ContactCheck> contact;
+    if (drawing && s.task.type != "hold") {
+      contact = tasks::ContactCheck{s.paper.center_m[2], 0.05,
+                                    s.safety.contact_height_tolerance_m};
+    }
     tasks::TaskRunner runner(run.rig(), run.cell.robot, run.tool,
-                             tasks::make_pose_tracker(s, run.cell.robot, run.tool), safety, &ink);
+                             tasks::make_pose_tracker(s, run.cell.robot, run.tool), safety, &ink,
+                             contact);
     try {
       outcome = runner.run(run.plan, options);
     } catch (const std::exception& e) {
@@ -189,6 +203,10 @@ int run_command(const RunRequest& request) {
     metrics = make_metrics_json(
         s, outcome, runner.metrics(), ink_metrics,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+    add_loop_json(metrics, runner.loop_stats());
+    metrics["tracking"]["pen_downs_checked"] = runner.metrics().pen_downs_checked;
+    metrics["tracking"]["contact_height_error_max_mm"] =
+        runner.metrics().contact_height_error_max_m * 1e3;
     if (run.plan.lines) {
       try {
         metrics["lines"] = make_lines_json(
@@ -199,6 +217,13 @@ int run_command(const RunRequest& request) {
         metrics["lines"] = {{"error", e.what()}};  // e.g. a run stopped before line 2
       }
     }
+  }
+  if (!run.belief_differences.empty()) {
+    nlohmann::json d = nlohmann::json::array();
+    for (const BeliefDifference& b : run.belief_differences) {
+      d.push_back({{"key", b.key}, {"belief", b.belief}, {"world", b.world}});
+    }
+    metrics["tool_belief_vs_world"] = d;
   }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);

@@ -53,6 +53,17 @@ Result Device::deactivate() {
   return r;
 }
 
+Result Device::cleanup() {
+  if (state_ == LifecycleState::unconfigured) return Result::ok();
+  if (state_ == LifecycleState::active) {
+    if (Result r = deactivate(); !r) last_error_ = r.message;
+  }
+  Result r = on_cleanup();
+  state_ = LifecycleState::unconfigured;
+  if (!r) last_error_ = r.message;
+  return r;
+}
+
 Result Device::enter_fault(Result error) {
   state_ = LifecycleState::fault;
   last_error_ = error.message;

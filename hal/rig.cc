@@ -1,5 +1,7 @@
 #include "hal/rig.h"
 
+#include <fmt/format.h>
+
 namespace testbed::hal {
 
 std::vector<Device*> Rig::devices() {
@@ -9,18 +11,44 @@ std::vector<Device*> Rig::devices() {
   return all;
 }
 
-Result Rig::start() {
-  for (Device* d : devices()) {
-    if (d->state() == LifecycleState::unconfigured) {
-      if (Result r = d->configure(); !r) return r;
+void Rig::set_backend_name(std::string device, std::string backend) {
+  for (auto& [d, b] : backend_names_) {
+    if (d == device) {
+      b = std::move(backend);
+      return;
     }
   }
+  backend_names_.emplace_back(std::move(device), std::move(backend));
+}
+
+std::string Rig::describe(const Device& device) const {
+  for (const auto& [d, b] : backend_names_) {
+    if (d == device.name()) return fmt::format("{} ({})", device.name(), b);
+  }
+  return device.name();
+}
+
+Result Rig::start() {
+  std::vector<Device*> configured_here, activated_here;
+  const auto undo = [&] {
+    for (auto it = activated_here.rbegin(); it != activated_here.rend(); ++it) (*it)->deactivate();
+    for (auto it = configured_here.rbegin(); it != configured_here.rend(); ++it) (*it)->cleanup();
+  };
   for (Device* d : devices()) {
-    if (d->state() == LifecycleState::active) continue;  // started already (e.g. for teaching)
-    if (Result r = d->activate(); !r) {
-      stop();
-      return r;
+    if (d->state() != LifecycleState::unconfigured) continue;  // started already (teaching)
+    if (Result r = d->configure(); !r) {
+      undo();
+      return Result::error(r.kind, fmt::format("{}: configure failed: {}", describe(*d), r.message));
     }
+    configured_here.push_back(d);
+  }
+  for (Device* d : devices()) {
+    if (d->state() == LifecycleState::active) continue;
+    if (Result r = d->activate(); !r) {
+      undo();
+      return Result::error(r.kind, fmt::format("{}: activate failed: {}", describe(*d), r.message));
+    }
+    activated_here.push_back(d);
   }
   return Result::ok();
 }
@@ -33,7 +61,10 @@ Result Rig::stop() {
     if (arm_->read(s)) {
       ArmCommand hold{s.q_rad, Eigen::VectorXd::Zero(s.q_rad.size())};
       if (Result r = arm_->write(hold); !r) first_error = r;
-      if (Result r = clock_->wait_for_tick(); !r && first_error) first_error = r;
+      if (Result r = clock_->wait_for_tick(); !r && first_error) {
+        first_error = Result::error(
+            r.kind, fmt::format("the hold command was not confirmed: {}", r.message));
+      }
     }
   }
   for (Device* d : devices()) {

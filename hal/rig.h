@@ -1,6 +1,6 @@
 #pragma once
-// The devices of one run and the clock that paces them. Built by a backend factory from the
-// scenario; tasks see only this.
+// The devices of one run and the clock that paces them. Built from the scenario by the backend
+// registry (hal/backends), one backend per device; tasks see only this.
 #include <memory>
 #include <string>
 #include <string_view>
@@ -35,19 +35,30 @@ class Rig {
     }
     return nullptr;
   }
+  const std::vector<std::pair<std::string, std::shared_ptr<ForceSensor>>>& force_sensors() const {
+    return force_sensors_;
+  }
+  // Which backend serves a device (for messages: "plate (mock_rt)"); empty when not told.
+  void set_backend_name(std::string device, std::string backend);
+  std::string describe(const Device& device) const;
 
-  // configure + activate every device; on failure the devices already up are brought down.
+  // Every device: the arm, the tool force sensor, the named sensors.
+  std::vector<Device*> devices();
+
+  // configure + activate every device. On failure the rig is left as it was found: devices
+  // this call configured are cleaned up again, devices it activated are deactivated.
   Result start();
-  // The safe stop: the arm holds where it is (one more tick to send it), then all deactivate.
+  // The safe stop: the arm is commanded to hold where it is and one more tick sends it (a
+  // bounded wait: a clock whose source is silent gives up after its watchdog limit, and the
+  // message says the hold was not confirmed); then every device deactivates.
   Result stop();
 
  private:
-  std::vector<Device*> devices();
-
   std::shared_ptr<Clock> clock_;
   std::shared_ptr<Arm> arm_;
   std::shared_ptr<ForceSensor> tool_force_;
   std::vector<std::pair<std::string, std::shared_ptr<ForceSensor>>> force_sensors_;
+  std::vector<std::pair<std::string, std::string>> backend_names_;
 };
 
 }  // namespace testbed::hal

@@ -22,6 +22,7 @@ class CsvWriter {
   void flush();
   size_t columns() const { return columns_; }
   size_t rows() const { return rows_; }
+  bool good() const { return static_cast<bool>(out_); }  // false after a failed write
 
  private:
   std::ofstream out_;

@@ -27,6 +27,11 @@ inline Check<double> in_range(double lo, double hi) {
 inline Check<int> at_least(int lo) {
   return [=](const int& v) { return v >= lo ? "" : fmt::format("must be >= {}, got {}", lo, v); };
 }
+inline Check<int> int_in_range(int lo, int hi) {
+  return [lo, hi](const int& v) {
+    return v >= lo && v <= hi ? std::string() : fmt::format("must be in [{}, {}], got {}", lo, hi, v);
+  };
+}
 inline Check<std::string> one_of(std::vector<std::string> choices) {
   return [c = std::move(choices)](const std::string& v) {
     for (const auto& x : c) {

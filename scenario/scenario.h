@@ -22,31 +22,80 @@ struct PhysicsConfig {
 
 struct ControlConfig {
   double rate_hz = 125.0;  // UR CB3 RTDE rate; ABB EGM runs at 250 Hz
+  // The watchdog: a device silent for this many control periods stops the run (exit code 4).
+  int watchdog_periods = 3;
   template <class V>
   void visit(V& v) {
     v.field("rate_hz", rate_hz, checks::in_range(1.0, 2000.0));
+    v.field("watchdog_periods", watchdog_periods, checks::int_in_range(1, 1000));
   }
 };
 
-struct DeviceConfig {
-  std::string backend = "sim";  // sim | mock (real backends: later)
+// Backend `mock`: the device steps on demand with the loop (no physics; a sensor reads force_N).
+struct MockBackendConfig {
+  std::vector<double> force_N = {0.0, 0.0, 0.0};  // what a mock force sensor reads
   template <class V>
   void visit(V& v) {
-    v.field("backend", backend, checks::one_of({"sim", "mock"}));
+    v.field("force_N", force_N, checks::size_is(3));
   }
 };
 
+// Backend `mock_rt`: the device streams on its own thread at its own rate, as a networked
+// controller or sensor does, and paces the loop in real time (the arm); faults on purpose.
+struct MockRtBackendConfig {
+  double rate_hz = 0.0;  // 0: the control rate
+  std::vector<double> force_N = {0.0, 0.0, 0.0};
+  int drop_every_n = 0;         // every n-th packet is never sent (0: none)
+  int delay_every_n = 0;        // every n-th packet is late (0: none) ...
+  double delay_s = 0.0;         // ... by this much
+  double silent_after_s = 0.0;  // the device goes quiet after this time (0: never)
+  template <class V>
+  void visit(V& v) {
+    v.field("rate_hz", rate_hz, checks::in_range(0.0, 10000.0));
+    v.field("force_N", force_N, checks::size_is(3));
+    v.field("drop_every_n", drop_every_n, checks::at_least(0));
+    v.field("delay_every_n", delay_every_n, checks::at_least(0));
+    v.field("delay_s", delay_s, checks::in_range(0.0, 10.0));
+    v.field("silent_after_s", silent_after_s, checks::in_range(0.0, 86400.0));
+  }
+};
+
+// One device of the rig and the backend that serves it. Each backend has its own section
+// (devices.<name>.<backend>: ...), read only when that backend is chosen; the names are those of
+// hal/backends (`testbed backends` lists them with their keys).
+struct DeviceConfig {
+  std::string backend = "sim";
+  MockBackendConfig mock;
+  MockRtBackendConfig mock_rt;
+  template <class V>
+  void visit(V& v) {
+    v.field("backend", backend, checks::one_of({"sim", "mock", "mock_rt"}));
+    v.field("mock", mock);
+    v.field("mock_rt", mock_rt);
+  }
+};
+
+// Devices may use different backends: a real arm with the sim's sensors is refused (the sim's
+// sensors measure the sim's arm), a sim arm with a real sensor is hardware in the loop.
 struct DevicesConfig {
   DeviceConfig arm;
   DeviceConfig tool_force;  // pen (UR5 cell) or probe (IRB120 cell) contact force
+  DeviceConfig plate;       // IRB120 cell: the load cell under the sensor plate
+  DeviceConfig wrist;       // IRB120 cell: the sensor between flange and probe
   template <class V>
   void visit(V& v) {
     v.field("arm", arm);
     v.field("tool_force", tool_force);
+    v.field("plate", plate);
+    v.field("wrist", wrist);
   }
 };
 
-// The tool on the flange: a spring-loaded pen (UR5 cell) or a rubber probe (IRB120 cell).
+// The tool on the flange as the robot side is told it (the belief): a spring-loaded pen (UR5
+// cell) or a rubber probe (IRB120 cell). The controllers, the ink and the safety checks use
+// these values; the sim's physics does not (it takes world:). In sim a belief that differs from
+// the model is allowed (robustness studies) and reported; a tip further from the model's than
+// the tool's travel is an error.
 struct ToolConfig {
   std::vector<double> tip_offset_m = {0.0, 0.0, 0.12};  // tool0 -> tip at rest, flange frame
   double spring_stiffness_N_m = 500.0;
@@ -97,17 +146,33 @@ struct SensorsConfig {
   }
 };
 
-// The sim's compliant contact in the IRB120 cell; 0 keeps the model's value. Changing the
-// plate stiffness keeps the load cell tared (its spring still carries the plate's weight).
-struct SurfaceConfig {
-  double probe_stiffness_N_m = 0.0;  // rubber probe (model: 2000)
-  double probe_damping_N_s_m = 0.0;  // (model: 5)
-  double plate_stiffness_N_m = 0.0;  // load-cell spring (model: 20000)
+// A compliant joint of the simulated world; 0 keeps the model's value.
+struct WorldSpringConfig {
+  double stiffness_N_m = 0.0;
+  double damping_N_s_m = 0.0;
   template <class V>
   void visit(V& v) {
-    v.field("probe_stiffness_N_m", probe_stiffness_N_m, checks::in_range(0.0, 1e7));
-    v.field("probe_damping_N_s_m", probe_damping_N_s_m, checks::in_range(0.0, 1e4));
-    v.field("plate_stiffness_N_m", plate_stiffness_N_m, checks::in_range(0.0, 1e7));
+    v.field("stiffness_N_m", stiffness_N_m, checks::in_range(0.0, 1e7));
+    v.field("damping_N_s_m", damping_N_s_m, checks::in_range(0.0, 1e4));
+  }
+};
+
+// What the simulated world is (sim only: an error with a real backend, whose world is real).
+// The physics uses these; the robot side is told tool: and never sees them.
+struct WorldConfig {
+  // The tool's spring in the model: the pen's (UR5 cell, model: 500 N/m, 1 N preload kept) or
+  // the rubber probe's (IRB120 cell, model: 2000 N/m, 5 N s/m).
+  WorldSpringConfig tool;
+  // IRB120 cell: the load cell's spring (model: 20000 N/m); changing it keeps the load cell
+  // tared (its spring still carries the plate's weight).
+  WorldSpringConfig plate;
+  // The force sensors' measurement chains, simulated on top of the true force.
+  SensorsConfig sensors;
+  template <class V>
+  void visit(V& v) {
+    v.field("tool", tool);
+    v.field("plate", plate);
+    v.field("sensors", sensors);
   }
 };
 
@@ -412,6 +477,9 @@ struct SafetyConfig {
   double joint_limit_margin_rad = 0.01;  // stop this close to a joint limit
   double speed_limit_fraction = 1.0;     // of the model's joint speed limits
   double singularity_tolerance = 1e-4;   // stop when |det J| falls below (seed 1: 1e-4)
+  // Drawing: the pen must first touch the paper with its tip (at rest) within this of the
+  // paper's height, and must touch at every pen-down; otherwise a safety stop (exit code 3).
+  double contact_height_tolerance_m = 0.003;
   // The allowed joint window (rad); empty: the robot's joint limits.
   std::vector<double> joint_window_min_rad;
   std::vector<double> joint_window_max_rad;
@@ -422,6 +490,8 @@ struct SafetyConfig {
     v.field("joint_limit_margin_rad", joint_limit_margin_rad, checks::in_range(0.0, 1.0));
     v.field("speed_limit_fraction", speed_limit_fraction, checks::in_range(0.01, 1.0));
     v.field("singularity_tolerance", singularity_tolerance, checks::in_range(0.0, 1.0));
+    v.field("contact_height_tolerance_m", contact_height_tolerance_m,
+            checks::in_range(1e-5, 0.1));
     v.field("joint_window_min_rad", joint_window_min_rad);
     v.field("joint_window_max_rad", joint_window_max_rad);
   }
@@ -473,8 +543,7 @@ struct Scenario {
   TaskConfig task;
   ControllerConfig controller;
   ForceControllerConfig force_controller;
-  SensorsConfig sensors;
-  SurfaceConfig surface;
+  WorldConfig world;
   SafetyConfig safety;
   OutputsConfig outputs;
 
@@ -493,8 +562,7 @@ struct Scenario {
     v.field("task", task);
     v.field("controller", controller);
     v.field("force_controller", force_controller);
-    v.field("sensors", sensors);
-    v.field("surface", surface);
+    v.field("world", world);
     v.field("safety", safety);
     v.field("outputs", outputs);
   }

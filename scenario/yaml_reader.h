@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <type_traits>
@@ -29,6 +30,16 @@ class SourceMap {
   // Where a key path was read from (for cross-field checks after parsing).
   std::string where(const std::string& key_path) const;
   const std::string& file() const { return file_; }
+  // The first key given (in the file or by --set) at or below `prefix` ("world"), if any.
+  std::optional<std::string> first_given_under(const std::string& prefix) const {
+    for (const auto& [k, mark] : marks_) {
+      if (k == prefix || k.rfind(prefix + ".", 0) == 0) return k;
+    }
+    for (const auto& [k, text] : overrides_) {
+      if (k == prefix || k.rfind(prefix + ".", 0) == 0) return k;
+    }
+    return std::nullopt;
+  }
 
  private:
   std::string file_;

@@ -10,9 +10,17 @@ duration_s: 10
 control:
   rate_hz: 50
 
-sensors:
-  plate:
-    noise_variance_N2: 0.01
+tool:                     # the rubber probe in models/irb120_fingerprint.xml
+  tip_offset_m: [0, 0, 0.08]
+  spring_stiffness_N_m: 2000
+  spring_preload_N: 0
+  travel_m: 0.012
+  tip_mass_kg: 0.01
+
+world:                    # sim only: what the simulated world is (the physics uses it)
+  sensors:
+    plate:
+      noise_variance_N2: 0.01
 
 task:
   type: force_control

@@ -18,14 +18,15 @@ tool:                     # the rubber probe in models/irb120_fingerprint.xml
   travel_m: 0.012
   tip_mass_kg: 0.01
 
-sensors:
-  plate:
-    noise_variance_N2: 0.01
-    delay_samples: 1
-  wrist:                  # the sensor under calibration (thesis 3.5): 8 % too sensitive and
-    gain: 1.08            # 0.3 N off; `testbed force-study` fits its readings against the
-    bias_N: 0.3           # plate's load cell as the reference scale
-    noise_variance_N2: 0.01
+world:                    # sim only: what the simulated world is (the physics uses it)
+  sensors:
+    plate:
+      noise_variance_N2: 0.01
+      delay_samples: 1
+    wrist:                  # the sensor under calibration (thesis 3.5): 8 % too sensitive and
+      gain: 1.08            # 0.3 N off; `testbed force-study` fits its readings against the
+      bias_N: 0.3           # plate's load cell as the reference scale
+      noise_variance_N2: 0.01
 
 task:
   type: force_control

@@ -1,7 +1,7 @@
 # testbed_tasks: joins controllers to the HAL (plans, the control loop, safety, ink).
 # Sees the HAL interface only, never a backend or sim/.
 add_library(testbed_tasks STATIC tool_model.cc ink_recorder.cc motion_plan.cc lines_plan.cc
-                                 parallel_lines.cc line_metrics.cc safety_monitor.cc
+                                 parallel_lines.cc line_metrics.cc safety_monitor.cc control_loop.cc
                                  task_runner.cc phase_executor.cc ink_metrics.cc tracker_factory.cc
                                  teach.cc force_reference.cc force_controller_factory.cc
                                  force_task.cc force_metrics.cc force_log.cc

@@ -91,331 +91,340 @@ ForceTask::ForceTask(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
       settings_(std::move(settings)),
       truth_(std::move(truth)) {}
 
-std::vector<std::string> ForceTask::log_columns() const {
-  return force_log_columns(robot_.joint_names);
-}
+// The force task's phases, one cycle at a time.
+class ForceTask::Plan : public CyclePlan {
+ public:
+  Plan(ForceTask& owner, const RunOptions& options) : o_(owner), options_(options) {}
 
-RunOutcome ForceTask::run(const RunOptions& options) {
-  metrics_ = {};
-  const scenario::ForceTaskConfig& cfg = settings_.config;
-  std::unique_ptr<outputs::CsvWriter> log;
-  if (!options.log_csv.empty()) {
-    log = std::make_unique<outputs::CsvWriter>(options.log_csv, log_columns());
-  }
-  RunOutcome outcome;
-  const auto finish = [&](RunStatus status, std::string message) {
-    outcome.status = status;
-    outcome.message = std::move(message);
-    outcome.t_end_s = rig_.clock().time_s();
-    // The safe stop: hold where the arm is, then deactivate every device.
-    if (hal::Result r = rig_.stop(); !r && status == RunStatus::completed) {
-      outcome.status = RunStatus::hardware_fault;
-      outcome.message = r.message;
-    }
-    if (!metrics_.phases.empty()) metrics_.phases.back().t_end_s = outcome.t_end_s;
-    metrics_.t_end_s = outcome.t_end_s;
-    if (log) log->flush();
-    return outcome;
-  };
-
-  if (hal::Result r = rig_.start(); !r) return finish(RunStatus::hardware_fault, r.message);
-  hal::ForceSensor* loop_sensor = rig_.force_sensor(settings_.loop_sensor);
-  if (!loop_sensor) {
-    return finish(RunStatus::hardware_fault,
-                  fmt::format("the rig has no force sensor '{}'", settings_.loop_sensor));
-  }
-  hal::ForceSensor* plate = rig_.force_sensor("plate");
-  hal::ForceSensor* wrist = rig_.force_sensor("wrist");
-  hal::ArmState state;
-  if (hal::Result r = rig_.arm().read(state); !r) {
-    return finish(RunStatus::hardware_fault, r.message);
+  std::vector<std::string> log_columns() const override {
+    return force_log_columns(o_.robot_.joint_names);
   }
 
-  const double dt = rig_.clock().period_s();
-  Eigen::VectorXd q_cmd = state.q_rad;
-  Eigen::VectorXd qd_cmd = Eigen::VectorXd::Zero(q_cmd.size());
-
-  // Phase bookkeeping.
-  ForcePhase phase = ForcePhase::move_home;
-  double t_phase_start = rig_.clock().time_s();
-  const auto enter = [&](ForcePhase p) {
-    phase = p;
-    t_phase_start = rig_.clock().time_s();
-    if (!metrics_.phases.empty()) metrics_.phases.back().t_end_s = t_phase_start;
-    metrics_.phases.push_back({to_string(p), t_phase_start, t_phase_start});
-  };
-  enter(ForcePhase::move_home);
-  const controllers::JointTrajectory home_move(state.q_rad, settings_.home_q_rad,
-                                               robot_.max_joint_speed_rad_s,
-                                               settings_.home_speed_fraction);
-
-  // The tool axis: the tip frame at the home pose; s (m) is the reference position along its
-  // z axis (positive = towards the surface).
-  const Eigen::Isometry3d X_base_axis =
-      robot_.chain.tool_pose(settings_.home_q_rad, tool_.X_tool0_tip);
-  const Eigen::Vector3d axis_base = X_base_axis.linear().col(2);
-  double s_ref_m = 0.0;
-  double u_m_s = 0.0;
-  double x_contact_m = 0.0;  // measured axis position at contact
-  const int latency_cycles = static_cast<int>(std::lround(loop_sensor->info().latency_s / dt));
-  MotionHistory motion_history(static_cast<size_t>(latency_cycles) + 2);
-  double retract_from_m = 0.0;
-  double tare_sum_N = 0.0;
-  double true_tare_sum_N = 0.0;
-  long tare_count = 0;
-  int contact_readings = 0;
-  std::optional<SafetyViolation> force_violation;
-  std::optional<double> interrupted_at_s;  // Ctrl-C: retract, then end as interrupted
-  controllers::force::ForceControllerDiagnostics diag;
-  double reference_N = kNaN;
-  int qp_iterations = 0;
-
-  for (;;) {
-    if (hal::Result r = rig_.clock().wait_for_tick(); !r) {
-      return finish(RunStatus::hardware_fault, r.message);
+  std::optional<RunEnd> begin(hal::Rig& rig, const hal::ArmState& state, double t_s) override {
+    const ForceTaskSettings& settings = o_.settings_;
+    loop_sensor_ = rig.force_sensor(settings.loop_sensor);
+    if (!loop_sensor_) {
+      return RunEnd{RunStatus::hardware_fault,
+                    fmt::format("the rig has no force sensor '{}'", settings.loop_sensor),
+                    {}};
     }
-    const double t = rig_.clock().time_s();
-    if (hal::Result r = rig_.arm().read(state); !r) {
-      return finish(RunStatus::hardware_fault, r.message);
-    }
-    hal::ForceReading loop_reading, plate_reading, wrist_reading;
-    if (hal::Result r = loop_sensor->read(loop_reading); !r) {
-      return finish(RunStatus::hardware_fault, r.message);
-    }
-    if (plate) plate->read(plate_reading);
-    if (wrist) wrist->read(wrist_reading);
-    const double force_N = loop_reading.force_N.z() - metrics_.tare_offset_N;
+    q_cmd_ = state.q_rad;
+    qd_cmd_ = Eigen::VectorXd::Zero(q_cmd_.size());
+    enter(ForcePhase::move_home, t_s);
+    home_move_.emplace(state.q_rad, settings.home_q_rad, o_.robot_.max_joint_speed_rad_s,
+                       settings.home_speed_fraction);
+    // The tool axis: the tip frame at the home pose; s (m) is the reference position along its
+    // z axis (positive = towards the surface).
+    X_base_axis_ = o_.robot_.chain.tool_pose(settings.home_q_rad, o_.tool_.X_tool0_tip);
+    axis_base_ = X_base_axis_.linear().col(2);
+    latency_cycles_ = static_cast<int>(
+        std::lround(loop_sensor_->info().latency_s / rig.clock().period_s()));
+    motion_history_.emplace(static_cast<size_t>(latency_cycles_) + 2);
+    return std::nullopt;
+  }
+
+  CycleStep step(const CycleInput& in) override {
+    CycleStep result;
+    const scenario::ForceTaskConfig& cfg = o_.settings_.config;
+    ForceRunMetrics& metrics = o_.metrics_;
+    const double t = in.t_s;
+    const double dt = in.dt_s;
+    const hal::ArmState& state = *in.arm;
+    loop_reading_ = *in.sensor(o_.settings_.loop_sensor);
+    const double force_N = loop_reading_.force_N.z() - metrics.tare_offset_N;
+    force_N_ = force_N;
     // The truth is tared like the reading (the wrist sensor carries the probe's weight): the
     // true contact force, whatever the sensor's frame holds at rest.
-    const double true_raw_N = call_or_nan(truth_.loop_force_N);
-    const double true_N = true_raw_N - metrics_.true_tare_offset_N;
-    const Eigen::Isometry3d X_base_tip = state.X_base_tool0 * tool_.X_tool0_tip;
-    const double x_meas_m = (X_base_tip.translation() - X_base_axis.translation()).dot(axis_base);
-    const double t_phase = t - t_phase_start;
-    motion_history.push(x_meas_m);
-    ++metrics_.cycles;
-    if (phase >= ForcePhase::tare) {
-      metrics_.force_max_measured_N = std::max(metrics_.force_max_measured_N, force_N);
-      if (truth_.loop_force_N) {
-        metrics_.force_max_true_N = std::isnan(metrics_.force_max_true_N)
-                                        ? true_N
-                                        : std::max(metrics_.force_max_true_N, true_N);
+    const double true_raw_N = call_or_nan(o_.truth_.loop_force_N);
+    true_N_ = true_raw_N - metrics.true_tare_offset_N;
+    X_base_tip_ = state.X_base_tool0 * o_.tool_.X_tool0_tip;
+    x_meas_m_ = (X_base_tip_.translation() - X_base_axis_.translation()).dot(axis_base_);
+    const double t_phase = t - t_phase_start_;
+    motion_history_->push(x_meas_m_);
+    ++metrics.cycles;
+    if (phase_ >= ForcePhase::tare) {
+      metrics.force_max_measured_N = std::max(metrics.force_max_measured_N, force_N);
+      if (o_.truth_.loop_force_N) {
+        metrics.force_max_true_N = std::isnan(metrics.force_max_true_N)
+                                       ? true_N_
+                                       : std::max(metrics.force_max_true_N, true_N_);
       }
     }
 
     // Phase transitions and the reference along the axis for this cycle.
-    bool joint_space = false;
-    reference_N = kNaN;
-    qp_iterations = 0;
+    joint_space_ = false;
+    reference_N_ = kNaN;
+    qp_iterations_ = 0;
     // Each phase may hand over to the next within the cycle, so no cycle is spent idle.
-    if (phase == ForcePhase::move_home) {
-      if (t_phase < home_move.duration_s() - 1e-9) {
-        const controllers::JointSetpoint sp = home_move.at(t_phase + dt);
-        q_cmd = sp.q_rad;
-        qd_cmd = sp.qd_rad_s;
-        joint_space = true;
+    if (phase_ == ForcePhase::move_home) {
+      if (t_phase < home_move_->duration_s() - 1e-9) {
+        const controllers::JointSetpoint sp = home_move_->at(t_phase + dt);
+        q_cmd_ = sp.q_rad;
+        qd_cmd_ = sp.qd_rad_s;
+        joint_space_ = true;
       } else {
-        tracker_->reset(settings_.home_q_rad);
-        enter(ForcePhase::tare);
+        o_.tracker_->reset(o_.settings_.home_q_rad);
+        enter(ForcePhase::tare, t);
       }
     }
-    if (phase == ForcePhase::tare) {
-      u_m_s = 0.0;
+    if (phase_ == ForcePhase::tare) {
+      u_m_s_ = 0.0;
       // The second half only: the sensor's filter and delay line start empty.
-      if (t - t_phase_start >= cfg.tare_s / 2.0) {
-        tare_sum_N += loop_reading.force_N.z();
-        true_tare_sum_N += std::isnan(true_raw_N) ? 0.0 : true_raw_N;
-        ++tare_count;
+      if (t - t_phase_start_ >= cfg.tare_s / 2.0) {
+        tare_sum_N_ += loop_reading_.force_N.z();
+        true_tare_sum_N_ += std::isnan(true_raw_N) ? 0.0 : true_raw_N;
+        ++tare_count_;
       }
-      if (t - t_phase_start >= cfg.tare_s - 1e-9) {
-        metrics_.tare_offset_N = tare_count ? tare_sum_N / static_cast<double>(tare_count) : 0.0;
-        metrics_.true_tare_offset_N =
-            tare_count ? true_tare_sum_N / static_cast<double>(tare_count) : 0.0;
-        enter(ForcePhase::approach);
+      if (t - t_phase_start_ >= cfg.tare_s - 1e-9) {
+        metrics.tare_offset_N = tare_count_ ? tare_sum_N_ / static_cast<double>(tare_count_) : 0.0;
+        metrics.true_tare_offset_N =
+            tare_count_ ? true_tare_sum_N_ / static_cast<double>(tare_count_) : 0.0;
+        enter(ForcePhase::approach, t);
       }
     }
-    if (phase == ForcePhase::approach) {
-      const double tared_N = loop_reading.force_N.z() - metrics_.tare_offset_N;
+    if (phase_ == ForcePhase::approach) {
+      const double tared_N = loop_reading_.force_N.z() - metrics.tare_offset_N;
       // Two readings in a row above the threshold: one can be noise.
-      contact_readings = tared_N > cfg.contact_threshold_N ? contact_readings + 1 : 0;
-      if (contact_readings >= 2) {
-        metrics_.t_contact_s = t;
-        metrics_.approach_travel_m = s_ref_m;
-        x_contact_m = x_meas_m;
+      contact_readings_ = tared_N > cfg.contact_threshold_N ? contact_readings_ + 1 : 0;
+      if (contact_readings_ >= 2) {
+        metrics.t_contact_s = t;
+        metrics.approach_travel_m = s_ref_m_;
+        x_contact_m_ = x_meas_m_;
         // The reference stays where it is (ahead of the measured tool by the servo's lag):
         // pulling it back to the measured position would make the tracker retract under the
         // new controller's feet. The controller starts from rest.
-        controller_->reset();
-        enter(ForcePhase::force_control);
-        metrics_.t_control_start_s = t;
-      } else if (s_ref_m > cfg.approach_max_travel_m) {
-        outcome.violation = SafetyViolation{
-            "no_surface", t,
-            fmt::format("no contact after {:.1f} mm along the tool axis (threshold {} N)",
-                        s_ref_m * 1e3, cfg.contact_threshold_N)};
-        return finish(RunStatus::safety_stop, fmt::format("safety stop (no_surface) at t={:.3f} "
-                                                          "s: {}",
-                                                          t, outcome.violation->message));
+        o_.controller_->reset();
+        enter(ForcePhase::force_control, t);
+        metrics.t_control_start_s = t;
+      } else if (s_ref_m_ > cfg.approach_max_travel_m) {
+        SafetyViolation v{"no_surface", t,
+                          fmt::format("no contact after {:.1f} mm along the tool axis (threshold "
+                                      "{} N)",
+                                      s_ref_m_ * 1e3, cfg.contact_threshold_N)};
+        std::string message =
+            fmt::format("safety stop (no_surface) at t={:.3f} s: {}", t, v.message);
+        result.end = RunEnd{RunStatus::safety_stop, std::move(message), std::move(v)};
+        return result;
       } else {
-        u_m_s = cfg.approach_speed_m_s;
+        u_m_s_ = cfg.approach_speed_m_s;
       }
     }
-    if (phase == ForcePhase::force_control) {
-      const double t_control = t - metrics_.t_control_start_s;
+    if (phase_ == ForcePhase::force_control) {
+      const double t_control = t - metrics.t_control_start_s;
       if (t_control >= cfg.control_s - 1e-9) {
         // Back to retract_m above the surface, wherever the pressed tool is now.
-        retract_from_m = std::min(s_ref_m, x_contact_m);
-        enter(ForcePhase::retract);
+        retract_from_m_ = std::min(s_ref_m_, x_contact_m_);
+        enter(ForcePhase::retract, t);
       } else {
-        reference_N = reference_.at(t_control);
+        reference_N_ = o_.reference_.at(t_control);
         controllers::force::ForceMeasurement m;
         m.force_N = force_N;
         m.has_motion = true;
         // The motion that goes with the force reading is as old as the reading (the sensor's
         // latency): the RLS regressor of the impedance controller pairs them.
-        const double x_m = motion_history.at(latency_cycles);
-        const double x_before_m = motion_history.at(latency_cycles + 1);
-        m.position_m = x_m - x_contact_m;
+        const double x_m = motion_history_->at(latency_cycles_);
+        const double x_before_m = motion_history_->at(latency_cycles_ + 1);
+        m.position_m = x_m - x_contact_m_;
         m.velocity_m_s = (x_m - x_before_m) / dt;
         const auto t0 = std::chrono::steady_clock::now();
-        const controllers::force::ForceCommand cmd = controller_->update(m, {reference_N}, dt);
+        const controllers::force::ForceCommand cmd =
+            o_.controller_->update(m, {reference_N_}, dt);
         const double us =
             std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
                 .count();
-        diag = controller_->diagnostics();
-        qp_iterations = diag.qp_iterations;
-        u_m_s = cmd.velocity_m_s;
-        record_control_update(metrics_, t_control, reference_N, force_N, true_N, u_m_s, diag, us);
+        diag_ = o_.controller_->diagnostics();
+        qp_iterations_ = diag_.qp_iterations;
+        u_m_s_ = cmd.velocity_m_s;
+        record_control_update(metrics, t_control, reference_N_, force_N, true_N_, u_m_s_, diag_,
+                              us);
       }
     }
-    if (phase == ForcePhase::retract) {
-      u_m_s = -cfg.retract_speed_m_s;
-      if (retract_from_m - s_ref_m >= cfg.retract_m - 1e-12) {
-        if (force_violation) {
-          outcome.violation = force_violation;
-          return finish(
-              RunStatus::safety_stop,
-              fmt::format("safety stop (tool_force) at t={:.3f} s: {}; retracted "
-                          "to {:.1f} mm above the surface",
-                          force_violation->t_s, force_violation->message, cfg.retract_m * 1e3));
-        }
-        if (interrupted_at_s) {
-          return finish(RunStatus::interrupted,
-                        fmt::format("interrupted at t={:.3f} s; retracted to {:.1f} mm above the "
-                                    "surface",
-                                    *interrupted_at_s, cfg.retract_m * 1e3));
-        }
-        return finish(RunStatus::completed, "completed");
+    if (phase_ == ForcePhase::retract) {
+      u_m_s_ = -cfg.retract_speed_m_s;
+      if (retract_from_m_ - s_ref_m_ >= cfg.retract_m - 1e-12) {
+        result.end = retracted(cfg);
+        return result;
       }
     }
 
     // Joint command: the tool reference moves by u dt along the axis (the value commanded
     // now is where the tool should be one period later).
-    controllers::TrackerOutput out;
-    if (!joint_space) {
-      s_ref_m += u_m_s * dt;
-      if (phase == ForcePhase::retract) s_ref_m = std::max(s_ref_m, retract_from_m - cfg.retract_m);
-      controllers::ToolReference ref;
-      ref.X_base_tool = X_base_axis * Eigen::Translation3d(0.0, 0.0, s_ref_m);
-      ref.V_base_tool.head<3>() = axis_base * u_m_s;
-      out = tracker_->update(ref, dt);
-      if (out.status != controllers::TrackerStatus::ok) {
-        outcome.violation = SafetyViolation{
-            out.status == controllers::TrackerStatus::singular ? "singularity" : "no_ik_solution",
-            t, out.message};
-        return finish(RunStatus::safety_stop,
-                      fmt::format("safety stop ({}) at t={:.3f} s: {}", outcome.violation->check, t,
-                                  out.message));
+    if (!joint_space_) {
+      s_ref_m_ += u_m_s_ * dt;
+      if (phase_ == ForcePhase::retract) {
+        s_ref_m_ = std::max(s_ref_m_, retract_from_m_ - cfg.retract_m);
       }
-      if (out.speed_scale < 1.0) ++metrics_.speed_limited_cycles;
-      q_cmd = out.q_cmd_rad;
-      qd_cmd = out.qd_cmd_rad_s;
+      controllers::ToolReference ref;
+      ref.X_base_tool = X_base_axis_ * Eigen::Translation3d(0.0, 0.0, s_ref_m_);
+      ref.V_base_tool.head<3>() = axis_base_ * u_m_s_;
+      tracker_out_ = o_.tracker_->update(ref, dt);
+      if (tracker_out_.status != controllers::TrackerStatus::ok) {
+        SafetyViolation v{tracker_out_.status == controllers::TrackerStatus::singular
+                              ? "singularity"
+                              : "no_ik_solution",
+                          t, tracker_out_.message};
+        std::string message =
+            fmt::format("safety stop ({}) at t={:.3f} s: {}", v.check, t, tracker_out_.message);
+        result.end = RunEnd{RunStatus::safety_stop, std::move(message), std::move(v)};
+        return result;
+      }
+      if (tracker_out_.speed_scale < 1.0) ++metrics.speed_limited_cycles;
+      q_cmd_ = tracker_out_.q_cmd_rad;
+      qd_cmd_ = tracker_out_.qd_cmd_rad_s;
     }
-
-    // Safety, as on hardware: on the measured (tared) force and the commanded joints.
-    const Eigen::Vector3d p_tip_cmd =
-        robot_.chain.tool_pose(q_cmd, tool_.X_tool0_tip).translation();
-    const auto J = robot_.chain.tool_jacobian(state.q_rad, tool_.X_tool0_tip);
-    const double det_J = J.cols() == 6 ? Eigen::Matrix<double, 6, 6>(J).determinant() : 1.0;
+    result.command = {q_cmd_, qd_cmd_};
     // While retracting after a force stop the force is already known to be high: the force
     // check would only stop the retract.
-    const double checked_force_N =
-        (phase == ForcePhase::retract || phase == ForcePhase::move_home) ? 0.0 : force_N;
-    const SafetyInputs safety_in{
-        t, state.q_rad, q_cmd, qd_cmd, X_base_tip.translation(), p_tip_cmd, checked_force_N, det_J};
-    if (auto v = safety_.check(safety_in)) {
-      if (v->check != "tool_force") {
-        outcome.violation = v;
-        return finish(RunStatus::safety_stop, fmt::format("safety stop ({}) at t={:.3f} s: {}",
-                                                          v->check, v->t_s, v->message));
-      }
-      // Force over the limit: stop pressing, retract from where the tool is now.
-      force_violation = v;
-      // From the measured tool when the reference has run ahead of it (a loop pushing into the
-      // surface): backing off starts at once.
-      s_ref_m = std::min(s_ref_m, x_meas_m);
-      retract_from_m = std::isnan(metrics_.t_contact_s) ? s_ref_m : std::min(s_ref_m, x_contact_m);
-      enter(ForcePhase::retract);
-      u_m_s = -cfg.retract_speed_m_s;
-      controllers::ToolReference ref;
-      ref.X_base_tool = X_base_axis * Eigen::Translation3d(0.0, 0.0, s_ref_m);
-      out = tracker_->update(ref, dt);
-      q_cmd = out.q_cmd_rad;
-      qd_cmd = out.qd_cmd_rad_s;
-    }
-    if (hal::Result r = rig_.arm().write({q_cmd, qd_cmd}); !r) {
-      const bool refused_command = r.kind == hal::ErrorKind::bad_command;
-      return finish(refused_command ? RunStatus::safety_stop : RunStatus::hardware_fault,
-                    r.message);
-    }
-
-    if (log && metrics_.cycles % options.log_every_n_cycles == 0) {
-      const bool controlling = phase == ForcePhase::force_control;
-      std::vector<double> row{t,
-                              static_cast<double>(phase),
-                              reference_N,
-                              phase >= ForcePhase::approach ? force_N : loop_reading.force_N.z(),
-                              true_N,
-                              u_m_s,
-                              s_ref_m,
-                              x_meas_m,
-                              controlling ? diag.stiffness_estimate_N_m : kNaN,
-                              controlling ? diag.damping_estimate_N_s_m : kNaN,
-                              controlling ? diag.offset_estimate_N : kNaN,
-                              static_cast<double>(qp_iterations),
-                              joint_space ? 1.0 : out.speed_scale,
-                              plate ? plate_reading.force_N.z() : kNaN,
-                              wrist ? wrist_reading.force_N.z() : kNaN,
-                              call_or_nan(truth_.plate_force_N),
-                              call_or_nan(truth_.wrist_force_N)};
-      row.insert(row.end(), state.q_rad.data(), state.q_rad.data() + state.q_rad.size());
-      row.insert(row.end(), q_cmd.data(), q_cmd.data() + q_cmd.size());
-      row.insert(row.end(), {X_base_tip.translation().x(), X_base_tip.translation().y(),
-                             X_base_tip.translation().z()});
-      log->row(row);
-    }
-    if (options.progress) options.progress(t, options.duration_cap_s);
-    if (options.stop_requested && options.stop_requested->load() && !interrupted_at_s) {
-      // Pressing on a fragile sensor, the safe stop lifts the tool first (as after a force
-      // stop); before the approach there is nothing to lift.
-      if (phase == ForcePhase::approach || phase == ForcePhase::force_control) {
-        interrupted_at_s = t;
-        s_ref_m = std::min(s_ref_m, x_meas_m);
-        retract_from_m =
-            std::isnan(metrics_.t_contact_s) ? s_ref_m : std::min(s_ref_m, x_contact_m);
-        enter(ForcePhase::retract);
-      } else if (phase != ForcePhase::retract) {
-        return finish(RunStatus::interrupted, fmt::format("interrupted at t={:.3f} s", t));
-      } else {
-        interrupted_at_s = t;
-      }
-    }
-    if (t >= options.duration_cap_s) {
-      return finish(RunStatus::safety_stop,
-                    fmt::format("duration_s ({} s) reached before the task finished",
-                                options.duration_cap_s));
-    }
+    result.checked_force_N =
+        (phase_ == ForcePhase::retract || phase_ == ForcePhase::move_home) ? 0.0 : force_N;
+    return result;
   }
+
+  bool react_to(const SafetyViolation& v, const CycleInput& in, CycleStep& step) override {
+    if (v.check != "tool_force") return false;
+    const scenario::ForceTaskConfig& cfg = o_.settings_.config;
+    // Force over the limit: stop pressing, retract from where the tool is now.
+    force_violation_ = v;
+    // From the measured tool when the reference has run ahead of it (a loop pushing into the
+    // surface): backing off starts at once.
+    s_ref_m_ = std::min(s_ref_m_, x_meas_m_);
+    retract_from_m_ = std::isnan(o_.metrics_.t_contact_s) ? s_ref_m_
+                                                          : std::min(s_ref_m_, x_contact_m_);
+    enter(ForcePhase::retract, in.t_s);
+    u_m_s_ = -cfg.retract_speed_m_s;
+    controllers::ToolReference ref;
+    ref.X_base_tool = X_base_axis_ * Eigen::Translation3d(0.0, 0.0, s_ref_m_);
+    tracker_out_ = o_.tracker_->update(ref, in.dt_s);
+    q_cmd_ = tracker_out_.q_cmd_rad;
+    qd_cmd_ = tracker_out_.qd_cmd_rad_s;
+    step.command = {q_cmd_, qd_cmd_};
+    return true;
+  }
+
+  void record(const CycleInput& in, const CycleStep&, std::vector<double>& row) override {
+    if (o_.metrics_.cycles % in.log_every_n_cycles != 0) return;
+    const hal::ArmState& state = *in.arm;
+    const hal::ForceReading* plate = in.sensor("plate");
+    const hal::ForceReading* wrist = in.sensor("wrist");
+    const bool controlling = phase_ == ForcePhase::force_control;
+    row = {in.t_s,
+           static_cast<double>(phase_),
+           reference_N_,
+           phase_ >= ForcePhase::approach ? force_N_ : loop_reading_.force_N.z(),
+           true_N_,
+           u_m_s_,
+           s_ref_m_,
+           x_meas_m_,
+           controlling ? diag_.stiffness_estimate_N_m : kNaN,
+           controlling ? diag_.damping_estimate_N_s_m : kNaN,
+           controlling ? diag_.offset_estimate_N : kNaN,
+           static_cast<double>(qp_iterations_),
+           joint_space_ ? 1.0 : tracker_out_.speed_scale,
+           plate ? plate->force_N.z() : kNaN,
+           wrist ? wrist->force_N.z() : kNaN,
+           call_or_nan(o_.truth_.plate_force_N),
+           call_or_nan(o_.truth_.wrist_force_N)};
+    row.insert(row.end(), state.q_rad.data(), state.q_rad.data() + state.q_rad.size());
+    row.insert(row.end(), q_cmd_.data(), q_cmd_.data() + q_cmd_.size());
+    row.insert(row.end(), {X_base_tip_.translation().x(), X_base_tip_.translation().y(),
+                           X_base_tip_.translation().z()});
+  }
+
+  std::optional<RunEnd> on_stop_request(const CycleInput& in) override {
+    if (interrupted_at_s_) return std::nullopt;
+    // Pressing on a fragile sensor, the safe stop lifts the tool first (as after a force
+    // stop); before the approach there is nothing to lift.
+    if (phase_ == ForcePhase::approach || phase_ == ForcePhase::force_control) {
+      interrupted_at_s_ = in.t_s;
+      s_ref_m_ = std::min(s_ref_m_, x_meas_m_);
+      retract_from_m_ = std::isnan(o_.metrics_.t_contact_s) ? s_ref_m_
+                                                            : std::min(s_ref_m_, x_contact_m_);
+      enter(ForcePhase::retract, in.t_s);
+      return std::nullopt;
+    }
+    if (phase_ != ForcePhase::retract) {
+      return RunEnd{RunStatus::interrupted, fmt::format("interrupted at t={:.3f} s", in.t_s), {}};
+    }
+    interrupted_at_s_ = in.t_s;
+    return std::nullopt;
+  }
+
+  std::optional<RunEnd> after_cycle(const CycleInput&) override { return std::nullopt; }
+  double expected_end_s() const override { return options_.duration_cap_s; }
+
+  void finish(const RunOutcome& outcome) override {
+    if (!o_.metrics_.phases.empty()) o_.metrics_.phases.back().t_end_s = outcome.t_end_s;
+    o_.metrics_.t_end_s = outcome.t_end_s;
+  }
+
+ private:
+  void enter(ForcePhase p, double t_s) {
+    phase_ = p;
+    t_phase_start_ = t_s;
+    if (!o_.metrics_.phases.empty()) o_.metrics_.phases.back().t_end_s = t_s;
+    o_.metrics_.phases.push_back({to_string(p), t_s, t_s});
+  }
+
+  // The retract reached retract_m above the surface: how the run ends depends on why it
+  // retracted.
+  RunEnd retracted(const scenario::ForceTaskConfig& cfg) const {
+    if (force_violation_) {
+      return {RunStatus::safety_stop,
+              fmt::format("safety stop (tool_force) at t={:.3f} s: {}; retracted "
+                          "to {:.1f} mm above the surface",
+                          force_violation_->t_s, force_violation_->message, cfg.retract_m * 1e3),
+              force_violation_};
+    }
+    if (interrupted_at_s_) {
+      return {RunStatus::interrupted,
+              fmt::format("interrupted at t={:.3f} s; retracted to {:.1f} mm above the surface",
+                          *interrupted_at_s_, cfg.retract_m * 1e3),
+              {}};
+    }
+    return {RunStatus::completed, "completed", {}};
+  }
+
+  ForceTask& o_;
+  const RunOptions& options_;
+  hal::ForceSensor* loop_sensor_ = nullptr;
+  std::optional<controllers::JointTrajectory> home_move_;
+  std::optional<MotionHistory> motion_history_;
+  Eigen::Isometry3d X_base_axis_ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d axis_base_ = Eigen::Vector3d::UnitZ();
+  int latency_cycles_ = 0;
+  ForcePhase phase_ = ForcePhase::move_home;
+  double t_phase_start_ = 0.0;
+  Eigen::VectorXd q_cmd_, qd_cmd_;
+  double s_ref_m_ = 0.0;
+  double u_m_s_ = 0.0;
+  double x_contact_m_ = 0.0;  // measured axis position at contact
+  double retract_from_m_ = 0.0;
+  double tare_sum_N_ = 0.0;
+  double true_tare_sum_N_ = 0.0;
+  long tare_count_ = 0;
+  int contact_readings_ = 0;
+  std::optional<SafetyViolation> force_violation_;
+  std::optional<double> interrupted_at_s_;  // Ctrl-C: retract, then end as interrupted
+  // This cycle's values, shared by step, react_to and record.
+  hal::ForceReading loop_reading_;
+  double force_N_ = 0.0, true_N_ = kNaN, x_meas_m_ = 0.0;
+  Eigen::Isometry3d X_base_tip_ = Eigen::Isometry3d::Identity();
+  bool joint_space_ = false;
+  double reference_N_ = kNaN;
+  int qp_iterations_ = 0;
+  controllers::force::ForceControllerDiagnostics diag_;
+  controllers::TrackerOutput tracker_out_;
+};
+
+ForceTask::~ForceTask() = default;
+
+RunOutcome ForceTask::run(const RunOptions& options) {
+  metrics_ = {};
+  Plan plan(*this, options);
+  ControlLoop loop(rig_, robot_, tool_.X_tool0_tip, safety_);
+  RunOutcome outcome = loop.run(plan, options);
+  loop_stats_ = loop.stats();
+  return outcome;
 }
 
 }  // namespace testbed::tasks

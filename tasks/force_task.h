@@ -11,6 +11,8 @@
 //               the tool axis; the tool reference integrates it, the pose tracker turns it into
 //               joint commands within the joint speed limits
 //   retract     back along the tool axis to retract_m above the surface (the contact point)
+// A CyclePlan on the one control loop (tasks/control_loop.h): the loop waits for the state,
+// reads every device, runs the safety checks and writes; this file is the phases' logic.
 // Safety, every cycle, as on hardware: the tared force above safety.max_tool_force_N stops the
 // controller and retracts (to retract_m above the surface, from wherever the pressed tool is),
 // then the run ends as a safety stop (exit code 3); other checks
@@ -94,12 +96,14 @@ class ForceTask {
             ForceReferenceProfile reference, ForceTaskSettings settings,
             ForceGroundTruth truth = {});
 
+  ~ForceTask();
   RunOutcome run(const RunOptions& options);
   const ForceRunMetrics& metrics() const { return metrics_; }
+  const LoopStats& loop_stats() const { return loop_stats_; }
   const controllers::force::ForceController& controller() const { return *controller_; }
 
  private:
-  std::vector<std::string> log_columns() const;
+  class Plan;
 
   hal::Rig& rig_;
   kinematics::RobotSpec robot_;
@@ -111,6 +115,7 @@ class ForceTask {
   ForceTaskSettings settings_;
   ForceGroundTruth truth_;
   ForceRunMetrics metrics_;
+  LoopStats loop_stats_;
 };
 
 }  // namespace testbed::tasks

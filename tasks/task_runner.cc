@@ -3,47 +3,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 
 #include "tasks/phase_executor.h"
 
 namespace testbed::tasks {
-
-const char* to_string(RunStatus s) {
-  switch (s) {
-    case RunStatus::completed:
-      return "completed";
-    case RunStatus::safety_stop:
-      return "safety_stop";
-    case RunStatus::hardware_fault:
-      return "hardware_fault";
-    case RunStatus::interrupted:
-      return "interrupted";
-  }
-  return "?";
-}
-
-TaskRunner::TaskRunner(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
-                       std::unique_ptr<controllers::PoseTracker> tracker, SafetyMonitor safety,
-                       InkRecorder* ink)
-    : rig_(rig),
-      robot_(std::move(robot)),
-      tool_(std::move(tool)),
-      tracker_(std::move(tracker)),
-      safety_(std::move(safety)),
-      ink_(ink) {}
-
-std::vector<std::string> TaskRunner::log_columns() const {
-  std::vector<std::string> c{"t_s", "phase"};
-  for (const char* what : {"q_{}_rad", "qd_{}_rad_s", "q_cmd_{}_rad", "qd_cmd_{}_rad_s"}) {
-    for (const auto& j : robot_.joint_names) c.push_back(fmt::format(fmt::runtime(what), j));
-  }
-  for (const char* a : {"x", "y", "z"}) c.push_back(fmt::format("tool0_{}_m", a));
-  for (const char* a : {"rx", "ry", "rz"}) c.push_back(fmt::format("tool0_{}_rad", a));
-  for (const char* a : {"x", "y", "z"}) c.push_back(fmt::format("tip_{}_m", a));
-  for (const char* a : {"x", "y", "z"}) c.push_back(fmt::format("tip_ref_{}_m", a));
-  c.insert(c.end(), {"pos_error_mm", "rot_error_deg", "det_J", "tool_force_N", "pen_down"});
-  return c;
-}
 
 namespace {
 
@@ -58,161 +22,277 @@ Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& R) {
   return aa.angle() * aa.axis();
 }
 
+// How long after a pen-down starts (the reference at the pressed depth) the pen may take to
+// touch: the arm's servo lags the reference by a few cycles.
+constexpr double kContactSearchS = 0.25;
+
 }  // namespace
 
-RunOutcome TaskRunner::run(const MotionPlan& plan, const RunOptions& options) {
-  metrics_ = {};
-  std::unique_ptr<outputs::CsvWriter> log;
-  if (!options.log_csv.empty()) {
-    log = std::make_unique<outputs::CsvWriter>(options.log_csv, log_columns());
+// The motion plan, one cycle at a time: phases run back to back (a phase of zero length takes
+// no cycle), each cycle's command from the phase executor.
+class TaskRunner::Plan : public CyclePlan {
+ public:
+  Plan(TaskRunner& owner, const MotionPlan& plan) : o_(owner), plan_(plan) {}
+
+  std::vector<std::string> log_columns() const override {
+    std::vector<std::string> c{"t_s", "phase"};
+    for (const char* what : {"q_{}_rad", "qd_{}_rad_s", "q_cmd_{}_rad", "qd_cmd_{}_rad_s"}) {
+      for (const auto& j : o_.robot_.joint_names) c.push_back(fmt::format(fmt::runtime(what), j));
+    }
+    for (const char* a : {"x", "y", "z"}) c.push_back(fmt::format("tool0_{}_m", a));
+    for (const char* a : {"rx", "ry", "rz"}) c.push_back(fmt::format("tool0_{}_rad", a));
+    for (const char* a : {"x", "y", "z"}) c.push_back(fmt::format("tip_{}_m", a));
+    for (const char* a : {"x", "y", "z"}) c.push_back(fmt::format("tip_ref_{}_m", a));
+    c.insert(c.end(), {"pos_error_mm", "rot_error_deg", "det_J", "tool_force_N", "pen_down"});
+    return c;
   }
-  RunOutcome outcome;
-  const auto finish = [&](RunStatus status, std::string message) {
-    outcome.status = status;
-    outcome.message = std::move(message);
-    outcome.t_end_s = rig_.clock().time_s();
-    // The safe stop: hold where the arm is, then deactivate every device.
-    if (hal::Result r = rig_.stop(); !r && status == RunStatus::completed) {
-      outcome.status = RunStatus::hardware_fault;
-      outcome.message = r.message;
+
+  std::optional<RunEnd> begin(hal::Rig&, const hal::ArmState& state, double t_s) override {
+    q_cmd_ = state.q_rad;
+    expected_end_ = t_s + plan_.expected_duration_s;
+    executor_.emplace(o_.robot_, o_.tool_, *o_.tracker_, 0.3);
+    return start_phases_from(0, t_s);
+  }
+
+  CycleStep step(const CycleInput& in) override {
+    CycleStep out;
+    const hal::ArmState& state = *in.arm;
+    const double t_phase = in.t_s - t0_;
+    if (auto end = check_contact(in)) {
+      out.end = std::move(end);
+      return out;
     }
-    if (!metrics_.phases.empty()) metrics_.phases.back().t_end_s = outcome.t_end_s;
-    metrics_.t_end_s = outcome.t_end_s;
-    if (metrics_.draw_samples > 0) {
-      metrics_.draw_tracking_error_rms_m = std::sqrt(metrics_.draw_tracking_error_rms_m /
-                                                     static_cast<double>(metrics_.draw_samples));
-      metrics_.tool_force_mean_drawing_N /= static_cast<double>(metrics_.draw_samples);
+    step_ = executor_->step(t_phase, in.dt_s);
+    if (step_.status != controllers::TrackerStatus::ok) {
+      SafetyViolation v{
+          step_.status == controllers::TrackerStatus::singular ? "singularity" : "no_ik_solution",
+          in.t_s, step_.message};
+      std::string message = fmt::format("safety stop ({}) at t={:.3f} s: {} controller: {}",
+                                        v.check, in.t_s, o_.tracker_->name(), step_.message);
+      out.end = RunEnd{RunStatus::safety_stop, std::move(message), std::move(v)};
+      return out;
     }
-    if (log) log->flush();
-    if (ink_) ink_->flush();
-    return outcome;
-  };
-
-  if (hal::Result r = rig_.start(); !r) return finish(RunStatus::hardware_fault, r.message);
-  hal::ArmState state;
-  if (hal::Result r = rig_.arm().read(state); !r)
-    return finish(RunStatus::hardware_fault, r.message);
-
-  const double period = rig_.clock().period_s();
-  Eigen::VectorXd q_cmd = state.q_rad;
-  Eigen::VectorXd qd_cmd = Eigen::VectorXd::Zero(q_cmd.size());
-  double expected_end = rig_.clock().time_s() + plan.expected_duration_s;
-  PhaseExecutor executor(robot_, tool_, *tracker_, 0.3);
-
-  for (size_t phase_index = 0; phase_index < plan.phases.size(); ++phase_index) {
-    const Phase& phase = plan.phases[phase_index];
-    const double t0 = rig_.clock().time_s();
-    metrics_.phases.push_back({phase.name, t0, t0});
-    executor.start(phase, q_cmd);
-    if (phase.kind == Phase::Kind::joint_move) expected_end += executor.duration_s();
-    Eigen::Vector3d p_tip_last_m = Eigen::Vector3d::Zero();
-
-    for (double t_phase = 0.0; t_phase < executor.duration_s() - 1e-9;) {
-      if (hal::Result r = rig_.clock().wait_for_tick(); !r) {
-        return finish(RunStatus::hardware_fault, r.message);
-      }
-      const double t = rig_.clock().time_s();
-      t_phase = t - t0;
-      if (hal::Result r = rig_.arm().read(state); !r) {
-        return finish(RunStatus::hardware_fault, r.message);
-      }
-      hal::ForceReading force;
-      if (rig_.has_tool_force()) {
-        if (hal::Result r = rig_.tool_force().read(force); !r) {
-          return finish(RunStatus::hardware_fault, r.message);
-        }
-      }
-      const double tool_force_N = force.force_N.z();
-
-      const PhaseStep step = executor.step(t_phase, period);
-      if (step.status != controllers::TrackerStatus::ok) {
-        outcome.violation = SafetyViolation{
-            step.status == controllers::TrackerStatus::singular ? "singularity" : "no_ik_solution",
-            t, step.message};
-        return finish(RunStatus::safety_stop,
-                      fmt::format("safety stop ({}) at t={:.3f} s: {} controller: {}",
-                                  outcome.violation->check, t, tracker_->name(), step.message));
-      }
-      q_cmd = step.q_cmd_rad;
-      qd_cmd = step.qd_cmd_rad_s;
-      const Eigen::Isometry3d X_base_tip_rest = state.X_base_tool0 * tool_.X_tool0_tip;
-      const Eigen::Vector3d p_tip_cmd =
-          robot_.chain.tool_pose(q_cmd, tool_.X_tool0_tip).translation();
-      const auto J = robot_.chain.tool_jacobian(state.q_rad, tool_.X_tool0_tip);
-      const double det_J = J.cols() == 6 ? Eigen::Matrix<double, 6, 6>(J).determinant() : 1.0;
-
-      const SafetyInputs safety_in{
-          t,         state.q_rad,  q_cmd, qd_cmd, X_base_tip_rest.translation(),
-          p_tip_cmd, tool_force_N, det_J};
-      if (auto v = safety_.check(safety_in)) {
-        outcome.violation = v;
-        return finish(RunStatus::safety_stop, fmt::format("safety stop ({}) at t={:.3f} s: {}",
-                                                          v->check, v->t_s, v->message));
-      }
-      if (hal::Result r = rig_.arm().write({q_cmd, qd_cmd}); !r) {
-        const bool refused_command = r.kind == hal::ErrorKind::bad_command;
-        return finish(refused_command ? RunStatus::safety_stop : RunStatus::hardware_fault,
-                      r.message);
-      }
-
-      // Record. Errors are of the measured tip (at rest) against the reference for now.
-      const double pos_error_m =
-          (X_base_tip_rest.translation() - step.X_base_tip_ref.translation()).norm();
-      const double rot_error_rad =
-          Eigen::AngleAxisd(step.X_base_tip_ref.linear().transpose() * X_base_tip_rest.linear())
-              .angle();
-      ++metrics_.cycles;
-      metrics_.tool_force_max_N = std::max(metrics_.tool_force_max_N, tool_force_N);
-      if (phase.kind == Phase::Kind::tool_path) {
-        metrics_.path_position_error_max_m =
-            std::max(metrics_.path_position_error_max_m, pos_error_m);
-        metrics_.path_rotation_error_max_rad =
-            std::max(metrics_.path_rotation_error_max_rad, rot_error_rad);
-        p_tip_last_m = X_base_tip_rest.translation();
-      }
-      if (step.pen_down) {
-        const double e =
-            (X_base_tip_rest.translation() - step.X_base_tip_ref.translation()).head<2>().norm();
-        metrics_.draw_tracking_error_max_m = std::max(metrics_.draw_tracking_error_max_m, e);
-        metrics_.draw_tracking_error_rms_m += e * e;
-        metrics_.tool_force_mean_drawing_N += tool_force_N;
-        ++metrics_.draw_samples;
-      }
-      const Eigen::Vector3d p_tip = tool_.tip_position_base(state.X_base_tool0, tool_force_N);
-      if (ink_) ink_->add(t, p_tip, tool_force_N);
-      if (log && metrics_.cycles % options.log_every_n_cycles == 0) {
-        std::vector<double> row{t, static_cast<double>(phase_index)};
-        append(row, state.q_rad);
-        append(row, state.qd_rad_s);
-        append(row, q_cmd);
-        append(row, qd_cmd);
-        append(row, Eigen::Vector3d(state.X_base_tool0.translation()));
-        append(row, rotation_vector(state.X_base_tool0.linear()));
-        append(row, p_tip);
-        append(row, Eigen::Vector3d(step.X_base_tip_ref.translation()));
-        row.insert(row.end(), {pos_error_m * 1e3, rot_error_rad * 180.0 / M_PI, det_J, tool_force_N,
-                               step.pen_down ? 1.0 : 0.0});
-        log->row(row);
-      }
-      if (options.progress) options.progress(t, expected_end);
-      if (options.stop_requested && options.stop_requested->load()) {
-        return finish(RunStatus::interrupted, fmt::format("interrupted at t={:.3f} s", t));
-      }
-      if (t >= options.duration_cap_s) {
-        return finish(RunStatus::safety_stop,
-                      fmt::format("duration_s ({} s) reached before the task finished",
-                                  options.duration_cap_s));
-      }
+    if (auto end = check_pen_down(in, state)) {
+      out.end = std::move(end);
+      return out;
     }
+    q_cmd_ = step_.q_cmd_rad;
+    out.command = {step_.q_cmd_rad, step_.qd_cmd_rad_s};
+    out.checked_force_N = in.tool_force_N();
+    return out;
+  }
+
+  void record(const CycleInput& in, const CycleStep& step, std::vector<double>& row) override {
+    const hal::ArmState& state = *in.arm;
+    const Phase& phase = plan_.phases[phase_index_];
+    const double tool_force_N = in.tool_force_N();
+    RunMetrics& m = o_.metrics_;
+    const Eigen::Isometry3d X_base_tip_rest = state.X_base_tool0 * o_.tool_.X_tool0_tip;
+    // Errors are of the measured tip (at rest) against the reference.
+    const double pos_error_m =
+        (X_base_tip_rest.translation() - step_.X_base_tip_ref.translation()).norm();
+    const double rot_error_rad =
+        Eigen::AngleAxisd(step_.X_base_tip_ref.linear().transpose() * X_base_tip_rest.linear())
+            .angle();
+    ++m.cycles;
+    m.tool_force_max_N = std::max(m.tool_force_max_N, tool_force_N);
+    if (phase.kind == Phase::Kind::tool_path) {
+      m.path_position_error_max_m = std::max(m.path_position_error_max_m, pos_error_m);
+      m.path_rotation_error_max_rad = std::max(m.path_rotation_error_max_rad, rot_error_rad);
+      p_tip_last_m_ = X_base_tip_rest.translation();
+    }
+    if (step_.pen_down) {
+      const double e =
+          (X_base_tip_rest.translation() - step_.X_base_tip_ref.translation()).head<2>().norm();
+      m.draw_tracking_error_max_m = std::max(m.draw_tracking_error_max_m, e);
+      m.draw_tracking_error_rms_m += e * e;
+      m.tool_force_mean_drawing_N += tool_force_N;
+      ++m.draw_samples;
+    }
+    const Eigen::Vector3d p_tip = o_.tool_.tip_position_base(state.X_base_tool0, tool_force_N);
+    if (o_.ink_) o_.ink_->add(in.t_s, p_tip, tool_force_N);
+    if (m.cycles % in.log_every_n_cycles != 0) return;
+    const auto J = o_.robot_.chain.tool_jacobian(state.q_rad, o_.tool_.X_tool0_tip);
+    const double det_J = J.cols() == 6 ? Eigen::Matrix<double, 6, 6>(J).determinant() : 1.0;
+    row.push_back(in.t_s);
+    row.push_back(static_cast<double>(phase_index_));
+    append(row, state.q_rad);
+    append(row, state.qd_rad_s);
+    append(row, step.command.q_rad);
+    append(row, step.command.qd_rad_s);
+    append(row, Eigen::Vector3d(state.X_base_tool0.translation()));
+    append(row, rotation_vector(state.X_base_tool0.linear()));
+    append(row, p_tip);
+    append(row, Eigen::Vector3d(step_.X_base_tip_ref.translation()));
+    row.insert(row.end(), {pos_error_m * 1e3, rot_error_rad * 180.0 / M_PI, det_J, tool_force_N,
+                           step_.pen_down ? 1.0 : 0.0});
+  }
+
+  std::optional<RunEnd> on_stop_request(const CycleInput& in) override {
+    return RunEnd{RunStatus::interrupted, fmt::format("interrupted at t={:.3f} s", in.t_s), {}};
+  }
+
+  std::optional<RunEnd> after_cycle(const CycleInput& in) override {
+    if (in.t_s - t0_ < executor_->duration_s() - 1e-9) return std::nullopt;
+    end_phase(in.t_s);
+    return start_phases_from(phase_index_ + 1, in.t_s);
+  }
+
+  double expected_end_s() const override { return expected_end_; }
+
+  void finish(const RunOutcome& outcome) override {
+    RunMetrics& m = o_.metrics_;
+    if (!m.phases.empty()) m.phases.back().t_end_s = outcome.t_end_s;
+    m.t_end_s = outcome.t_end_s;
+    if (m.draw_samples > 0) {
+      m.draw_tracking_error_rms_m =
+          std::sqrt(m.draw_tracking_error_rms_m / static_cast<double>(m.draw_samples));
+      m.tool_force_mean_drawing_N /= static_cast<double>(m.draw_samples);
+    }
+    if (o_.ink_) o_.ink_->flush();
+  }
+
+ private:
+  // Starts phase `index` at time t, passing over phases that take no time; the plan's end when
+  // none is left.
+  std::optional<RunEnd> start_phases_from(size_t index, double t_s) {
+    for (phase_index_ = index; phase_index_ < plan_.phases.size(); ++phase_index_) {
+      const Phase& phase = plan_.phases[phase_index_];
+      t0_ = t_s;
+      o_.metrics_.phases.push_back({phase.name, t_s, t_s});
+      executor_->start(phase, q_cmd_);
+      if (phase.kind == Phase::Kind::joint_move) expected_end_ += executor_->duration_s();
+      p_tip_last_m_.setZero();
+      if (0.0 < executor_->duration_s() - 1e-9) return std::nullopt;
+      end_phase(t_s);
+    }
+    return finished();
+  }
+
+  void end_phase(double t_s) {
+    const Phase& phase = plan_.phases[phase_index_];
     if (phase.kind == Phase::Kind::tool_path) {
       // Seed 1 reports each controller's final positional error (in cm): the tip at the end of
       // the path against the path's last waypoint.
-      metrics_.path_final_position_error_m =
-          (p_tip_last_m - phase.waypoints.back().X_base_tool.translation()).norm();
+      o_.metrics_.path_final_position_error_m =
+          (p_tip_last_m_ - phase.waypoints.back().X_base_tool.translation()).norm();
     }
-    metrics_.phases.back().t_end_s = rig_.clock().time_s();
+    o_.metrics_.phases.back().t_end_s = t_s;
   }
-  return finish(RunStatus::completed, "completed");
+
+  // The whole plan ran. A drawing that left no ink did not happen, whatever the motion did.
+  RunEnd finished() const {
+    if (o_.contact_check_ && o_.ink_ && plans_ink() && o_.ink_->samples().empty()) {
+      return {RunStatus::safety_stop,
+              "the drawing left no ink: the pen never pressed on the paper",
+              SafetyViolation{"no_ink", o_.metrics_.t_end_s, "no ink on the paper"}};
+    }
+    return {RunStatus::completed, "completed", {}};
+  }
+
+  bool plans_ink() const {
+    for (const Phase& p : plan_.phases) {
+      for (const auto& w : p.waypoints) {
+        if (w.pen_down) return true;
+      }
+    }
+    return false;
+  }
+
+  // Touching the paper: where the pen first touched after being in the air (the tip at rest,
+  // from the measured flange), and whether that is where the paper should be.
+  std::optional<RunEnd> check_contact(const CycleInput& in) {
+    if (!o_.contact_check_) return std::nullopt;
+    const ContactCheck& c = *o_.contact_check_;
+    const double z_tip_m = (in.arm->X_base_tool0 * o_.tool_.X_tool0_tip).translation().z();
+    lowest_tip_z_m_ = std::min(lowest_tip_z_m_, z_tip_m);
+    const bool touching = in.tool_force_N() > c.contact_threshold_N;
+    if (touching && !touching_) {
+      touch_z_m_ = z_tip_m;
+      if (std::abs(z_tip_m - c.paper_height_base_m) > c.height_tolerance_m) {
+        return contact_stop(
+            in.t_s, fmt::format("the pen touched at z = {:.1f} mm (its tip at rest, from the "
+                                "tool geometry in tool.tip_offset_m); the paper should be at z = "
+                                "{:.1f} mm (paper.center_m), tolerance {:.1f} mm",
+                                z_tip_m * 1e3, c.paper_height_base_m * 1e3,
+                                c.height_tolerance_m * 1e3));
+      }
+    }
+    touching_ = touching;
+    return std::nullopt;
+  }
+
+  // At each pen-down the pen must be on the paper within the search time.
+  std::optional<RunEnd> check_pen_down(const CycleInput& in, const hal::ArmState&) {
+    if (!o_.contact_check_) return std::nullopt;
+    const ContactCheck& c = *o_.contact_check_;
+    if (step_.pen_down && !pen_down_) {
+      pen_down_since_s_ = in.t_s;
+      pen_down_confirmed_ = false;
+    }
+    pen_down_ = step_.pen_down;
+    if (!pen_down_ || pen_down_confirmed_) return std::nullopt;
+    if (touching_) {
+      pen_down_confirmed_ = true;
+      ++o_.metrics_.pen_downs_checked;
+      o_.metrics_.contact_height_error_max_m = std::max(
+          o_.metrics_.contact_height_error_max_m, std::abs(touch_z_m_ - c.paper_height_base_m));
+      return std::nullopt;
+    }
+    if (in.t_s - pen_down_since_s_ >= kContactSearchS - 1e-9) {
+      return contact_stop(
+          in.t_s,
+          fmt::format("pen-down without contact: the tip (at rest, from the tool geometry in "
+                      "tool.tip_offset_m) went down to z = {:.1f} mm and the pen felt nothing "
+                      "(tool force <= {} N); the paper should be at z = {:.1f} mm "
+                      "(paper.center_m)",
+                      lowest_tip_z_m_ * 1e3, c.contact_threshold_N, c.paper_height_base_m * 1e3));
+    }
+    return std::nullopt;
+  }
+
+  static RunEnd contact_stop(double t_s, std::string message) {
+    std::string full = fmt::format("safety stop (contact) at t={:.3f} s: {}", t_s, message);
+    return {RunStatus::safety_stop, std::move(full), SafetyViolation{"contact", t_s, message}};
+  }
+
+  TaskRunner& o_;
+  const MotionPlan& plan_;
+  std::optional<PhaseExecutor> executor_;
+  size_t phase_index_ = 0;
+  double t0_ = 0.0;
+  double expected_end_ = 0.0;
+  Eigen::VectorXd q_cmd_;
+  Eigen::Vector3d p_tip_last_m_ = Eigen::Vector3d::Zero();
+  PhaseStep step_;
+  // Contact check state.
+  bool touching_ = false;
+  double touch_z_m_ = 0.0;
+  double lowest_tip_z_m_ = std::numeric_limits<double>::infinity();
+  bool pen_down_ = false, pen_down_confirmed_ = false;
+  double pen_down_since_s_ = 0.0;
+};
+
+TaskRunner::TaskRunner(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
+                       std::unique_ptr<controllers::PoseTracker> tracker, SafetyMonitor safety,
+                       InkRecorder* ink, std::optional<ContactCheck> contact_check)
+    : rig_(rig),
+      robot_(std::move(robot)),
+      tool_(std::move(tool)),
+      tracker_(std::move(tracker)),
+      safety_(std::move(safety)),
+      ink_(ink),
+      contact_check_(contact_check) {}
+
+TaskRunner::~TaskRunner() = default;
+
+RunOutcome TaskRunner::run(const MotionPlan& plan, const RunOptions& options) {
+  metrics_ = {};
+  Plan cycles(*this, plan);
+  ControlLoop loop(rig_, robot_, tool_.X_tool0_tip, safety_);
+  RunOutcome outcome = loop.run(cycles, options);
+  loop_stats_ = loop.stats();
+  return outcome;
 }
 
 }  // namespace testbed::tasks

@@ -1,12 +1,7 @@
 #pragma once
-// Runs a motion plan on a rig, one control cycle at a time:
-//   tick (blocks: the HAL owns time) -> read arm and force -> compute the command for the
-//   current phase -> safety checks -> write -> log.
-// Backend-agnostic: the same loop drives the sim, the mock and (later) real robots. Any stop
-// (finished, safety, fault, Ctrl-C) ends with the rig's safe stop and flushed logs.
-#include <atomic>
-#include <filesystem>
-#include <functional>
+// The drawing and posing tasks (a motion plan of joint moves, tool paths and holds) as a
+// CyclePlan on the one control loop (tasks/control_loop.h). Per cycle: the phase executor's
+// command for the current phase, the pen-down contact check, the tracking records, ink, log.
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,29 +10,13 @@
 #include "controllers/pose_tracker.h"
 #include "hal/rig.h"
 #include "kinematics/robots.h"
-#include "outputs/csv_writer.h"
+#include "tasks/control_loop.h"
 #include "tasks/ink_recorder.h"
 #include "tasks/motion_plan.h"
 #include "tasks/safety_monitor.h"
 #include "tasks/tool_model.h"
 
 namespace testbed::tasks {
-
-enum class RunStatus { completed, safety_stop, hardware_fault, interrupted };
-const char* to_string(RunStatus s);
-
-struct RunOutcome {
-  RunStatus status = RunStatus::completed;
-  std::string message;
-  double t_end_s = 0.0;
-  std::optional<SafetyViolation> violation;
-};
-
-struct PhaseRecord {
-  std::string name;
-  double t_start_s = 0.0;
-  double t_end_s = 0.0;
-};
 
 struct RunMetrics {
   long cycles = 0;
@@ -53,28 +32,35 @@ struct RunMetrics {
   double path_final_position_error_m = 0.0;  // at the end of the last tool path
   double tool_force_max_N = 0.0;
   double tool_force_mean_drawing_N = 0.0;
+  // Pen-down contact checks: one per pen-down, the measured tip height (at rest) when the pen
+  // first touched, against the paper's height.
+  int pen_downs_checked = 0;
+  double contact_height_error_max_m = 0.0;
 };
 
-struct RunOptions {
-  double duration_cap_s = 120.0;
-  int log_every_n_cycles = 1;
-  std::filesystem::path log_csv;  // empty: no log
-  const std::atomic<bool>* stop_requested = nullptr;
-  std::function<void(double t_s, double expected_end_s)> progress;
+// The drawing's contact check: at every pen-down the pen must have touched the paper, and near
+// where the paper should be. Off (nullopt) for plans that draw nothing and for tests on rigs
+// without a surface.
+struct ContactCheck {
+  double paper_height_base_m = 0.0;  // the paper's top, where the scenario says it is
+  double contact_threshold_N = 0.05;  // tool force that counts as touching (the ink's)
+  // The pen must first touch with its tip (at rest) within this of the paper height.
+  double height_tolerance_m = 0.003;
 };
 
 class TaskRunner {
  public:
   TaskRunner(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
              std::unique_ptr<controllers::PoseTracker> tracker, SafetyMonitor safety,
-             InkRecorder* ink);
+             InkRecorder* ink, std::optional<ContactCheck> contact_check = std::nullopt);
+  ~TaskRunner();
 
   RunOutcome run(const MotionPlan& plan, const RunOptions& options);
   const RunMetrics& metrics() const { return metrics_; }
+  const LoopStats& loop_stats() const { return loop_stats_; }
 
  private:
-  struct Cycle;
-  std::vector<std::string> log_columns() const;
+  class Plan;
 
   hal::Rig& rig_;
   kinematics::RobotSpec robot_;
@@ -82,7 +68,9 @@ class TaskRunner {
   std::unique_ptr<controllers::PoseTracker> tracker_;
   SafetyMonitor safety_;
   InkRecorder* ink_;
+  std::optional<ContactCheck> contact_check_;
   RunMetrics metrics_;
+  LoopStats loop_stats_;
 };
 
 }  // namespace testbed::tasks

@@ -59,7 +59,9 @@ class MockArm : public Arm {
 
 class MockForceSensor : public ForceSensor {
  public:
-  MockForceSensor(std::string name, ForceSensorInfo info, std::shared_ptr<MockClock> clock)
+  // Readings are stamped with the clock's time (any clock: a mock sensor can sit in a rig whose
+  // arm is simulated or streams).
+  MockForceSensor(std::string name, ForceSensorInfo info, std::shared_ptr<Clock> clock)
       : ForceSensor(std::move(name)), info_(std::move(info)), clock_(std::move(clock)) {}
   const ForceSensorInfo& info() const override { return info_; }
   Result read(ForceReading& reading) override;
@@ -67,7 +69,7 @@ class MockForceSensor : public ForceSensor {
 
  private:
   ForceSensorInfo info_;
-  std::shared_ptr<MockClock> clock_;
+  std::shared_ptr<Clock> clock_;
   Eigen::Vector3d force_N_ = Eigen::Vector3d::Zero();
 };
 

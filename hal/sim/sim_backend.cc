@@ -92,6 +92,15 @@ std::unique_ptr<Rig> SimBackend::make_rig() {
   return rig;
 }
 
+std::shared_ptr<Clock> SimBackend::clock() const { return clock_; }
+std::shared_ptr<Arm> SimBackend::arm() const { return arm_; }
+std::shared_ptr<ForceSensor> SimBackend::force_sensor(std::string_view name) const {
+  if (name == "tool_force") return tool_force_;
+  if (name == "plate") return plate_;
+  if (name == "wrist") return wrist_;
+  return nullptr;
+}
+
 void SimBackend::add_observer(std::function<void(const testbed::sim::World&)> observer) {
   clock_->add_observer(std::move(observer));
 }

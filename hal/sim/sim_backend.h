@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hal/rig.h"
@@ -57,6 +58,11 @@ class SimBackend {
   ~SimBackend();
 
   std::unique_ptr<Rig> make_rig();
+  // The devices one at a time, for rigs that mix backends (hal/backends).
+  std::shared_ptr<Clock> clock() const;
+  std::shared_ptr<Arm> arm() const;
+  // "tool_force", "plate" or "wrist"; null when the cell has no such sensor.
+  std::shared_ptr<ForceSensor> force_sensor(std::string_view name) const;
   const testbed::sim::World& world() const { return *world_; }
   testbed::sim::World& mutable_world() { return *world_; }
   int substeps_per_tick() const { return substeps_; }

@@ -291,10 +291,10 @@ TEST(ForceRun, BadInputNamesTheKey) {
                    "task.force.reference.high_N: 25 N is not below the force limit "
                    "safety.max_tool_force_N = 20 N",
                    "force_bad_high");
-  expect_bad_input("sensors.plate.moving_average_window=-1",
-                   "sensors.plate.moving_average_window: must be >= 1, got -1", "force_bad_window");
-  expect_bad_input("sensors.plate.sample_rate_hz=5000",
-                   "sensors.plate.sample_rate_hz: 5000 Hz is above the physics rate 2000 Hz",
+  expect_bad_input("world.sensors.plate.moving_average_window=-1",
+                   "world.sensors.plate.moving_average_window: must be >= 1, got -1", "force_bad_window");
+  expect_bad_input("world.sensors.plate.sample_rate_hz=5000",
+                   "world.sensors.plate.sample_rate_hz: 5000 Hz is above the physics rate 2000 Hz",
                    "force_bad_rate");
   expect_bad_input("cell=ur5_draw",
                    "task.type: force_control is the IRB120 probing task (cell: irb120_fingerprint)",

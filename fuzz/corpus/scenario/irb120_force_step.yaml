@@ -17,10 +17,11 @@ tool:                     # the rubber probe in models/irb120_fingerprint.xml
   travel_m: 0.012
   tip_mass_kg: 0.01
 
-sensors:
-  plate:
-    noise_variance_N2: 0.01
-    delay_samples: 1
+world:                    # sim only: what the simulated world is (the physics uses it)
+  sensors:
+    plate:
+      noise_variance_N2: 0.01
+      delay_samples: 1
 
 task:
   type: force_control

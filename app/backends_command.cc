@@ -1,0 +1,36 @@
+#include "app/backends_command.h"
+
+#include <fmt/format.h>
+
+#include <sstream>
+#include <string>
+
+#include "hal/backends/backend_registry.h"
+
+namespace testbed::app {
+
+int backends_command() {
+  fmt::print(
+      "Backends for devices.<device>.backend (devices: arm, tool_force; in the IRB120 cell also "
+      "plate, wrist).\nThe arm's backend paces the loop; devices may mix backends, except that "
+      "a simulated sensor needs the simulated arm.\n");
+  for (const auto& b : testbed::hal::backends::registry()) {
+    fmt::print("\n{}\n  {}\n", b.name, b.summary);
+    std::string devices;
+    if (b.provides_arm) devices += "arm";
+    if (b.provides_force_sensors) devices += devices.empty() ? "force sensors" : ", force sensors";
+    fmt::print("  devices: {}\n", devices);
+    if (!b.section_yaml) {
+      fmt::print("  section: none (configured by world: and physics:)\n");
+      continue;
+    }
+    fmt::print("  section devices.<device>.{}: (defaults)\n", b.name);
+    std::istringstream lines(b.section_yaml());
+    for (std::string line; std::getline(lines, line);) {
+      if (!line.empty()) fmt::print("    {}\n", line);
+    }
+  }
+  return 0;
+}
+
+}  // namespace testbed::app
