@@ -69,6 +69,7 @@ bench: build
 	./$(BUILD)/bench/kinematics_bench
 	./$(BUILD)/bench/force_control_bench
 	./$(BUILD)/bench/sysid_bench
+	./$(BUILD)/bench/realtime_loop_bench 10
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) build-fuzz

@@ -8,7 +8,7 @@ function(testbed_add_bench name)
 endfunction()
 
 testbed_add_bench(sim_bench sim_bench.cc)
-target_link_libraries(sim_bench PRIVATE testbed_hal_sim testbed_outputs testbed_kinematics)
+target_link_libraries(sim_bench PRIVATE testbed_hal_sim testbed_outputs testbed_kinematics testbed_tasks)
 
 testbed_add_bench(render_bench render_bench.cc)
 target_link_libraries(render_bench PRIVATE testbed_render)
@@ -24,3 +24,7 @@ target_link_libraries(kinematics_bench PRIVATE testbed_kinematics ${orocos_kdl_L
 
 testbed_add_bench(force_control_bench force_control_bench.cc)
 target_link_libraries(force_control_bench PRIVATE testbed_force_control)
+
+# The real-time loop's timing (a timed run: period deviation percentiles, missed cycles).
+testbed_add_bench(realtime_loop_bench realtime_loop_bench.cc)
+target_link_libraries(realtime_loop_bench PRIVATE testbed_tasks testbed_hal_mock)

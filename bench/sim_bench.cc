@@ -1,16 +1,21 @@
-// Raw mj_step on each model vs one control cycle of the runner on the same model (the HAL's
-// tick of n physics steps with servo and gravity compensation, arm and force reads, the arm
-// write, and a log row), printed as the cycle's cost over n raw steps.
+// Raw mj_step on each model vs one control cycle on the same model, printed as the cycle's cost
+// over n raw steps:
+//   BM_ControlCycle: the HAL's tick of n physics steps with servo and gravity compensation, arm
+//     and force reads, the arm write, and a synchronous log row (the HAL's own overhead);
+//   BM_ControlLoop: the real tasks::ControlLoop (watchdog, safety checks, the plan's step) with
+//     its log on the writer thread, 250 cycles per iteration (start-up included).
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
 #include <filesystem>
 #include <string>
 
+#include "bench/hold_plan.h"
 #include "bench/ratio_reporter.h"
 #include "hal/sim/sim_backend.h"
 #include "kinematics/robots.h"
 #include "outputs/csv_writer.h"
+#include "tasks/control_loop.h"
 
 namespace {
 
@@ -72,12 +77,40 @@ void BM_ControlCycle(benchmark::State& state, const std::string& model) {
   std::filesystem::remove(log_file);
 }
 
+constexpr long kLoopCycles = 250;
+
+void BM_ControlLoop(benchmark::State& state, const std::string& model) {
+  testbed::hal::sim::SimBackend backend(spec(model));
+  auto rig = backend.make_rig();
+  const auto robot =
+      model == "ur5_draw" ? testbed::kinematics::ur5_spec() : testbed::kinematics::irb120_spec();
+  testbed::scenario::SafetyConfig safety_config;
+  const testbed::tasks::SafetyMonitor safety(safety_config, robot, -1e9, 0.006);
+  testbed::tasks::RunOptions options;
+  options.log_csv = std::filesystem::temp_directory_path() / "testbed_bench_loop_log.csv";
+  for (auto _ : state) {
+    testbed::tasks::ControlLoop loop(*rig, robot, Eigen::Isometry3d::Identity(), safety);
+    testbed::bench::HoldPlan plan(kLoopCycles);
+    const auto outcome = loop.run(plan, options);
+    if (outcome.status != testbed::tasks::RunStatus::completed) {
+      state.SkipWithError(outcome.message.c_str());
+      break;
+    }
+  }
+  state.counters["realtime_factor"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kLoopCycles * kControlPeriodS,
+                         benchmark::Counter::kIsRate);
+  std::filesystem::remove(options.log_csv);
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(BM_RawMjStep, ur5_draw, std::string("ur5_draw"));
 BENCHMARK_CAPTURE(BM_ControlCycle, ur5_draw, std::string("ur5_draw"));
 BENCHMARK_CAPTURE(BM_RawMjStep, irb120_fingerprint, std::string("irb120_fingerprint"));
 BENCHMARK_CAPTURE(BM_ControlCycle, irb120_fingerprint, std::string("irb120_fingerprint"));
+BENCHMARK_CAPTURE(BM_ControlLoop, ur5_draw, std::string("ur5_draw"));
+BENCHMARK_CAPTURE(BM_ControlLoop, irb120_fingerprint, std::string("irb120_fingerprint"));
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
@@ -87,6 +120,10 @@ int main(int argc, char** argv) {
        "control cycle / (16 x raw mj_step): HAL + servo + logging overhead"},
       {"BM_ControlCycle/irb120_fingerprint", "BM_RawMjStep/irb120_fingerprint", steps,
        "control cycle / (16 x raw mj_step)"},
+      {"BM_ControlLoop/ur5_draw", "BM_RawMjStep/ur5_draw", steps * kLoopCycles,
+       "the one control loop with its writer thread / (16 x raw mj_step), per cycle"},
+      {"BM_ControlLoop/irb120_fingerprint", "BM_RawMjStep/irb120_fingerprint",
+       steps * kLoopCycles, "the one control loop with its writer thread, per cycle"},
   });
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();

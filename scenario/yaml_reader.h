@@ -30,15 +30,18 @@ class SourceMap {
   // Where a key path was read from (for cross-field checks after parsing).
   std::string where(const std::string& key_path) const;
   const std::string& file() const { return file_; }
-  // The first key given (in the file or by --set) at or below `prefix` ("world"), if any.
+  // A key given (in the file or by --set) at or below `prefix` ("world"), the most specific
+  // one (a value rather than its section), if any.
   std::optional<std::string> first_given_under(const std::string& prefix) const {
-    for (const auto& [k, mark] : marks_) {
-      if (k == prefix || k.rfind(prefix + ".", 0) == 0) return k;
-    }
-    for (const auto& [k, text] : overrides_) {
-      if (k == prefix || k.rfind(prefix + ".", 0) == 0) return k;
-    }
-    return std::nullopt;
+    std::optional<std::string> found;
+    const auto consider = [&](const std::string& k) {
+      if ((k == prefix || k.rfind(prefix + ".", 0) == 0) && (!found || k.size() > found->size())) {
+        found = k;
+      }
+    };
+    for (const auto& [k, mark] : marks_) consider(k);
+    for (const auto& [k, text] : overrides_) consider(k);
+    return found;
   }
 
  private:

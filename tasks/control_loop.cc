@@ -95,6 +95,8 @@ RunOutcome ControlLoop::run(CyclePlan& plan, const RunOptions& options) {
       stats_.dt_mean_s = sum / static_cast<double>(dts.size());
       stats_.dt_max_s = *std::max_element(dts.begin(), dts.end());
       stats_.dt_p99_s = percentile(dts, 0.99);
+    }
+    if (!compute_s.empty()) {
       stats_.compute_max_s = *std::max_element(compute_s.begin(), compute_s.end());
       stats_.compute_p99_s = percentile(compute_s, 0.99);
     }

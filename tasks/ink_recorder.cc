@@ -10,7 +10,7 @@ InkRecorder::InkRecorder(const scenario::PaperConfig& paper, const std::filesyst
   X_base_paper_.linear() = Eigen::AngleAxisd(paper.yaw_rad, Eigen::Vector3d::UnitZ()).matrix();
   geometry_ = {paper.size_m[0], paper.size_m[1]};
   if (!csv.empty()) {
-    csv_ = std::make_unique<outputs::CsvWriter>(
+    csv_ = std::make_unique<outputs::AsyncCsvWriter>(
         csv, std::vector<std::string>{"stroke", "t", "x", "y", "z", "force"});
   }
 }

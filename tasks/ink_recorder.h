@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "outputs/csv_writer.h"
+#include "outputs/async_csv_writer.h"
 #include "outputs/paper_image.h"
 #include "scenario/scenario.h"
 
@@ -41,7 +41,7 @@ class InkRecorder {
   Eigen::Isometry3d X_base_paper_;
   outputs::PaperGeometry geometry_;
   double threshold_N_;
-  std::unique_ptr<outputs::CsvWriter> csv_;
+  std::unique_ptr<outputs::AsyncCsvWriter> csv_;  // written off the control thread
   std::vector<InkSample> samples_;
   int stroke_ = -1;
   bool pressing_ = false;

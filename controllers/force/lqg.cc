@@ -68,8 +68,11 @@ ForceCommand Lqg::update(const ForceMeasurement& measurement, const ForceReferen
                          double dt_s) {
   LqgState& s = state_;
   const DiscreteModel& m = design_.model;
-  if (!std::isfinite(measurement.force_N) || !std::isfinite(reference.force_N) || !(dt_s > 0) ||
-      std::abs(dt_s - m.dt_s) > 1e-6 * m.dt_s + 1e-12) {
+  // The design is discrete at its own period. On hardware the measured dt jitters around it: a
+  // sample within a factor of two is taken as one step of the model (the jitter is model error;
+  // the integral and the position use the real dt); further off is refused.
+  if (!std::isfinite(measurement.force_N) || !std::isfinite(reference.force_N) ||
+      !(dt_s > 0.5 * m.dt_s && dt_s < 2.0 * m.dt_s)) {
     return {s.velocity_m_s, s.position_m, ControlStatus::kInvalidInput};
   }
   const double y = measurement.force_N;

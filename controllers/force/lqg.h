@@ -11,7 +11,7 @@
 //                          measurement noise V = rv (N^2): the dual DARE on (A^T, C^T) gives the
 //                          prior covariance P and the gain Kf = P C^T / (C P C^T + V).
 //   reference feed-forward (x_s, u_s) = steady_state_target(model, r)   (linear in r)
-// Per update (dt must equal model.dt_s):
+// Per update (dt within a factor of two of model.dt_s: one step of the model per sample):
 //   xf = x_{k|k-1} + Kf (y_k - C x_{k|k-1})                   measurement update
 //   u  = sat(u_s - Lx (xf - x_s) - Li q_k)
 //   q_{k+1} = q_k + dt (r - y_k)   unless saturated and the error pushes further (clamping)

@@ -101,8 +101,10 @@ ForceCommand Mpc::update(const ForceMeasurement& measurement, const ForceReferen
                          double dt_s) {
   MpcState& s = state_;
   const MpcParams& p = params_;
-  if (!std::isfinite(measurement.force_N) || !std::isfinite(reference.force_N) || !(dt_s > 0) ||
-      std::abs(dt_s - model_.dt_s) > 1e-6 * model_.dt_s + 1e-12) {
+  // One step of the design model per sample within a factor of two of its period (jitter on
+  // hardware, see Lqg::update); further off is refused.
+  if (!std::isfinite(measurement.force_N) || !std::isfinite(reference.force_N) ||
+      !(dt_s > 0.5 * model_.dt_s && dt_s < 2.0 * model_.dt_s)) {
     return {s.velocity_m_s, s.position_m, ControlStatus::kInvalidInput};
   }
   const int n = model_.states();

@@ -1,0 +1,81 @@
+// The real-time loop's timing on this machine: tasks::ControlLoop on a rig paced by a streaming
+// arm (backend mock_rt: its own thread sends a state every period, as a UR controller does over
+// RTDE at 125 Hz (CB3) or 500 Hz (e-Series)), with the log on the writer thread. Prints, per
+// rate: the deviation of each cycle's period from nominal (mean, p50, p99, max), missed and late
+// cycles, and the loop's compute time per cycle. A timed run, not a Google Benchmark: what it
+// measures is the wall clock. Usage: realtime_loop_bench [seconds per rate, default 10]
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <vector>
+
+#include "bench/hold_plan.h"
+#include "hal/mock/streaming_mock.h"
+#include "hal/realtime_clock.h"
+#include "kinematics/robots.h"
+#include "tasks/control_loop.h"
+
+namespace {
+
+using namespace testbed;
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(p * static_cast<double>(v.size() - 1) + 0.5)];
+}
+
+void measure(double rate_hz, double seconds) {
+  const auto spec = kinematics::ur5_spec();
+  Eigen::VectorXd home(6);
+  home << 0.0, -1.57, 1.57, -1.57, -1.57, 0.0;
+  auto signal = std::make_shared<hal::PacketSignal>();
+  auto arm = std::make_shared<hal::mock::StreamingMockArm>(
+      "arm",
+      hal::ArmInfo{spec.joint_names, spec.q_min_rad, spec.q_max_rad, spec.max_joint_speed_rad_s},
+      home, rate_hz, hal::mock::StreamFaults{}, signal,
+      [spec](const Eigen::VectorXd& q) { return spec.chain.flange_pose(q); });
+  hal::Rig rig(std::make_shared<hal::RealTimeClock>(
+                   hal::RealTimeClockOptions{1.0 / rate_hz, 3, "arm (mock_rt)", signal}),
+               arm, nullptr);
+  scenario::SafetyConfig safety_config;
+  safety_config.max_tracking_error_m = 1.0;
+  tasks::ControlLoop loop(rig, spec, Eigen::Isometry3d::Identity(),
+                          tasks::SafetyMonitor(safety_config, spec, -1e9, 0.006));
+  bench::HoldPlan plan(static_cast<long>(seconds * rate_hz));
+  tasks::RunOptions options;
+  options.log_csv = std::filesystem::temp_directory_path() / "testbed_realtime_bench.csv";
+  const tasks::RunOutcome outcome = loop.run(plan, options);
+  std::filesystem::remove(options.log_csv);
+  if (outcome.status != tasks::RunStatus::completed) {
+    std::printf("%.0f Hz: %s\n", rate_hz, outcome.message.c_str());
+    return;
+  }
+  const double period = 1.0 / rate_hz;
+  std::vector<double> deviation_ms;
+  double sum = 0.0;
+  for (double dt : plan.dts) {
+    deviation_ms.push_back(std::abs(dt - period) * 1e3);
+    sum += deviation_ms.back();
+  }
+  const tasks::LoopStats& st = loop.stats();
+  std::printf(
+      "%5.0f Hz  %6ld cycles  |dt - period| ms: mean %.4f p50 %.4f p99 %.4f max %.4f  missed %ld  "
+      "late %ld  compute p99 %.1f us  log rows dropped %ld\n",
+      rate_hz, st.cycles, sum / static_cast<double>(deviation_ms.size()),
+      percentile(deviation_ms, 0.5), percentile(deviation_ms, 0.99),
+      *std::max_element(deviation_ms.begin(), deviation_ms.end()), st.missed_cycles,
+      st.late_cycles, st.compute_p99_s * 1e6, st.log_queue.dropped_rows);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
+  std::printf("real-time control loop against a streaming arm (mock_rt), %.0f s per rate\n",
+              seconds);
+  for (double rate_hz : {125.0, 500.0}) measure(rate_hz, seconds);
+  return 0;
+}

@@ -1,0 +1,1 @@
+testbed_add_test(NAME outputs_test SOURCES async_csv_writer_test.cc LIBS testbed_outputs)
