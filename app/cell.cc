@@ -93,8 +93,8 @@ Cell make_cell(const scenario::LoadedScenario& loaded) {
         {"plate_load_cell", s.world.plate.stiffness_N_m, s.world.plate.damping_N_s_m, true}};
   } else {
     // The pen keeps its preload (its springref scales with 1/k).
-    spec.joint_springs = {{"pen_slide", s.world.tool.stiffness_N_m, s.world.tool.damping_N_s_m,
-                           true}};
+    spec.joint_springs = {
+        {"pen_slide", s.world.tool.stiffness_N_m, s.world.tool.damping_N_s_m, true}};
   }
   return cell;
 }

@@ -72,6 +72,7 @@ nlohmann::json make_metrics_json(const scenario::Scenario& s, const tasks::RunOu
 void add_loop_json(nlohmann::json& metrics, const tasks::LoopStats& loop) {
   nlohmann::json& run = metrics["run"];
   run["real_time"] = loop.real_time;
+  run["realtime_priority"] = loop.realtime_priority;
   run["missed_cycles"] = loop.missed_cycles;
   run["late_cycles"] = loop.late_cycles;
   run["cycle_period_s"] = {{"nominal", loop.period_s},

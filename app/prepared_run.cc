@@ -158,7 +158,9 @@ std::vector<BeliefDifference> compare_tool_with_world(const PreparedRun& run,
                     vec(tip_belief), tip_error_m * 1e3, vec(tip_world), travel_m * 1e3));
   }
   std::vector<BeliefDifference> d;
-  const auto differs = [](double a, double b) { return std::abs(a - b) > 1e-9 * (1 + std::abs(b)); };
+  const auto differs = [](double a, double b) {
+    return std::abs(a - b) > 1e-9 * (1 + std::abs(b));
+  };
   if (tip_error_m > 1e-9) d.push_back({"tool.tip_offset_m", vec(tip_belief), vec(tip_world)});
   if (differs(s.tool.spring_stiffness_N_m, k_N_m)) {
     d.push_back({"tool.spring_stiffness_N_m", fmt::format("{} N/m", s.tool.spring_stiffness_N_m),
@@ -169,8 +171,8 @@ std::vector<BeliefDifference> compare_tool_with_world(const PreparedRun& run,
                  fmt::format("{:.6g} N", preload_N)});
   }
   if (differs(s.tool.travel_m, travel_m)) {
-    d.push_back({"tool.travel_m", fmt::format("{} m", s.tool.travel_m),
-                 fmt::format("{} m", travel_m)});
+    d.push_back(
+        {"tool.travel_m", fmt::format("{} m", s.tool.travel_m), fmt::format("{} m", travel_m)});
   }
   if (differs(s.tool.tip_mass_kg, mass_kg)) {
     d.push_back({"tool.tip_mass_kg", fmt::format("{} kg", s.tool.tip_mass_kg),
@@ -289,8 +291,7 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
   run.rig_ = std::move(assembled.rig);
   if (s.task.type == "parallel_lines" && s.task.lines.teach_in_freedrive &&
       !run.rig().arm().supports_freedrive()) {
-    throw ScenarioError(src.where("task.lines.teach_in_freedrive"),
-                        "task.lines.teach_in_freedrive",
+    throw ScenarioError(src.where("task.lines.teach_in_freedrive"), "task.lines.teach_in_freedrive",
                         fmt::format("the arm's backend '{}' has no freedrive; give the taught "
                                     "points (start_on_paper_m/end_on_paper_m or "
                                     "start_q_rad/end_q_rad)",

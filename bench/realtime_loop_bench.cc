@@ -63,11 +63,11 @@ void measure(double rate_hz, double seconds) {
   const tasks::LoopStats& st = loop.stats();
   std::printf(
       "%5.0f Hz  %6ld cycles  |dt - period| ms: mean %.4f p50 %.4f p99 %.4f max %.4f  missed %ld  "
-      "late %ld  compute p99 %.1f us  log rows dropped %ld\n",
+      "late %ld  compute p99 %.1f us  log rows dropped %ld  SCHED_FIFO %s\n",
       rate_hz, st.cycles, sum / static_cast<double>(deviation_ms.size()),
       percentile(deviation_ms, 0.5), percentile(deviation_ms, 0.99),
-      *std::max_element(deviation_ms.begin(), deviation_ms.end()), st.missed_cycles,
-      st.late_cycles, st.compute_p99_s * 1e6, st.log_queue.dropped_rows);
+      *std::max_element(deviation_ms.begin(), deviation_ms.end()), st.missed_cycles, st.late_cycles,
+      st.compute_p99_s * 1e6, st.log_queue.dropped_rows, st.realtime_priority ? "yes" : "no");
 }
 
 }  // namespace

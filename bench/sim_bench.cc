@@ -3,7 +3,7 @@
 //   BM_ControlCycle: the HAL's tick of n physics steps with servo and gravity compensation, arm
 //     and force reads, the arm write, and a synchronous log row (the HAL's own overhead);
 //   BM_ControlLoop: the real tasks::ControlLoop (watchdog, safety checks, the plan's step) with
-//     its log on the writer thread, 250 cycles per iteration (start-up included).
+//     its log on the writer thread, 1000 cycles (8 s) per iteration, start-up included.
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
@@ -77,7 +77,7 @@ void BM_ControlCycle(benchmark::State& state, const std::string& model) {
   std::filesystem::remove(log_file);
 }
 
-constexpr long kLoopCycles = 250;
+constexpr long kLoopCycles = 1000;
 
 void BM_ControlLoop(benchmark::State& state, const std::string& model) {
   testbed::hal::sim::SimBackend backend(spec(model));
@@ -88,6 +88,7 @@ void BM_ControlLoop(benchmark::State& state, const std::string& model) {
   const testbed::tasks::SafetyMonitor safety(safety_config, robot, -1e9, 0.006);
   testbed::tasks::RunOptions options;
   options.log_csv = std::filesystem::temp_directory_path() / "testbed_bench_loop_log.csv";
+  options.duration_cap_s = 1e12;  // the rig's clock runs on across iterations
   for (auto _ : state) {
     testbed::tasks::ControlLoop loop(*rig, robot, Eigen::Isometry3d::Identity(), safety);
     testbed::bench::HoldPlan plan(kLoopCycles);
@@ -122,8 +123,8 @@ int main(int argc, char** argv) {
        "control cycle / (16 x raw mj_step)"},
       {"BM_ControlLoop/ur5_draw", "BM_RawMjStep/ur5_draw", steps * kLoopCycles,
        "the one control loop with its writer thread / (16 x raw mj_step), per cycle"},
-      {"BM_ControlLoop/irb120_fingerprint", "BM_RawMjStep/irb120_fingerprint",
-       steps * kLoopCycles, "the one control loop with its writer thread, per cycle"},
+      {"BM_ControlLoop/irb120_fingerprint", "BM_RawMjStep/irb120_fingerprint", steps * kLoopCycles,
+       "the one control loop with its writer thread, per cycle"},
   });
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();

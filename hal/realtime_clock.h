@@ -32,8 +32,8 @@ class PacketSignal {
 
 struct RealTimeClockOptions {
   double period_s = 0.008;
-  int watchdog_periods = 3;  // no state for this many periods: connection error
-  std::string source = "timer";  // the pacing device, named in the watchdog's message
+  int watchdog_periods = 3;             // no state for this many periods: connection error
+  std::string source = "timer";         // the pacing device, named in the watchdog's message
   std::shared_ptr<PacketSignal> pacer;  // null: a monotonic timer paces the loop
 };
 

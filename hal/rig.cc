@@ -38,7 +38,8 @@ Result Rig::start() {
     if (d->state() != LifecycleState::unconfigured) continue;  // started already (teaching)
     if (Result r = d->configure(); !r) {
       undo();
-      return Result::error(r.kind, fmt::format("{}: configure failed: {}", describe(*d), r.message));
+      return Result::error(r.kind,
+                           fmt::format("{}: configure failed: {}", describe(*d), r.message));
     }
     configured_here.push_back(d);
   }
@@ -62,8 +63,8 @@ Result Rig::stop() {
       ArmCommand hold{s.q_rad, Eigen::VectorXd::Zero(s.q_rad.size())};
       if (Result r = arm_->write(hold); !r) first_error = r;
       if (Result r = clock_->wait_for_tick(); !r && first_error) {
-        first_error = Result::error(
-            r.kind, fmt::format("the hold command was not confirmed: {}", r.message));
+        first_error =
+            Result::error(r.kind, fmt::format("the hold command was not confirmed: {}", r.message));
       }
     }
   }

@@ -29,7 +29,8 @@ inline Check<int> at_least(int lo) {
 }
 inline Check<int> int_in_range(int lo, int hi) {
   return [lo, hi](const int& v) {
-    return v >= lo && v <= hi ? std::string() : fmt::format("must be in [{}, {}], got {}", lo, hi, v);
+    return v >= lo && v <= hi ? std::string()
+                              : fmt::format("must be in [{}, {}], got {}", lo, hi, v);
   };
 }
 inline Check<std::string> one_of(std::vector<std::string> choices) {

@@ -490,8 +490,7 @@ struct SafetyConfig {
     v.field("joint_limit_margin_rad", joint_limit_margin_rad, checks::in_range(0.0, 1.0));
     v.field("speed_limit_fraction", speed_limit_fraction, checks::in_range(0.01, 1.0));
     v.field("singularity_tolerance", singularity_tolerance, checks::in_range(0.0, 1.0));
-    v.field("contact_height_tolerance_m", contact_height_tolerance_m,
-            checks::in_range(1e-5, 0.1));
+    v.field("contact_height_tolerance_m", contact_height_tolerance_m, checks::in_range(1e-5, 0.1));
     v.field("joint_window_min_rad", joint_window_min_rad);
     v.field("joint_window_max_rad", joint_window_max_rad);
   }

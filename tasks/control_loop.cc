@@ -1,6 +1,8 @@
 #include "tasks/control_loop.h"
 
 #include <fmt/format.h>
+#include <pthread.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <chrono>
@@ -32,10 +34,7 @@ const hal::ForceReading* CycleInput::sensor(std::string_view name) const {
 
 ControlLoop::ControlLoop(hal::Rig& rig, kinematics::RobotSpec robot, Eigen::Isometry3d X_tool0_tip,
                          SafetyMonitor safety)
-    : rig_(rig),
-      robot_(std::move(robot)),
-      X_tool0_tip_(X_tool0_tip),
-      safety_(std::move(safety)) {}
+    : rig_(rig), robot_(std::move(robot)), X_tool0_tip_(X_tool0_tip), safety_(std::move(safety)) {}
 
 namespace {
 
@@ -48,15 +47,42 @@ double percentile(std::vector<double> v, double p) {
 
 RunEnd fault(std::string message) { return {RunStatus::hardware_fault, std::move(message), {}}; }
 
+// On a real-time rig the control thread asks for SCHED_FIFO (best effort: it needs root or
+// CAP_SYS_NICE; refused, the loop runs as it is and metrics.json says so). Threads started after
+// it (the backends' receive threads, started by Rig::start) inherit it; the log writer, started
+// before, does not, so the disk never preempts the loop. The old policy is restored at the end.
+class RealTimePriority {
+ public:
+  explicit RealTimePriority(bool want) {
+    if (!want) return;
+    if (pthread_getschedparam(pthread_self(), &old_policy_, &old_param_) != 0) return;
+    sched_param p{};
+    p.sched_priority = 50;  // below the kernel's own real-time threads (99), above normal work
+    granted_ = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
+  }
+  ~RealTimePriority() {
+    if (granted_) pthread_setschedparam(pthread_self(), old_policy_, &old_param_);
+  }
+  RealTimePriority(const RealTimePriority&) = delete;
+  RealTimePriority& operator=(const RealTimePriority&) = delete;
+  bool granted() const { return granted_; }
+
+ private:
+  int old_policy_ = SCHED_OTHER;
+  sched_param old_param_{};
+  bool granted_ = false;
+};
+
 }  // namespace
 
 std::optional<RunEnd> ControlLoop::check_devices_alive(double limit_s) {
   for (hal::Device* d : rig_.devices()) {
     const double age_s = d->seconds_since_update();
     if (age_s > limit_s) {
-      return fault(fmt::format("watchdog: {} went quiet: nothing received for {:.1f} ms (limit "
-                               "{:.1f} ms)",
-                               rig_.describe(*d), age_s * 1e3, limit_s * 1e3));
+      return fault(
+          fmt::format("watchdog: {} went quiet: nothing received for {:.1f} ms (limit "
+                      "{:.1f} ms)",
+                      rig_.describe(*d), age_s * 1e3, limit_s * 1e3));
     }
   }
   return std::nullopt;
@@ -75,6 +101,8 @@ RunOutcome ControlLoop::run(CyclePlan& plan, const RunOptions& options) {
   }
   std::vector<double> dts, compute_s;
   const long missed_at_start = rig_.clock().missed_ticks();
+  const RealTimePriority priority(stats_.real_time);
+  stats_.realtime_priority = priority.granted();
 
   RunOutcome outcome;
   const auto finish = [&](RunEnd end) {
@@ -121,7 +149,8 @@ RunOutcome ControlLoop::run(CyclePlan& plan, const RunOptions& options) {
 
   hal::ForceReading tool_force;
   std::vector<std::pair<std::string, hal::ForceReading>> sensors;
-  for (const auto& [name, sensor] : rig_.force_sensors()) sensors.emplace_back(name, hal::ForceReading{});
+  for (const auto& [name, sensor] : rig_.force_sensors())
+    sensors.emplace_back(name, hal::ForceReading{});
   const double watchdog_s = options.watchdog_periods * stats_.period_s;
   std::vector<double> row;
 
@@ -178,9 +207,8 @@ RunOutcome ControlLoop::run(CyclePlan& plan, const RunOptions& options) {
     }
     if (hal::Result r = rig_.arm().write(step.command); !r) {
       const bool refused_command = r.kind == hal::ErrorKind::bad_command;
-      return finish({refused_command ? RunStatus::safety_stop : RunStatus::hardware_fault,
-                     r.message,
-                     {}});
+      return finish(
+          {refused_command ? RunStatus::safety_stop : RunStatus::hardware_fault, r.message, {}});
     }
 
     row.clear();

@@ -61,6 +61,7 @@ struct LoopStats {
   double dt_mean_s = 0.0, dt_p99_s = 0.0, dt_max_s = 0.0;
   double compute_p99_s = 0.0, compute_max_s = 0.0;  // read -> write, wall clock
   bool real_time = false;
+  bool realtime_priority = false;  // the control thread ran SCHED_FIFO (real-time rigs only)
   outputs::WriterStats log_queue;
 };
 

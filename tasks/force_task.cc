@@ -117,8 +117,8 @@ class ForceTask::Plan : public CyclePlan {
     // z axis (positive = towards the surface).
     X_base_axis_ = o_.robot_.chain.tool_pose(settings.home_q_rad, o_.tool_.X_tool0_tip);
     axis_base_ = X_base_axis_.linear().col(2);
-    latency_cycles_ = static_cast<int>(
-        std::lround(loop_sensor_->info().latency_s / rig.clock().period_s()));
+    latency_cycles_ =
+        static_cast<int>(std::lround(loop_sensor_->info().latency_s / rig.clock().period_s()));
     motion_history_.emplace(static_cast<size_t>(latency_cycles_) + 2);
     return std::nullopt;
   }
@@ -227,8 +227,7 @@ class ForceTask::Plan : public CyclePlan {
         m.position_m = x_m - x_contact_m_;
         m.velocity_m_s = (x_m - x_before_m) / dt;
         const auto t0 = std::chrono::steady_clock::now();
-        const controllers::force::ForceCommand cmd =
-            o_.controller_->update(m, {reference_N_}, dt);
+        const controllers::force::ForceCommand cmd = o_.controller_->update(m, {reference_N_}, dt);
         const double us =
             std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
                 .count();
@@ -288,8 +287,8 @@ class ForceTask::Plan : public CyclePlan {
     // From the measured tool when the reference has run ahead of it (a loop pushing into the
     // surface): backing off starts at once.
     s_ref_m_ = std::min(s_ref_m_, x_meas_m_);
-    retract_from_m_ = std::isnan(o_.metrics_.t_contact_s) ? s_ref_m_
-                                                          : std::min(s_ref_m_, x_contact_m_);
+    retract_from_m_ =
+        std::isnan(o_.metrics_.t_contact_s) ? s_ref_m_ : std::min(s_ref_m_, x_contact_m_);
     enter(ForcePhase::retract, in.t_s);
     u_m_s_ = -cfg.retract_speed_m_s;
     controllers::ToolReference ref;
@@ -337,8 +336,8 @@ class ForceTask::Plan : public CyclePlan {
     if (phase_ == ForcePhase::approach || phase_ == ForcePhase::force_control) {
       interrupted_at_s_ = in.t_s;
       s_ref_m_ = std::min(s_ref_m_, x_meas_m_);
-      retract_from_m_ = std::isnan(o_.metrics_.t_contact_s) ? s_ref_m_
-                                                            : std::min(s_ref_m_, x_contact_m_);
+      retract_from_m_ =
+          std::isnan(o_.metrics_.t_contact_s) ? s_ref_m_ : std::min(s_ref_m_, x_contact_m_);
       enter(ForcePhase::retract, in.t_s);
       return std::nullopt;
     }

@@ -183,8 +183,7 @@ class TaskRunner::Plan : public CyclePlan {
   // The whole plan ran. A drawing that left no ink did not happen, whatever the motion did.
   RunEnd finished() const {
     if (o_.contact_check_ && o_.ink_ && plans_ink() && o_.ink_->samples().empty()) {
-      return {RunStatus::safety_stop,
-              "the drawing left no ink: the pen never pressed on the paper",
+      return {RunStatus::safety_stop, "the drawing left no ink: the pen never pressed on the paper",
               SafetyViolation{"no_ink", o_.metrics_.t_end_s, "no ink on the paper"}};
     }
     return {RunStatus::completed, "completed", {}};
@@ -211,11 +210,11 @@ class TaskRunner::Plan : public CyclePlan {
       touch_z_m_ = z_tip_m;
       if (std::abs(z_tip_m - c.paper_height_base_m) > c.height_tolerance_m) {
         return contact_stop(
-            in.t_s, fmt::format("the pen touched at z = {:.1f} mm (its tip at rest, from the "
-                                "tool geometry in tool.tip_offset_m); the paper should be at z = "
-                                "{:.1f} mm (paper.center_m), tolerance {:.1f} mm",
-                                z_tip_m * 1e3, c.paper_height_base_m * 1e3,
-                                c.height_tolerance_m * 1e3));
+            in.t_s,
+            fmt::format("the pen touched at z = {:.1f} mm (its tip at rest, from the "
+                        "tool geometry in tool.tip_offset_m); the paper should be at z = "
+                        "{:.1f} mm (paper.center_m), tolerance {:.1f} mm",
+                        z_tip_m * 1e3, c.paper_height_base_m * 1e3, c.height_tolerance_m * 1e3));
       }
     }
     touching_ = touching;

@@ -42,7 +42,7 @@ struct RunMetrics {
 // where the paper should be. Off (nullopt) for plans that draw nothing and for tests on rigs
 // without a surface.
 struct ContactCheck {
-  double paper_height_base_m = 0.0;  // the paper's top, where the scenario says it is
+  double paper_height_base_m = 0.0;   // the paper's top, where the scenario says it is
   double contact_threshold_N = 0.05;  // tool force that counts as touching (the ink's)
   // The pen must first touch with its tip (at rest) within this of the paper height.
   double height_tolerance_m = 0.003;

@@ -40,18 +40,19 @@ const std::vector<Backend>& registry() {
       {"sim",
        "MuJoCo: the cell's model stepped in lockstep with the loop (deterministic); arm, tool "
        "force and the cell's plate and wrist sensors. Configured by world: (sim only).",
-       true, true, true, {}},
+       true,
+       true,
+       true,
+       {}},
       {"mock",
        "No physics, stepped with the loop: the arm is a perfect servo (its state is the last "
        "command one period later); a force sensor reads a constant.",
-       true, true, false,
-       [] { return scenario::to_yaml(scenario::MockBackendConfig{}); }},
+       true, true, false, [] { return scenario::to_yaml(scenario::MockBackendConfig{}); }},
       {"mock_rt",
        "No physics, streaming on its own thread at its own rate, as a networked controller or "
        "sensor does: the arm paces the loop in real time; packets can be dropped, delayed or "
        "stop (fault injection, for testing the real-time loop and its watchdog).",
-       true, true, false,
-       [] { return scenario::to_yaml(scenario::MockRtBackendConfig{}); }},
+       true, true, false, [] { return scenario::to_yaml(scenario::MockRtBackendConfig{}); }},
   };
   return backends;
 }
@@ -68,8 +69,7 @@ void check_devices(const scenario::DevicesConfig& devices, const CellContext& ce
   std::vector<std::string> names{"arm"};
   names.insert(names.end(), cell.force_sensors.begin(), cell.force_sensors.end());
   for (const char* optional : {"plate", "wrist"}) {
-    const bool in_cell =
-        std::find(names.begin(), names.end(), optional) != names.end();
+    const bool in_cell = std::find(names.begin(), names.end(), optional) != names.end();
     if (!in_cell && device_config(devices, optional).backend != "sim") {
       throw BackendConfigError(fmt::format("devices.{}.backend", optional),
                                fmt::format("the {} cell has no {} sensor", cell.cell, optional));

@@ -28,7 +28,7 @@ struct CellContext {
   int watchdog_periods = 3;
   // Forward kinematics to the flange, for arms without a model of their own (mock).
   std::function<Eigen::Isometry3d(const Eigen::VectorXd&)> flange_pose;
-  sim::SimCellSpec sim_spec;                // for the sim backend
+  sim::SimCellSpec sim_spec;               // for the sim backend
   std::vector<std::string> force_sensors;  // the cell's sensor devices: tool_force, plate, ...
 };
 

@@ -28,8 +28,8 @@ void StreamPeer::stop() {
 void StreamPeer::run() {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
-  const auto period = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(period_s_));
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s_));
   for (long k = 1; running_.load(); ++k) {
     std::this_thread::sleep_until(start + k * period);
     const double t_s = static_cast<double>(k) * period_s_;

@@ -14,13 +14,13 @@ constexpr double kFirstPacketTimeoutS = 1.0;
 
 template <class T>
 Result wait_for_first(const LatestValue<T>& slot, const std::string& name) {
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration<double>(kFirstPacketTimeoutS);
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(kFirstPacketTimeoutS);
   while (slot.sequence() == 0) {
     if (std::chrono::steady_clock::now() > deadline) {
-      return Result::error(ErrorKind::connection,
-                           fmt::format("{}: no data within {} s of connecting", name,
-                                       kFirstPacketTimeoutS));
+      return Result::error(
+          ErrorKind::connection,
+          fmt::format("{}: no data within {} s of connecting", name, kFirstPacketTimeoutS));
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
@@ -116,9 +116,7 @@ Result StreamingMockArm::write(const ArmCommand& command) {
   return Result::ok();
 }
 
-double StreamingMockArm::seconds_since_update() const {
-  return peer_ ? received_.age_s() : 0.0;
-}
+double StreamingMockArm::seconds_since_update() const { return peer_ ? received_.age_s() : 0.0; }
 
 StreamingMockForceSensor::StreamingMockForceSensor(std::string name, ForceSensorInfo info,
                                                    Eigen::Vector3d force_N, double rate_hz,

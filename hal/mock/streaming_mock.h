@@ -46,7 +46,7 @@ class StreamingMockArm : public Arm {
   ArmState controller_state_;
   std::optional<ArmCommand> pending_;
   Eigen::VectorXd previous_target_rad_;  // control thread only
-  ArmState next_packet_;  // peer thread only: produced, about to be published
+  ArmState next_packet_;                 // peer thread only: produced, about to be published
 };
 
 class StreamingMockForceSensor : public ForceSensor {

@@ -292,7 +292,8 @@ TEST(ForceRun, BadInputNamesTheKey) {
                    "safety.max_tool_force_N = 20 N",
                    "force_bad_high");
   expect_bad_input("world.sensors.plate.moving_average_window=-1",
-                   "world.sensors.plate.moving_average_window: must be >= 1, got -1", "force_bad_window");
+                   "world.sensors.plate.moving_average_window: must be >= 1, got -1",
+                   "force_bad_window");
   expect_bad_input("world.sensors.plate.sample_rate_hz=5000",
                    "world.sensors.plate.sample_rate_hz: 5000 Hz is above the physics rate 2000 Hz",
                    "force_bad_rate");

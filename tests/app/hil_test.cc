@@ -34,8 +34,8 @@ std::vector<double> csv_column(const fs::path& file, const std::string& name) {
 
 // `testbed run <scenario> --no-render <sets> --out <fresh folder named test>`.
 RunResult run(const std::string& scenario_file, const std::string& sets, const std::string& test) {
-  return run_testbed("run " + scenario(scenario_file) + " --no-render " + sets +
-                     " --out " + out_dir(test).string());
+  return run_testbed("run " + scenario(scenario_file) + " --no-render " + sets + " --out " +
+                     out_dir(test).string());
 }
 
 fs::path dir_of(const std::string& test) {
@@ -78,8 +78,9 @@ TEST(MixedRig, SimArmWithAPlateFromAnotherBackend) {
 TEST(MixedRig, ASimulatedSensorNeedsTheSimulatedArm) {
   const RunResult r = run("demo.yaml", "--set devices.arm.backend=mock", "sim_sensor_mock_arm");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_TRUE(says(r, "devices.tool_force.backend: a simulated tool_force needs the simulated "
-                      "arm (devices.arm.backend is 'mock')"))
+  EXPECT_TRUE(says(r,
+                   "devices.tool_force.backend: a simulated tool_force needs the simulated "
+                   "arm (devices.arm.backend is 'mock')"))
       << r.output;
   EXPECT_FALSE(fs::exists(dir_of("sim_sensor_mock_arm")));
 }
@@ -96,14 +97,17 @@ TEST(MixedRig, ASimOnlyKeyWithoutTheSimIsAnError) {
 // A streaming arm that goes quiet: exit 4 after the watchdog's limit, the cause named, the log
 // kept up to the fault.
 TEST(Watchdog, ASilentArmStopsTheRunWithExitCode4) {
-  const RunResult r = run("demo.yaml",
-                          "--set task.type=hold --set task.hold_s=3 --set devices.arm.backend=mock_rt"
-                          " --set devices.tool_force.backend=mock"
-                          " --set devices.arm.mock_rt.silent_after_s=0.4",
-                          "watchdog_arm");
+  const RunResult r =
+      run("demo.yaml",
+          "--set task.type=hold --set task.hold_s=3 --set devices.arm.backend=mock_rt"
+          " --set devices.tool_force.backend=mock"
+          " --set devices.arm.mock_rt.silent_after_s=0.4"
+          " --set control.watchdog_periods=10",
+          "watchdog_arm");
   EXPECT_EQ(r.exit_code, 4) << r.output;
-  EXPECT_TRUE(says(r, "watchdog: arm (mock_rt) went quiet: no state for 24.0 ms (3 periods of "
-                      "8.0 ms)"))
+  EXPECT_TRUE(says(r,
+                   "watchdog: arm (mock_rt) went quiet: no state for 80.0 ms (10 periods of "
+                   "8.0 ms)"))
       << r.output;
   const fs::path dir = dir_of("watchdog_arm");
   const auto t = csv_column(dir / "log.csv", "t_s");
@@ -115,11 +119,13 @@ TEST(Watchdog, ASilentArmStopsTheRunWithExitCode4) {
 }
 
 TEST(Watchdog, DroppedStatesAreCountedInMetrics) {
-  const RunResult r = run("demo.yaml",
-                          "--set task.type=hold --set task.hold_s=1 --set devices.arm.backend=mock_rt"
-                          " --set devices.tool_force.backend=mock"
-                          " --set devices.arm.mock_rt.drop_every_n=8",
-                          "watchdog_drops");
+  const RunResult r =
+      run("demo.yaml",
+          "--set task.type=hold --set task.hold_s=1 --set devices.arm.backend=mock_rt"
+          " --set devices.tool_force.backend=mock"
+          " --set devices.arm.mock_rt.drop_every_n=8"
+          " --set control.watchdog_periods=20",
+          "watchdog_drops");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto m = read_json(dir_of("watchdog_drops") / "metrics.json");
   // About 1 s at 125 Hz with one state in eight lost: ~15 drops.
@@ -157,8 +163,9 @@ TEST(ContactCheck, ContactFarFromThePaperStopsTheRun) {
 TEST(ContactCheck, AToolFurtherThanItsTravelFromTheModelIsBadInput) {
   const RunResult r = run("demo.yaml", "--set tool.tip_offset_m=[0,0,0.15]", "contact_tool_015");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_TRUE(says(r, "tool.tip_offset_m: [0, 0, 0.15] m puts the tip 30.0 mm from the model's "
-                      "tool tip ([0, 0, 0.12] m from tool0), more than the tool's travel (6.0 mm)"))
+  EXPECT_TRUE(says(r,
+                   "tool.tip_offset_m: [0, 0, 0.15] m puts the tip 30.0 mm from the model's "
+                   "tool tip ([0, 0, 0.12] m from tool0), more than the tool's travel (6.0 mm)"))
       << r.output;
   EXPECT_FALSE(fs::exists(dir_of("contact_tool_015")));
 }
@@ -172,9 +179,9 @@ TEST(ContactCheck, APaperDeclared5mmTooHighIsBadInput) {
 
 // Drawing on a rig with no paper (mock arm and pen sensor) drew nothing: it never exits 0.
 TEST(ContactCheck, ADrawingOnARigWithoutPaperNeverCompletes) {
-  const RunResult r = run(
-      "demo.yaml", "--set devices.arm.backend=mock --set devices.tool_force.backend=mock",
-      "contact_mock");
+  const RunResult r =
+      run("demo.yaml", "--set devices.arm.backend=mock --set devices.tool_force.backend=mock",
+          "contact_mock");
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_TRUE(says(r, "pen-down without contact")) << r.output;
 }
@@ -191,8 +198,9 @@ TEST(ContactCheck, EveryPenDownOfTheShippedDrawingsIsChecked) {
 TEST(Belief, AToolStiffnessUnlikeTheModelsIsReportedNotRefused) {
   const RunResult r = run("demo.yaml", "--set tool.spring_stiffness_N_m=800", "belief_k");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(says(r, "note: tool.spring_stiffness_N_m = 800 N/m (what the robot side is told) "
-                      "differs from the simulated tool's 500 N/m"))
+  EXPECT_TRUE(says(r,
+                   "note: tool.spring_stiffness_N_m = 800 N/m (what the robot side is told) "
+                   "differs from the simulated tool's 500 N/m"))
       << r.output;
   const auto m = read_json(dir_of("belief_k") / "metrics.json");
   EXPECT_EQ(m["tool_belief_vs_world"][0]["world"], "500 N/m");

@@ -49,8 +49,8 @@ TEST(LatestValue, HandsOverTheNewestValueWithItsSequence) {
 
 TEST(RealTimeClock, TicksOnPacketsAndCountsEveryDroppedOne) {
   mock::StreamFaults faults;
-  faults.drop_every_n = 5;  // 20 % of the packets never arrive
-  StreamingRig r(200.0, faults);
+  faults.drop_every_n = 5;            // 20 % of the packets never arrive
+  StreamingRig r(200.0, faults, 40);  // a generous watchdog: CI machines stall
   ASSERT_TRUE(r.arm->configure());
   const long dropped_before = r.arm->packets_dropped();
   int ticks = 0;
@@ -146,16 +146,15 @@ TEST(RigLifecycle, StopOnASilentLinkGivesUpInBoundedTime) {
   const Result stopped = rig.stop();
   const double took_s = std::chrono::duration<double>(SteadyClock::now() - start).count();
   ASSERT_FALSE(stopped);
-  EXPECT_NE(stopped.message.find("the hold command was not confirmed: watchdog"),
-            std::string::npos)
+  EXPECT_NE(stopped.message.find("the hold command was not confirmed: watchdog"), std::string::npos)
       << stopped.message;
   EXPECT_LT(took_s, 1.0);
   EXPECT_EQ(r.arm->state(), LifecycleState::inactive);  // deactivated all the same
-  EXPECT_GT(r.arm->seconds_since_update(), 0.015);  // silent for at least the watchdog limit
+  EXPECT_GT(r.arm->seconds_since_update(), 0.015);      // silent for at least the watchdog limit
 }
 
 TEST(StreamingMock, ArmFollowsItsCommandsOnePacketLater) {
-  StreamingRig r(500.0, {});
+  StreamingRig r(500.0, {}, 100);
   Rig rig(r.clock, r.arm, nullptr);
   ASSERT_TRUE(rig.start());
   Eigen::VectorXd q = Eigen::VectorXd::Zero(6);

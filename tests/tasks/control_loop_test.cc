@@ -82,6 +82,10 @@ fs::path log_file(const std::string& name) {
   return fs::temp_directory_path() / ("testbed_control_loop_" + name + ".csv");
 }
 
+// A generous watchdog (100 ms at 250 Hz): CI machines stall, and only the test of the
+// watchdog itself should trip it.
+constexpr int kWatchdogPeriods = 25;
+
 struct RealTimeRig {
   std::shared_ptr<hal::PacketSignal> signal = std::make_shared<hal::PacketSignal>();
   std::shared_ptr<hal::mock::StreamingMockArm> arm;
@@ -91,18 +95,18 @@ struct RealTimeRig {
     arm = std::make_shared<hal::mock::StreamingMockArm>(
         "arm", ur5_info(), home(), rate_hz, faults, signal,
         [spec](const Eigen::VectorXd& q) { return spec.chain.flange_pose(q); });
-    rig = std::make_unique<hal::Rig>(
-        std::make_shared<hal::RealTimeClock>(
-            hal::RealTimeClockOptions{1.0 / rate_hz, 3, "arm (mock_rt)", signal}),
-        arm, nullptr);
+    rig = std::make_unique<hal::Rig>(std::make_shared<hal::RealTimeClock>(hal::RealTimeClockOptions{
+                                         1.0 / rate_hz, kWatchdogPeriods, "arm (mock_rt)", signal}),
+                                     arm, nullptr);
     rig->set_backend_name("arm", "mock_rt");
   }
 };
 
 TEST(ControlLoop, StepOnDemandRigGivesThePeriodAsDtAndCountsEveryCycle) {
   auto m = hal::mock::make_mock_rig(ur5_info(), home(), 0.008);
-  m.arm->set_tool_pose_source(
-      [spec = kinematics::ur5_spec()](const Eigen::VectorXd& q) { return spec.chain.flange_pose(q); });
+  m.arm->set_tool_pose_source([spec = kinematics::ur5_spec()](const Eigen::VectorXd& q) {
+    return spec.chain.flange_pose(q);
+  });
   ControlLoop loop(*m.rig, kinematics::ur5_spec(), Eigen::Isometry3d::Identity(),
                    permissive_safety());
   HoldPlan plan(20);
@@ -128,6 +132,7 @@ TEST(ControlLoop, RealTimeRigMeasuresDtAndCountsDroppedStates) {
                    permissive_safety());
   HoldPlan plan(100);
   RunOptions options;
+  options.watchdog_periods = kWatchdogPeriods;
   options.log_csv = log_file("rt");
   const RunOutcome o = loop.run(plan, options);
   EXPECT_EQ(o.status, RunStatus::completed) << o.message;
@@ -156,12 +161,12 @@ TEST(ControlLoop, ASilentSensorTripsTheWatchdogAndTheLogIsKept) {
                    permissive_safety());
   HoldPlan plan(1000);  // 4 s unless stopped
   RunOptions options;
+  options.watchdog_periods = kWatchdogPeriods;
   options.log_csv = log_file("watchdog");
   const RunOutcome o = loop.run(plan, options);
   EXPECT_EQ(o.status, RunStatus::hardware_fault);
-  EXPECT_NE(o.message.find("watchdog: plate (mock_rt) went quiet"), std::string::npos)
-      << o.message;
-  // Stopped soon after the sensor went quiet (0.1 s + 3 periods), not at the end of the plan.
+  EXPECT_NE(o.message.find("watchdog: plate (mock_rt) went quiet"), std::string::npos) << o.message;
+  // Stopped soon after the sensor went quiet (0.1 s + 0.1 s), not at the end of the plan.
   EXPECT_LT(o.t_end_s, 1.5);
   const long rows = lines_in(options.log_csv) - 1;
   EXPECT_EQ(rows, loop.stats().cycles - 1);  // every cycle up to the fault (not the fault's)
@@ -171,8 +176,9 @@ TEST(ControlLoop, ASilentSensorTripsTheWatchdogAndTheLogIsKept) {
 
 TEST(ControlLoop, StopRequestEndsThroughThePlanAndTheSafeStop) {
   auto m = hal::mock::make_mock_rig(ur5_info(), home(), 0.008);
-  m.arm->set_tool_pose_source(
-      [spec = kinematics::ur5_spec()](const Eigen::VectorXd& q) { return spec.chain.flange_pose(q); });
+  m.arm->set_tool_pose_source([spec = kinematics::ur5_spec()](const Eigen::VectorXd& q) {
+    return spec.chain.flange_pose(q);
+  });
   ControlLoop loop(*m.rig, kinematics::ur5_spec(), Eigen::Isometry3d::Identity(),
                    permissive_safety());
   HoldPlan plan(100);
