@@ -1,61 +1,81 @@
-# The two quick-start commands (README): `make demo` and `make test`. Both install what is
-# missing (Debian packages, tools/debian-packages.txt), configure and build into build/.
+# The quick-start commands (README). Each installs what it is missing (Debian packages) and
+# builds into build/:
+#   make demo   the testbed binary only (tools/debian-packages.txt), then the default scenario
+#   make test   everything (+ tools/debian-packages-test.txt), ctest, the format check: the
+#               command to run after a change
+#   make check  what CI adds: the tests again under ASan+UBSan, and the fuzzers
+# .ci/run is `make test` then `make check`.
 BUILD ?= build
 ASAN_BUILD ?= build-asan
 JOBS ?= $(shell nproc)
-CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
-# Seconds per fuzz target in `make test` (CI); run longer locally with `make fuzz FUZZ_SECONDS=600`.
+# -g1: line tables (what a debugger's backtrace and a sanitizer report need) without full debug
+# info, which makes the Eigen- and gtest-heavy files compile 25-45 % faster.
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
+# Seconds per fuzz target in `make check` (CI); run longer locally with `make fuzz FUZZ_SECONDS=600`.
 FUZZ_SECONDS ?= 45
 export FUZZ_SECONDS
 
-.PHONY: all deps configure build demo force-study test test-unit test-asan fuzz format format-check tidy bench clean
+.PHONY: all deps deps-test configure configure-test build demo force-study test test-unit check \
+	test-asan fuzz format format-check tidy bench clean
 
 all: build
 
 deps:
 	@bash tools/install-deps.sh
 
+deps-test:
+	@bash tools/install-deps.sh --test
+
 $(BUILD)/build.ninja: | deps
 	cmake -S . -B $(BUILD) -G Ninja $(CMAKE_FLAGS)
 
 configure: deps $(BUILD)/build.ninja
 
-build: configure
+# Configures again once the test packages are there (CMake then finds GoogleTest, Benchmark).
+configure-test: deps-test $(BUILD)/build.ninja
+	cmake -S . -B $(BUILD) > /dev/null
+
+build: configure-test
 	cmake --build $(BUILD) -j $(JOBS)
 
-demo: build
+# The demo needs the testbed binary only: no tests, no benchmarks.
+demo: configure
+	cmake --build $(BUILD) -j $(JOBS) --target testbed
 	./$(BUILD)/testbed run scenarios/demo.yaml --out renders/demo
 
 # Seed 2 in one command: identification, the four force controllers, Table 3.1, report.html.
-force-study: build
+force-study: configure
+	cmake --build $(BUILD) -j $(JOBS) --target testbed
 	./$(BUILD)/testbed force-study --out renders/force_study
 
-# Everything CI checks: the unit and end-to-end tests, formatting, the same tests under
-# AddressSanitizer + UndefinedBehaviorSanitizer, and a bounded run of every fuzz target.
-test: test-unit format-check test-asan fuzz
+# After a change: the unit and end-to-end tests, and formatting.
+test: test-unit format-check
 
 test-unit: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
+# What CI adds: the same tests under AddressSanitizer + UndefinedBehaviorSanitizer, and a
+# bounded run of every fuzz target.
+check: test-asan fuzz
+
 # A second build with the sanitizers: tests only (no benchmarks), -O1 to keep it quick, and
-# -g1 (function names and line tables: what a sanitizer report's stack trace needs) instead of
-# full debug info, which compiles the Eigen- and gtest-heavy files 25-45 % faster.
-$(ASAN_BUILD)/build.ninja: | deps
+# -g1 (function names and line tables: what a sanitizer report's stack trace needs).
+$(ASAN_BUILD)/build.ninja: | deps-test
 	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS=-O1 \
 	  -DCMAKE_CXX_FLAGS_DEBUG=-g1 -DTESTBED_SANITIZE=ON -DTESTBED_BUILD_BENCH=OFF
 
-test-asan: $(ASAN_BUILD)/build.ninja
+test-asan: deps-test $(ASAN_BUILD)/build.ninja
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan.supp UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)
 
-fuzz: deps
+fuzz: deps-test
 	bash tools/run-fuzzers.sh
 
 format:
 	git ls-files '*.h' '*.cc' | xargs clang-format -i
 
-format-check:
+format-check: deps-test
 	bash tools/check-format.sh
 
 # clang-tidy (.clang-tidy: bugprone, performance) over our sources, from build/'s compile commands.

@@ -5,6 +5,7 @@
 #include "app/backends_command.h"
 #include "app/force_study_command.h"
 #include "app/run_command.h"
+#include "scenario/json_schema.h"
 
 #ifndef TESTBED_VERSION
 #define TESTBED_VERSION "0.0.0"
@@ -15,6 +16,14 @@ int main(int argc, char** argv) {
   CLI::App cli{"testbed: a physics-simulation testbed with a hardware-in-the-loop swap"};
   cli.set_version_flag("--version", std::string("testbed ") + TESTBED_VERSION);
   cli.require_subcommand(1);
+  cli.footer(
+      "Examples:\n"
+      "  testbed run scenarios/demo.yaml                 # the UR5 draws a square, with video\n"
+      "  testbed run scenarios/ur5_lines_ik.yaml --no-render --set controller.type=ik\n"
+      "  testbed validate scenarios/irb120_force_step.yaml --set control.rate_hz=250\n"
+      "  testbed force-study                             # seed 2: Table 3.1 and its report\n"
+      "Each command has --help. Exit codes: 0 done, 2 bad input, 3 safety stop, 4 hardware or\n"
+      "connection fault, 130 interrupted.");
 
   RunRequest run;
   CLI::App* run_cmd = cli.add_subcommand("run", "Run a scenario (sim: headless, with renders)");
@@ -26,6 +35,9 @@ int main(int argc, char** argv) {
                       "Override a value: key.path=value (repeatable), e.g. control.rate_hz=250");
   run_cmd->add_flag("--no-render", run.no_render, "Skip the offscreen renders (PNG/MP4)");
   run_cmd->add_option("--seed", run.seed, "Random seed (overrides the scenario's seed)");
+  run_cmd->footer(
+      "Example: testbed run scenarios/demo.yaml --out /tmp/demo --set control.rate_hz=250\n"
+      "Writes log.csv, metrics.json, report.html (and ink.csv, paper.png, videos) to --out.");
 
   std::filesystem::path validate_file;
   std::vector<std::string> validate_overrides;
@@ -35,6 +47,8 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   validate_cmd->add_option("--set", validate_overrides, "Override a value: key.path=value");
+  validate_cmd->footer(
+      "Example: testbed validate scenarios/ur5_lines_ik.yaml --set task.lines.spacing_m=0.08");
 
   std::filesystem::path report_dir;
   CLI::App* report_cmd =
@@ -42,6 +56,7 @@ int main(int argc, char** argv) {
   report_cmd->add_option("run_dir", report_dir, "Run folder")
       ->required()
       ->check(CLI::ExistingDirectory);
+  report_cmd->footer("Example: testbed report renders/demo");
 
   std::vector<std::filesystem::path> compare_dirs;
   std::filesystem::path compare_out = "renders/comparison";
@@ -51,6 +66,8 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingDirectory);
   compare_cmd->add_option("--out", compare_out, "Output folder (default: renders/comparison)");
+  compare_cmd->footer(
+      "Example: testbed compare renders/ur5_lines_ik renders/ur5_lines_rr renders/ur5_lines_jt");
 
   ForceStudyRequest study;
   CLI::App* study_cmd = cli.add_subcommand(
@@ -58,9 +75,19 @@ int main(int argc, char** argv) {
   study_cmd->add_option("--scenarios", study.scenarios_dir, "Folder of the irb120_* scenarios")
       ->check(CLI::ExistingDirectory);
   study_cmd->add_option("--out", study.out_dir, "Output folder (default: renders/force_study)");
+  study_cmd->footer("Example: testbed force-study --out /tmp/study   (about 25 s)");
 
   CLI::App* backends_cmd = cli.add_subcommand(
       "backends", "List the HAL backends a scenario's devices can use, with their keys");
+  backends_cmd->footer(
+      "Example: testbed run scenarios/demo.yaml --set task.type=hold "
+      "--set devices.arm.backend=mock_rt --set devices.tool_force.backend=mock");
+  CLI::App* schema_cmd = cli.add_subcommand(
+      "schema", "Print the scenario schema as JSON Schema (every key: type, unit, default)");
+  schema_cmd->footer(
+      "Example: testbed schema > scenario.schema.json; scenario files name it on their first "
+      "line\n(# yaml-language-server: $schema=scenario.schema.json) so editors complete and "
+      "check keys.");
 
   try {
     cli.parse(argc, argv);
@@ -75,5 +102,9 @@ int main(int argc, char** argv) {
   if (*compare_cmd) return compare_command(compare_dirs, compare_out);
   if (*study_cmd) return force_study_command(study);
   if (*backends_cmd) return backends_command();
+  if (*schema_cmd) {
+    fmt::print("{}", testbed::scenario::scenario_json_schema());
+    return 0;
+  }
   return kExitBadInput;
 }

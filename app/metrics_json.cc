@@ -1,5 +1,7 @@
 #include "app/metrics_json.h"
 
+#include <fmt/format.h>
+
 namespace testbed::app {
 
 nlohmann::json make_metrics_json(const scenario::Scenario& s, const tasks::RunOutcome& outcome,
@@ -70,6 +72,12 @@ nlohmann::json make_metrics_json(const scenario::Scenario& s, const tasks::RunOu
 }
 
 void add_loop_json(nlohmann::json& metrics, const tasks::LoopStats& loop) {
+  if (loop.log_queue.dropped_rows > 0) {
+    fmt::print(stderr,
+               "warning: the log queue was full {} times: {} rows of log.csv were dropped so the "
+               "loop would not wait for the disk (metrics.json run.log_queue)\n",
+               loop.log_queue.full_events, loop.log_queue.dropped_rows);
+  }
   nlohmann::json& run = metrics["run"];
   run["real_time"] = loop.real_time;
   run["realtime_priority"] = loop.realtime_priority;

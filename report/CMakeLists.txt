@@ -12,6 +12,7 @@ add_library(testbed_report STATIC
   csv_table.cc
   folder_listing.cc
   force_plots.cc
+  run_summary.cc
   force_series.cc
   force_study.cc
   force_table.cc

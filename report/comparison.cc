@@ -63,21 +63,26 @@ std::string markdown_table(const std::vector<RunData>& runs,
   return out;
 }
 
+// On the page a metric is a row and a run a column: a comparison of a few runs over many
+// metrics then fits a 1280 px window (the Markdown keeps a run per row, for diffs).
 std::string html_table(const std::vector<RunData>& runs, const std::vector<std::string>& columns,
                        const fs::path& out_dir) {
-  std::string out = "<table>\n<tr><th>run</th>";
-  for (const std::string& c : columns) out += "<th>" + html_escape(c) + "</th>";
-  out += "</tr>\n";
+  std::string out = "<table>\n<tr><th>metric</th>";
   for (const RunData& run : runs) {
     // Link the run's own report when it has one, relative so the folders can move together.
     std::string name = html_escape(run.name());
     if (const auto rel = path_from_page(run.dir / "report.html", out_dir)) {
       name = fmt::format("<a href=\"{}\">{}</a>", html_escape(url_path(*rel)), name);
     }
-    out += fmt::format("<tr><td title=\"{}\">{}</td>", html_escape(run.dir.string()), name);
-    for (const std::string& c : columns) {
+    out += fmt::format("<th title=\"{}\">{}</th>", html_escape(run.dir.string()), name);
+  }
+  out += "</tr>\n";
+  for (const std::string& c : columns) {
+    out += "<tr><td>" + html_escape(c) + "</td>";
+    for (const RunData& run : runs) {
       const auto value = metric_number(run.flat, c);
-      out += fmt::format("<td{}>{}</td>", value ? " class=\"num\"" : "", html_escape(cell(run, c)));
+      out += fmt::format("<td{}>{}</td>", value ? " class=\"num\"" : "",
+                         html_escape(value ? format_for_page(*value) : cell(run, c)));
     }
     out += "</tr>\n";
   }

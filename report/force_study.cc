@@ -201,6 +201,15 @@ std::vector<fs::path> write_force_study(const ForceStudyInput& input, const fs::
           "of the same controller; a value such as \"&lt;2\" is a bound given there.</p>\n";
     }
   }
+  // The comparison's plots right under its table; the further tables after them.
+  body += "<div class=\"pair\">\n";
+  if (!overlay.empty()) {
+    body += html_figure(overlay, "True contact force after the step, all controllers");
+  }
+  if (!rls.empty()) {
+    body += html_figure(rls, "RLS stiffness estimate against the true plate stiffness");
+  }
+  body += "</div>\n";
   for (size_t i = 0; i < tables.size(); ++i) {
     const std::vector<ForceTableRow> rows = table_rows(tables[i]);
     const std::string& title = input.extra_tables[i].title;
@@ -208,16 +217,10 @@ std::vector<fs::path> write_force_study(const ForceStudyInput& input, const fs::
     csv += force_table_csv_rows(rows, title);
     body += "<h2>" + html_escape(title) + "</h2>\n" + force_table_html(rows, out_dir);
   }
-  body += "<p>\"-\": the run does not report this metric (or never reached it).</p>\n";
+  body += "<p>\"-\": the run does not report this metric (or never reached it). Every column "
+          "(rise 5-95 %, settling 5 %, solve times, RLS estimates): <a href=\"force_table.md\">"
+          "force_table.md</a>, <a href=\"force_table.csv\">force_table.csv</a>.</p>\n";
   md += markdown_image("step response overlay", overlay) + markdown_image("RLS stiffness", rls);
-  if (!overlay.empty()) {
-    body += "<h2>Step response</h2>\n" +
-            html_figure(overlay, "True contact force after the step, all controllers");
-  }
-  if (!rls.empty()) {
-    body += "<h2>RLS stiffness convergence</h2>\n" +
-            html_figure(rls, "RLS stiffness estimate against the true plate stiffness");
-  }
   if (input.identification_dir) body += identification_section(*input.identification_dir, out_dir);
   body +=
       "<p>Files: <a href=\"force_table.md\">force_table.md</a> "

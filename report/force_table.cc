@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <stdexcept>
+#include <string>
+
 #include "report/html_figure.h"
 #include "report/metrics.h"
 #include "report/text_escape.h"
@@ -126,9 +129,40 @@ std::string force_table_markdown(const std::vector<ForceTableRow>& rows) {
   return out;
 }
 
+namespace {
+
+// The page shows the step's headline columns so the table fits a 1280 px window; every column
+// is in force_table.md and .csv, linked from the page.
+bool on_page(const ForceTableColumn& c) {
+  for (const char* detail : {"rise_time_5_95_s", "settling_time_5_s", "solve_time_us.mean",
+                             "true_stiffness_N_m", "rls.stiffness_estimate_N_m",
+                             "rls.damping_estimate_N_s_m", "rls.damping_error_percent",
+                             "force_control.controller"}) {
+    if (c.key.find(detail) != std::string::npos) return false;
+  }
+  return true;
+}
+
+// A cell as a page shows it: numbers to the digits that mean something.
+std::string page_cell(const std::string& text) {
+  if (text.empty() || text == kMissing) return text;
+  size_t used = 0;
+  try {
+    const double v = std::stod(text, &used);
+    if (used == text.size()) return format_for_page(v);
+  } catch (const std::exception&) {
+  }
+  return text;  // "<2" (a bound quoted from the thesis), "completed"
+}
+
+}  // namespace
+
 std::string force_table_html(const std::vector<ForceTableRow>& rows, const fs::path& page_dir) {
   const std::vector<ForceTableColumn>& columns = force_table_columns();
-  const std::vector<size_t> shown = shown_columns(rows);
+  std::vector<size_t> shown;
+  for (const size_t c : shown_columns(rows)) {
+    if (on_page(columns[c])) shown.push_back(c);
+  }
   std::string out = "<table>\n<tr><th>name</th><th>run</th>";
   for (const size_t c : shown) {
     out += fmt::format("<th title=\"{}\">{}</th>", html_escape(columns[c].key),
@@ -147,7 +181,7 @@ std::string force_table_html(const std::vector<ForceTableRow>& rows, const fs::p
                        html_escape(row.origin));
     for (const size_t c : shown) {
       out += fmt::format("<td{}>{}</td>", columns[c].numeric ? " class=\"num\"" : "",
-                         html_escape(row.cells[c]));
+                         html_escape(page_cell(row.cells[c])));
     }
     out += "</tr>\n";
   }

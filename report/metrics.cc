@@ -80,4 +80,25 @@ std::string format_value(const nlohmann::json& value) {
   return value.dump();
 }
 
+std::string format_for_page(double value) {
+  if (std::isnan(value)) return "-";
+  if (value == 0.0) return "0";
+  if (value == std::floor(value) && std::abs(value) < 1e6) return fmt::format("{:.0f}", value);
+  // Where zero is the point, the order of magnitude is all a reader needs.
+  if (std::abs(value) < 1e-3) {
+    std::string s = fmt::format("{:.0e}", value);
+    for (const char* from : {"e-0", "e+0"}) {
+      if (const auto at = s.find(from); at != std::string::npos) s.erase(at + 2, 1);
+    }
+    return s;
+  }
+  if (std::abs(value) >= 100.0) return fmt::format("{:.0f}", value);  // 1818, not 1.82e+03
+  return fmt::format("{:.3g}", value);
+}
+
+std::string format_value_for_page(const nlohmann::json& value) {
+  if (value.is_number_float()) return format_for_page(value.get<double>());
+  return format_value(value);
+}
+
 }  // namespace testbed::report

@@ -30,5 +30,10 @@ std::optional<std::string> metric_text(const std::vector<FlatMetric>& flat, cons
 // (full precision of a 0.030791269918 mm error is noise to a reader), strings verbatim.
 std::string format_value(const nlohmann::json& value);
 std::string format_number(double value);
+// For pages (report.html): the digits that mean something. Three significant digits
+// (0.0559, 2.34; 1818 above 100), the order of magnitude alone below 1e-3 (1e-4: there zero is the
+// point), integers as they are, NaN as "-". Data files keep format_number's precision.
+std::string format_for_page(double value);
+std::string format_value_for_page(const nlohmann::json& value);
 
 }  // namespace testbed::report

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=scenario.schema.json
 # Seed 2 as the thesis simulated it (ch. 3.3, Table 3.1): the controller against the identified
 # linear model of its eq. 4.1 instead of the robot, at 50 Hz with measurement noise of variance
 # 0.01 N^2. The model's input is in the units of the thesis's identification (not m/s), so its

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=scenario.schema.json
 # Seed 2: press the rubber probe on fingerprint sensor 0 with a force step 0 -> 5 N, closing the
 # loop on the plate's load cell sampled at 50 Hz with the thesis's noise (variance 0.01 N^2) and
 # one sample of delay. Any of the four controllers: --set force_controller.type=impedance_rls

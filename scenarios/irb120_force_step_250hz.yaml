@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=scenario.schema.json
 # Seed 2 at the ABB EGM rate: the force step 0 -> 5 N of irb120_force_step.yaml, with the loop
 # and the plate's load cell at 250 Hz with the thesis's noise (variance 0.01 N^2) and
 # one sample of delay. Any of the four controllers: --set force_controller.type=impedance_rls

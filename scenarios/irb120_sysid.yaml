@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=scenario.schema.json
 # Seed 2's identification experiment (thesis 2.6.2, 4.3.2; also the "random-step sequence"):
 # random force-reference steps between two levels under PID, closing the loop on the plate's load
 # cell at 50 Hz with the thesis's noise (variance 0.01 N^2) and one sample of delay. The log's

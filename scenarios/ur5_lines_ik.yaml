@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=scenario.schema.json
 # Seed 1 (UR5 place-and-draw): two parallel lines, 50 mm long and 100 mm apart, from a taught
 # start point and end point, drawn with the ik controller. The same task as
 # ur5_lines_ik.yaml, ur5_lines_rr.yaml and ur5_lines_jt.yaml; only the controller differs.

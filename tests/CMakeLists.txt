@@ -21,3 +21,10 @@ foreach(dir ${testbed_test_dirs})
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# `make demo` builds only what the demo runs: the testbed target's build graph has no test or
+# benchmark in it.
+if(CMAKE_GENERATOR STREQUAL "Ninja")
+  add_test(NAME DemoTarget.DependsOnNoTestOrBenchmark
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-demo-deps.sh ${CMAKE_BINARY_DIR})
+endif()

@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
-# Installs the Debian packages listed in tools/debian-packages.txt that are missing.
-# Uses sudo when not root. Idempotent: does nothing when everything is installed.
+# Installs the Debian packages that are missing: tools/debian-packages.txt (what the testbed is
+# built against: `make demo`), and with --test also tools/debian-packages-test.txt (tests,
+# benchmarks, quality gates: `make test`, `make check`). Uses sudo when not root. Idempotent:
+# does nothing when everything is installed.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
-mapfile -t wanted < <(grep -v -E '^\s*(#|$)' "$here/debian-packages.txt")
+lists=("$here/debian-packages.txt")
+if [[ "${1:-}" == "--test" ]]; then lists+=("$here/debian-packages-test.txt"); fi
+mapfile -t wanted < <(cat "${lists[@]}" | grep -v -E '^\s*(#|$)')
 missing=()
 for pkg in "${wanted[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then

@@ -73,19 +73,27 @@ TEST_F(ComparisonTest, MarkdownTableHasBothRunsAndDashesForMissing) {
   EXPECT_EQ(cell(header, b, "lines.count"), "-");
 }
 
+// On the page a metric is a row, a run a column (it fits a 1280 px window however many
+// metrics): alpha's value, then beta's, in each metric's row.
 TEST_F(ComparisonTest, HtmlTableHasBothRunsAndDashesForMissing) {
   const std::string html = read_file(out() / "comparison.html");
   const size_t a = html.find("alpha (runA)");
   const size_t b = html.find("beta (runB)");
   ASSERT_NE(a, std::string::npos);
   ASSERT_NE(b, std::string::npos);
-  const std::string row_a = html.substr(a, html.find("</tr>", a) - a);
-  const std::string row_b = html.substr(b, html.find("</tr>", b) - b);
-  EXPECT_NE(row_a.find(">0.25</td>"), std::string::npos) << row_a;
-  EXPECT_NE(row_a.find(">0.375</td>"), std::string::npos) << row_a;
-  EXPECT_NE(row_b.find(">0.5</td>"), std::string::npos) << row_b;
-  EXPECT_NE(row_b.find("<td>-</td>"), std::string::npos) << row_b;
-  EXPECT_NE(html.find("<th>lines.straightness_max_mm</th>"), std::string::npos);
+  EXPECT_LT(a, b);  // the header row names the runs in order
+  const auto row = [&](const std::string& metric) {
+    const size_t at = html.find("<tr><td>" + metric + "</td>");
+    return at == std::string::npos ? std::string() : html.substr(at, html.find("</tr>", at) - at);
+  };
+  EXPECT_NE(row("tracking.draw_tip_error_rms_mm")
+                .find("<td class=\"num\">0.25</td><td class=\"num\">0.5</td>"),
+            std::string::npos)
+      << html;
+  // "lines" is only in run A: a row, with "-" for run B.
+  EXPECT_NE(row("lines.straightness_max_mm").find("<td class=\"num\">0.375</td><td>-</td>"),
+            std::string::npos)
+      << html;
   EXPECT_NE(html.find("src=\"comparison_error."), std::string::npos);
   EXPECT_NE(html.find("src=\"comparison_bars."), std::string::npos);
 }

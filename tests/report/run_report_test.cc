@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
+#include <cmath>
+#include <fstream>
 #include <regex>
 #include <set>
 
@@ -46,7 +48,7 @@ TEST(RunReport, NamesEveryMetricWithItsValue) {
   // Spot checks with literal values, so a formatting regression shows here...
   EXPECT_NE(html.find("draw_tip_error_rms_mm"), std::string::npos);
   EXPECT_NE(html.find(">0.25<"), std::string::npos);
-  EXPECT_NE(html.find(">2.125<"), std::string::npos);
+  EXPECT_NE(html.find(">2.12<"), std::string::npos);  // three significant digits on pages
   EXPECT_NE(html.find(">49.5<"), std::string::npos);
   EXPECT_NE(html.find(">180<"), std::string::npos);
   EXPECT_NE(html.find("completed &lt;ok&gt;"), std::string::npos);  // escaped, not markup
@@ -61,9 +63,49 @@ TEST(RunReport, NamesEveryMetricWithItsValue) {
     const std::string row = "\">" + html_escape(name) + "</td><td";
     const size_t at = html.find("title=\"" + html_escape(m.key) + row);
     ASSERT_NE(at, std::string::npos) << m.key;
-    const size_t value_at = html.find(">" + html_escape(format_value(m.value)) + "</td></tr>", at);
+    const size_t value_at =
+        html.find(">" + html_escape(format_value_for_page(m.value)) + "</td></tr>", at);
     EXPECT_LT(value_at, html.find("</tr>", at) + 5) << m.key;
   }
+}
+
+// The page opens with what a reader came for: the outcome, the headline figures against their
+// targets with pass/fail marks, then the picture; the full table comes after, collapsed.
+TEST(RunReport, TheSummaryComesFirstAndNamesTheHeadlineFigures) {
+  TempDir tmp;
+  const fs::path run = tmp.path() / "run1";
+  write_synthetic_run(run, SyntheticRunOptions{.perimeter_error_mm = 2.5});
+  std::ofstream(run / "paper.png") << "a paper";
+  const std::string html = read_file(write_run_report(run));
+  const size_t summary = html.find("<section id=\"summary\">");
+  const size_t metrics = html.find("<details id=\"metrics\">");
+  ASSERT_NE(summary, std::string::npos);
+  ASSERT_NE(metrics, std::string::npos);
+  EXPECT_LT(summary, metrics);
+  EXPECT_LT(summary, html.find("<h2>Plots</h2>"));
+  const std::string top = html.substr(summary, metrics - summary);
+  EXPECT_NE(top.find("&#10004; <strong>completed</strong>"), std::string::npos) << top;
+  // The square's perimeter error (2.5 mm) fails its 2 mm target; the tip error (0.25 mm rms)
+  // fails 0.1 mm: both marked.
+  EXPECT_NE(top.find("<tr class=\"fail\"><td>perimeter error</td><td class=\"num\">2.5 mm</td>"
+                     "<td>|e| &lt;= 2 mm</td><td>&#10008;</td></tr>"),
+            std::string::npos)
+      << top;
+  EXPECT_NE(top.find("<td>tip tracking error while drawing (rms)</td><td class=\"num\">0.25 mm"),
+            std::string::npos)
+      << top;
+  EXPECT_NE(top.find("tip_path"), std::string::npos);   // the main plot
+  EXPECT_NE(top.find("paper.png"), std::string::npos);  // ... beside the paper, when there is one
+}
+
+TEST(RunReport, PageNumbersKeepTheDigitsThatMeanSomething) {
+  EXPECT_EQ(format_for_page(0.0558624), "0.0559");
+  EXPECT_EQ(format_for_page(9.96613e-05), "1e-4");
+  EXPECT_EQ(format_for_page(-2.3e-7), "-2e-7");
+  EXPECT_EQ(format_for_page(1818.18), "1818");
+  EXPECT_EQ(format_for_page(125.0), "125");
+  EXPECT_EQ(format_for_page(0.0), "0");
+  EXPECT_EQ(format_for_page(std::nan("")), "-");
 }
 
 TEST(RunReport, WritesValidPlotsAndLinksEach) {

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=scenario.schema.json
 # The default scenario (`make demo`): the UR5 in sim moves its spring-loaded pen down onto the
 # paper and draws a 50 mm square, headless, with video. Every key not given here takes its
 # default (see build output's scenario.resolved.yaml for the full list).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=scenario.schema.json
 # The IRB120 fingerprint cell in sim: move to the home pose over the first sensor pad and hold,
 # with renders. A smoke test of the second cell; the force-control tasks build on it.
 name: irb120_hold

@@ -1,0 +1,108 @@
+#include "scenario/json_schema.h"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdint>
+#include <utility>
+
+#include "scenario/scenario.h"
+#include "scenario/yaml_reader.h"
+
+namespace testbed::scenario {
+
+namespace {
+
+using nlohmann::json;
+
+// Longest suffix first: `_N_s_m` before `_m`.
+constexpr std::array<std::pair<const char*, const char*>, 19> kUnits{{
+    {"_N_s_m", "N s/m"}, {"_m_s2", "m/s^2"}, {"_rad_s", "rad/s"}, {"_N_m", "N/m"},
+    {"_m_s", "m/s"},     {"_N_s", "N s"},    {"_1_s", "1/s"},     {"_N2", "N^2"},
+    {"_Nm", "N m"},      {"_hz", "Hz"},      {"_rad", "rad"},     {"_deg", "deg"},
+    {"_px", "px"},       {"_kg", "kg"},      {"_mm", "mm"},       {"_s", "s"},
+    {"_m", "m"},         {"_N", "N"},        {"_fps", "1/s"},
+}};
+
+void apply_limits(json& schema, const checks::Limits& l) {
+  if (l.minimum) schema["minimum"] = *l.minimum;
+  if (l.maximum) schema["maximum"] = *l.maximum;
+  if (l.exclusive_minimum) schema["exclusiveMinimum"] = *l.exclusive_minimum;
+  if (!l.choices.empty()) schema["enum"] = l.choices;
+}
+
+class JsonSchemaWriter {
+ public:
+  explicit JsonSchemaWriter(json& object) : object_(object) {
+    object_["type"] = "object";
+    object_["additionalProperties"] = false;
+    object_["properties"] = json::object();
+  }
+
+  template <class T>
+  void field(const char* key, T& value, checks::Check<T> check = {}) {
+    json& p = object_["properties"][key];
+    if constexpr (has_visit<T>::value) {
+      JsonSchemaWriter child(p);
+      value.visit(child);
+    } else {
+      describe(p, value);
+      const checks::Limits& l = check.limits();
+      if (p["type"] == "array") {
+        if (l.items) p["minItems"] = p["maxItems"] = *l.items;
+        apply_limits(p["items"], l);
+      } else {
+        apply_limits(p, l);
+      }
+      const std::string unit = unit_of_key(key);
+      if (!unit.empty()) {
+        p["x-unit"] = unit;
+        p["description"] = "unit: " + unit;
+      }
+    }
+  }
+
+ private:
+  static void describe(json& p, double v) { p = {{"type", "number"}, {"default", v}}; }
+  static void describe(json& p, int v) { p = {{"type", "integer"}, {"default", v}}; }
+  static void describe(json& p, int64_t v) { p = {{"type", "integer"}, {"default", v}}; }
+  static void describe(json& p, bool v) { p = {{"type", "boolean"}, {"default", v}}; }
+  static void describe(json& p, const std::string& v) {
+    p = {{"type", "string"}, {"default", v}};
+  }
+  static void describe(json& p, const std::vector<double>& v) {
+    p = {{"type", "array"}, {"items", {{"type", "number"}}}, {"default", v}};
+  }
+  static void describe(json& p, const std::vector<std::string>& v) {
+    p = {{"type", "array"}, {"items", {{"type", "string"}}}, {"default", v}};
+  }
+
+  json& object_;
+};
+
+}  // namespace
+
+std::string unit_of_key(const std::string& key) {
+  for (const auto& [suffix, unit] : kUnits) {
+    const std::string s(suffix);
+    if (key.size() > s.size() && key.compare(key.size() - s.size(), s.size(), s) == 0) return unit;
+  }
+  return {};
+}
+
+std::string scenario_json_schema() {
+  json schema;
+  Scenario defaults;
+  JsonSchemaWriter writer(schema);
+  defaults.visit(writer);
+  json out{{"$schema", "https://json-schema.org/draft/2020-12/schema"},
+           {"$id", "testbed-scenario.schema.json"},
+           {"title", "testbed scenario"},
+           {"description",
+            "A testbed scenario file (YAML). Every key is optional; the defaults are the C++ "
+            "ones (scenario/scenario.h). Units are in the key names."}};
+  out.update(schema);
+  return out.dump(2) + "\n";
+}
+
+}  // namespace testbed::scenario
