@@ -26,6 +26,8 @@ img, video {{ max-width: 100%; border: 1px solid #ddd; }}
 .stills {{ display: flex; gap: 4px; overflow-x: auto; }}
 .stills img {{ height: 150px; max-width: none; }}
 .missing {{ color: #888; }}
+pre {{ white-space: pre-wrap; overflow-wrap: anywhere; }}
+p {{ overflow-wrap: anywhere; }}
 .outcome {{ font-size: 1.2em; padding: 0.4em 0.6em; border-radius: 4px; }}
 .outcome.ok {{ background: #e6f4e6; }}
 .outcome.bad {{ background: #fbe6e6; }}
