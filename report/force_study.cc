@@ -217,9 +217,10 @@ std::vector<fs::path> write_force_study(const ForceStudyInput& input, const fs::
     csv += force_table_csv_rows(rows, title);
     body += "<h2>" + html_escape(title) + "</h2>\n" + force_table_html(rows, out_dir);
   }
-  body += "<p>\"-\": the run does not report this metric (or never reached it). Every column "
-          "(rise 5-95 %, settling 5 %, solve times, RLS estimates): <a href=\"force_table.md\">"
-          "force_table.md</a>, <a href=\"force_table.csv\">force_table.csv</a>.</p>\n";
+  body +=
+      "<p>\"-\": the run does not report this metric (or never reached it). Every column "
+      "(rise 5-95 %, settling 5 %, solve times, RLS estimates): <a href=\"force_table.md\">"
+      "force_table.md</a>, <a href=\"force_table.csv\">force_table.csv</a>.</p>\n";
   md += markdown_image("step response overlay", overlay) + markdown_image("RLS stiffness", rls);
   if (input.identification_dir) body += identification_section(*input.identification_dir, out_dir);
   body +=

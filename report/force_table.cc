@@ -134,10 +134,10 @@ namespace {
 // The page shows the step's headline columns so the table fits a 1280 px window; every column
 // is in force_table.md and .csv, linked from the page.
 bool on_page(const ForceTableColumn& c) {
-  for (const char* detail : {"rise_time_5_95_s", "settling_time_5_s", "solve_time_us.mean",
-                             "true_stiffness_N_m", "rls.stiffness_estimate_N_m",
-                             "rls.damping_estimate_N_s_m", "rls.damping_error_percent",
-                             "force_control.controller"}) {
+  for (const char* detail :
+       {"rise_time_5_95_s", "settling_time_5_s", "solve_time_us.mean", "true_stiffness_N_m",
+        "rls.stiffness_estimate_N_m", "rls.damping_estimate_N_s_m", "rls.damping_error_percent",
+        "force_control.controller"}) {
     if (c.key.find(detail) != std::string::npos) return false;
   }
   return true;

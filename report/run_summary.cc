@@ -166,14 +166,15 @@ std::string summary_section(const RunData& run, const std::vector<RunPlot>& plot
 
   const std::vector<Headline> headlines = headline_figures(run);
   if (!headlines.empty()) {
-    out += "<table class=\"headline\">\n<tr><th>figure</th><th>value</th><th>target</th>"
-           "<th></th></tr>\n";
+    out +=
+        "<table class=\"headline\">\n<tr><th>figure</th><th>value</th><th>target</th>"
+        "<th></th></tr>\n";
     for (const Headline& h : headlines) {
       const char* mark = !h.has_target ? "" : h.passed ? "&#10004;" : "&#10008;";
       const char* cls = !h.has_target ? "" : h.passed ? " class=\"pass\"" : " class=\"fail\"";
-      out += fmt::format("<tr{}><td>{}</td><td class=\"num\">{}</td><td>{}</td><td>{}</td></tr>\n",
-                         cls, html_escape(h.label), html_escape(h.value), html_escape(h.target),
-                         mark);
+      out +=
+          fmt::format("<tr{}><td>{}</td><td class=\"num\">{}</td><td>{}</td><td>{}</td></tr>\n",
+                      cls, html_escape(h.label), html_escape(h.value), html_escape(h.target), mark);
     }
     out += "</table>\n";
   }

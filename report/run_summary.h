@@ -12,8 +12,8 @@
 namespace testbed::report {
 
 struct Headline {
-  std::string label;  // "square side x error"
-  std::string value;  // formatted for the page, with its unit
+  std::string label;   // "square side x error"
+  std::string value;   // formatted for the page, with its unit
   std::string target;  // "|e| <= 0.5 mm"; empty: shown without a target
   bool has_target = false;
   bool passed = false;

@@ -51,9 +51,7 @@ inline Check<double> in_range(double lo, double hi) {
           {lo, hi, std::nullopt, {}, std::nullopt}};
 }
 inline Check<int> at_least(int lo) {
-  return {[=](const int& v) {
-            return v >= lo ? "" : fmt::format("must be >= {}, got {}", lo, v);
-          },
+  return {[=](const int& v) { return v >= lo ? "" : fmt::format("must be >= {}, got {}", lo, v); },
           {static_cast<double>(lo), std::nullopt, std::nullopt, {}, std::nullopt}};
 }
 inline Check<int> int_in_range(int lo, int hi) {

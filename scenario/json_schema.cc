@@ -17,11 +17,10 @@ using nlohmann::json;
 
 // Longest suffix first: `_N_s_m` before `_m`.
 constexpr std::array<std::pair<const char*, const char*>, 19> kUnits{{
-    {"_N_s_m", "N s/m"}, {"_m_s2", "m/s^2"}, {"_rad_s", "rad/s"}, {"_N_m", "N/m"},
-    {"_m_s", "m/s"},     {"_N_s", "N s"},    {"_1_s", "1/s"},     {"_N2", "N^2"},
-    {"_Nm", "N m"},      {"_hz", "Hz"},      {"_rad", "rad"},     {"_deg", "deg"},
-    {"_px", "px"},       {"_kg", "kg"},      {"_mm", "mm"},       {"_s", "s"},
-    {"_m", "m"},         {"_N", "N"},        {"_fps", "1/s"},
+    {"_N_s_m", "N s/m"}, {"_m_s2", "m/s^2"}, {"_rad_s", "rad/s"}, {"_N_m", "N/m"}, {"_m_s", "m/s"},
+    {"_N_s", "N s"},     {"_1_s", "1/s"},    {"_N2", "N^2"},      {"_Nm", "N m"},  {"_hz", "Hz"},
+    {"_rad", "rad"},     {"_deg", "deg"},    {"_px", "px"},       {"_kg", "kg"},   {"_mm", "mm"},
+    {"_s", "s"},         {"_m", "m"},        {"_N", "N"},         {"_fps", "1/s"},
 }};
 
 void apply_limits(json& schema, const checks::Limits& l) {
@@ -67,9 +66,7 @@ class JsonSchemaWriter {
   static void describe(json& p, int v) { p = {{"type", "integer"}, {"default", v}}; }
   static void describe(json& p, int64_t v) { p = {{"type", "integer"}, {"default", v}}; }
   static void describe(json& p, bool v) { p = {{"type", "boolean"}, {"default", v}}; }
-  static void describe(json& p, const std::string& v) {
-    p = {{"type", "string"}, {"default", v}};
-  }
+  static void describe(json& p, const std::string& v) { p = {{"type", "string"}, {"default", v}}; }
   static void describe(json& p, const std::vector<double>& v) {
     p = {{"type", "array"}, {"items", {{"type", "number"}}}, {"default", v}};
   }

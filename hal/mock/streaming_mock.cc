@@ -27,6 +27,27 @@ Result wait_for_first(const LatestValue<T>& slot, const std::string& name) {
   return Result::ok();
 }
 
+// Starts the device's stream and waits for its first packet (configure); on failure nothing is
+// left running.
+template <class T>
+Result open_stream(std::unique_ptr<StreamPeer>& peer, double rate_hz, const StreamFaults& faults,
+                   std::function<void(double)> produce, std::function<void()> publish,
+                   const LatestValue<T>& slot, const std::string& name) {
+  peer = std::make_unique<StreamPeer>(rate_hz, faults, std::move(produce), std::move(publish));
+  peer->start();
+  if (Result r = wait_for_first(slot, name); !r) {
+    peer->stop();
+    peer.reset();
+    return r;
+  }
+  return Result::ok();
+}
+
+void close_stream(std::unique_ptr<StreamPeer>& peer) {
+  if (peer) peer->stop();
+  peer.reset();
+}
+
 }  // namespace
 
 StreamingMockArm::StreamingMockArm(
@@ -69,19 +90,13 @@ void StreamingMockArm::produce(double t_s) {
 }
 
 Result StreamingMockArm::on_configure() {
-  peer_ = std::make_unique<StreamPeer>(
-      rate_hz_, faults_, [this](double t) { produce(t); },
+  return open_stream(
+      peer_, rate_hz_, faults_, [this](double t) { produce(t); },
       [this] {
         received_.store(next_packet_);
         if (signal_) signal_->notify();
-      });
-  peer_->start();
-  if (Result r = wait_for_first(received_, name()); !r) {
-    peer_->stop();
-    peer_.reset();
-    return r;
-  }
-  return Result::ok();
+      },
+      received_, name());
 }
 
 Result StreamingMockArm::on_activate() {
@@ -92,8 +107,7 @@ Result StreamingMockArm::on_activate() {
 }
 
 Result StreamingMockArm::on_cleanup() {
-  if (peer_) peer_->stop();
-  peer_.reset();
+  close_stream(peer_);
   return Result::ok();
 }
 
@@ -132,25 +146,17 @@ StreamingMockForceSensor::~StreamingMockForceSensor() {
 }
 
 Result StreamingMockForceSensor::on_configure() {
-  peer_ = std::make_unique<StreamPeer>(
-      rate_hz_, faults_,
+  return open_stream(
+      peer_, rate_hz_, faults_,
       [this](double t) {
         next_.t_s = t;
         next_.force_N = force_N_;
       },
-      [this] { received_.store(next_); });
-  peer_->start();
-  if (Result r = wait_for_first(received_, name()); !r) {
-    peer_->stop();
-    peer_.reset();
-    return r;
-  }
-  return Result::ok();
+      [this] { received_.store(next_); }, received_, name());
 }
 
 Result StreamingMockForceSensor::on_cleanup() {
-  if (peer_) peer_->stop();
-  peer_.reset();
+  close_stream(peer_);
   return Result::ok();
 }
 
