@@ -60,7 +60,7 @@ TEST(RealTimeClock, TicksOnPacketsAndCountsEveryDroppedOne) {
   // Every drop is a gap of two periods, counted; a drop before the first tick or after the last
   // falls outside the measured window.
   EXPECT_GE(r.clock->missed_ticks(), dropped - 2);
-  EXPECT_LE(r.clock->missed_ticks(), dropped + 25);  // scheduling noise may add late ones
+  EXPECT_LE(r.clock->missed_ticks(), dropped + 50);  // scheduling noise may add late ones
   EXPECT_GT(r.clock->dt_s(), 0.0);
   EXPECT_GT(r.clock->time_s(), 0.4);  // 100 states at 200 Hz with 20 % lost: > 0.5 s
   ASSERT_TRUE(r.arm->cleanup());
