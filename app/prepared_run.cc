@@ -187,7 +187,7 @@ void check_sim_only_keys(const PreparedRun& run) {
   const auto& s = run.scenario();
   if (s.devices.arm.backend == "sim") return;
   for (const char* section : {"world", "physics"}) {
-    if (const auto key = run.loaded.sources.first_given_under(section)) {
+    if (const auto key = run.loaded.sources.given_key_under(section)) {
       throw ScenarioError(run.loaded.sources.where(*key), *key,
                           fmt::format("sim only (it configures the simulated world), and the arm "
                                       "is on backend '{}': remove it or run the arm in sim",

@@ -184,7 +184,8 @@ int run_command(const RunRequest& request) {
     // A drawing must touch the paper: at every pen-down, near where the paper should be.
     std::optional<tasks::ContactCheck> contact;
     if (drawing && s.task.type != "hold") {
-      contact = tasks::ContactCheck{s.paper.center_m[2], 0.05, s.safety.contact_height_tolerance_m};
+      contact = tasks::ContactCheck{s.paper.center_m[2], ink.contact_threshold_N(),
+                                    s.safety.contact_height_tolerance_m};
     }
     tasks::TaskRunner runner(run.rig(), run.cell.robot, run.tool,
                              tasks::make_pose_tracker(s, run.cell.robot, run.tool), safety, &ink,

@@ -16,6 +16,14 @@ fs::path shown_file(const std::vector<fs::path>& files) {
   return png != files.end() ? *png : files.front();
 }
 
+std::string video_figure(const fs::path& file) {
+  const std::string src = html_escape(url_path(file.filename()));
+  return fmt::format(
+      "<figure><video controls preload=\"metadata\" src=\"{0}\"></video><figcaption>"
+      "<a href=\"{0}\">{1}</a></figcaption></figure>\n",
+      src, html_escape(file.filename().string()));
+}
+
 std::string html_figure(const std::vector<fs::path>& files, const std::string& caption,
                         const fs::path& dir_from_page) {
   if (files.empty()) return {};

@@ -18,6 +18,9 @@ std::filesystem::path shown_file(const std::vector<std::filesystem::path>& files
 std::string html_figure(const std::vector<std::filesystem::path>& files, const std::string& caption,
                         const std::filesystem::path& dir_from_page = {});
 
+// `<figure>` with a video player for `file` (next to the page) and a link to it.
+std::string video_figure(const std::filesystem::path& file);
+
 // `target` relative to the folder `page_dir` (both may be relative to the working folder), so
 // folders moved together keep their links; nullopt if `target` does not exist or no relative
 // path can be formed.

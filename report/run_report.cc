@@ -65,13 +65,7 @@ std::string videos_section(const fs::path& run_dir) {
   const std::vector<fs::path> videos = sorted_files(run_dir, ".mp4");
   if (videos.empty()) return {};
   std::string out = "<h2>Videos</h2>\n";
-  for (const fs::path& video : videos) {
-    const std::string name = video.filename().string();
-    out += fmt::format(
-        "<figure><video controls preload=\"metadata\" src=\"{}\"></video><figcaption>"
-        "<a href=\"{}\">{}</a></figcaption></figure>\n",
-        href(video.filename()), href(video.filename()), html_escape(name));
-  }
+  for (const fs::path& video : videos) out += video_figure(video);
   return out;
 }
 

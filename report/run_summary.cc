@@ -88,7 +88,6 @@ void force_headlines(const RunData& run, std::vector<Headline>& out) {
 
 std::vector<Headline> headline_figures(const RunData& run) {
   std::vector<Headline> out;
-  const auto task = metric_text(run.flat, "task");
   if (run.metrics.contains("force_control")) {
     force_headlines(run, out);
   } else if (run.metrics.contains("lines")) {
@@ -122,7 +121,6 @@ std::vector<Headline> headline_figures(const RunData& run) {
   } else {
     add(out, "tip position error (max)", num(run, "tracking.path_position_error_max_mm"), "mm");
   }
-  (void)task;
   // How fast, for every task.
   add(out, "sim time", num(run, "run.sim_time_s"), "s");
   add(out, "wall time", num(run, "run.wall_time_s"), "s");
@@ -196,13 +194,7 @@ std::string summary_section(const RunData& run, const std::vector<RunPlot>& plot
   }
   out += "</div>\n";
   const std::vector<fs::path> videos = sorted_files(run.dir, ".mp4");
-  if (!videos.empty()) {
-    const std::string name = videos.front().filename().string();
-    out += fmt::format(
-        "<figure><video controls preload=\"metadata\" src=\"{0}\"></video><figcaption>"
-        "<a href=\"{0}\">{1}</a></figcaption></figure>\n",
-        href(videos.front().filename()), html_escape(name));
-  }
+  if (!videos.empty()) out += video_figure(videos.front());
   out += stills_strip(run.dir);
   return out + "</section>\n";
 }

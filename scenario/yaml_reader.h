@@ -30,9 +30,9 @@ class SourceMap {
   // Where a key path was read from (for cross-field checks after parsing).
   std::string where(const std::string& key_path) const;
   const std::string& file() const { return file_; }
-  // A key given (in the file or by --set) at or below `prefix` ("world"), the most specific
+  // A key given (in the file or by --set) at or below `prefix` ("world"): the most specific
   // one (a value rather than its section), if any.
-  std::optional<std::string> first_given_under(const std::string& prefix) const {
+  std::optional<std::string> given_key_under(const std::string& prefix) const {
     std::optional<std::string> found;
     const auto consider = [&](const std::string& k) {
       if ((k == prefix || k.rfind(prefix + ".", 0) == 0) && (!found || k.size() > found->size())) {

@@ -161,7 +161,6 @@ RunOutcome ControlLoop::run(CyclePlan& plan, const RunOptions& options) {
     in.cycle = ++stats_.cycles;
     in.t_s = rig_.clock().time_s();
     in.dt_s = rig_.clock().dt_s();
-    in.period_s = stats_.period_s;
     in.log_every_n_cycles = options.log_every_n_cycles;
     dts.push_back(in.dt_s);
     if (in.dt_s > 1.25 * stats_.period_s) ++stats_.late_cycles;
@@ -190,6 +189,7 @@ RunOutcome ControlLoop::run(CyclePlan& plan, const RunOptions& options) {
         robot_.chain.tool_pose(step.command.q_rad, X_tool0_tip_).translation();
     const auto J = robot_.chain.tool_jacobian(state.q_rad, X_tool0_tip_);
     const double det_J = J.cols() == 6 ? Eigen::Matrix<double, 6, 6>(J).determinant() : 1.0;
+    step.jacobian_determinant = det_J;
     const SafetyInputs safety_in{in.t_s,
                                  state.q_rad,
                                  step.command.q_rad,

@@ -67,10 +67,9 @@ struct LoopStats {
 
 // One cycle's view of the rig.
 struct CycleInput {
-  long cycle = 0;         // 1 for the first cycle
-  double t_s = 0.0;       // the clock's time of this state
-  double dt_s = 0.0;      // since the previous state, measured (sim: the period exactly)
-  double period_s = 0.0;  // nominal
+  long cycle = 0;     // 1 for the first cycle
+  double t_s = 0.0;   // the clock's time of this state
+  double dt_s = 0.0;  // since the previous state, measured (sim: the period exactly)
   int log_every_n_cycles = 1;
   const hal::ArmState* arm = nullptr;
   const hal::ForceReading* tool_force = nullptr;  // null when the rig has no tool force sensor
@@ -93,6 +92,8 @@ struct CycleStep {
   std::optional<RunEnd> end;
   hal::ArmCommand command;
   double checked_force_N = 0.0;
+  // Filled by the loop for record(): det J at the measured joints, as the safety check saw it.
+  double jacobian_determinant = 0.0;
 };
 
 class CyclePlan {

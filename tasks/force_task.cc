@@ -102,8 +102,8 @@ class ForceTask::Plan : public CyclePlan {
 
   std::optional<RunEnd> begin(hal::Rig& rig, const hal::ArmState& state, double t_s) override {
     const ForceTaskSettings& settings = o_.settings_;
-    loop_sensor_ = rig.force_sensor(settings.loop_sensor);
-    if (!loop_sensor_) {
+    const hal::ForceSensor* loop_sensor = rig.force_sensor(settings.loop_sensor);
+    if (!loop_sensor) {
       return RunEnd{RunStatus::hardware_fault,
                     fmt::format("the rig has no force sensor '{}'", settings.loop_sensor),
                     {}};
@@ -118,7 +118,7 @@ class ForceTask::Plan : public CyclePlan {
     X_base_axis_ = o_.robot_.chain.tool_pose(settings.home_q_rad, o_.tool_.X_tool0_tip);
     axis_base_ = X_base_axis_.linear().col(2);
     latency_cycles_ =
-        static_cast<int>(std::lround(loop_sensor_->info().latency_s / rig.clock().period_s()));
+        static_cast<int>(std::lround(loop_sensor->info().latency_s / rig.clock().period_s()));
     motion_history_.emplace(static_cast<size_t>(latency_cycles_) + 2);
     return std::nullopt;
   }
@@ -385,7 +385,6 @@ class ForceTask::Plan : public CyclePlan {
 
   ForceTask& o_;
   const RunOptions& options_;
-  hal::ForceSensor* loop_sensor_ = nullptr;
   std::optional<controllers::JointTrajectory> home_move_;
   std::optional<MotionHistory> motion_history_;
   Eigen::Isometry3d X_base_axis_ = Eigen::Isometry3d::Identity();

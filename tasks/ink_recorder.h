@@ -30,6 +30,8 @@ class InkRecorder {
   void flush();
 
   const std::vector<InkSample>& samples() const { return samples_; }
+  // The tool force above which the pen counts as pressing (inking) the paper.
+  double contact_threshold_N() const { return threshold_N_; }
   int stroke_count() const { return stroke_ + 1; }
   // Strokes in the paper frame (origin at the sheet's centre, x along the paper).
   std::vector<outputs::Stroke> strokes_on_paper() const;

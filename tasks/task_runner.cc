@@ -56,7 +56,6 @@ class TaskRunner::Plan : public CyclePlan {
 
   CycleStep step(const CycleInput& in) override {
     CycleStep out;
-    const hal::ArmState& state = *in.arm;
     const double t_phase = in.t_s - t0_;
     if (auto end = check_contact(in)) {
       out.end = std::move(end);
@@ -72,7 +71,7 @@ class TaskRunner::Plan : public CyclePlan {
       out.end = RunEnd{RunStatus::safety_stop, std::move(message), std::move(v)};
       return out;
     }
-    if (auto end = check_pen_down(in, state)) {
+    if (auto end = check_pen_down(in)) {
       out.end = std::move(end);
       return out;
     }
@@ -112,8 +111,6 @@ class TaskRunner::Plan : public CyclePlan {
     const Eigen::Vector3d p_tip = o_.tool_.tip_position_base(state.X_base_tool0, tool_force_N);
     if (o_.ink_) o_.ink_->add(in.t_s, p_tip, tool_force_N);
     if (m.cycles % in.log_every_n_cycles != 0) return;
-    const auto J = o_.robot_.chain.tool_jacobian(state.q_rad, o_.tool_.X_tool0_tip);
-    const double det_J = J.cols() == 6 ? Eigen::Matrix<double, 6, 6>(J).determinant() : 1.0;
     row.push_back(in.t_s);
     row.push_back(static_cast<double>(phase_index_));
     append(row, state.q_rad);
@@ -124,8 +121,8 @@ class TaskRunner::Plan : public CyclePlan {
     append(row, rotation_vector(state.X_base_tool0.linear()));
     append(row, p_tip);
     append(row, Eigen::Vector3d(step_.X_base_tip_ref.translation()));
-    row.insert(row.end(), {pos_error_m * 1e3, rot_error_rad * 180.0 / M_PI, det_J, tool_force_N,
-                           step_.pen_down ? 1.0 : 0.0});
+    row.insert(row.end(), {pos_error_m * 1e3, rot_error_rad * 180.0 / M_PI,
+                           step.jacobian_determinant, tool_force_N, step_.pen_down ? 1.0 : 0.0});
   }
 
   std::optional<RunEnd> on_stop_request(const CycleInput& in) override {
@@ -222,7 +219,7 @@ class TaskRunner::Plan : public CyclePlan {
   }
 
   // At each pen-down the pen must be on the paper within the search time.
-  std::optional<RunEnd> check_pen_down(const CycleInput& in, const hal::ArmState&) {
+  std::optional<RunEnd> check_pen_down(const CycleInput& in) {
     if (!o_.contact_check_) return std::nullopt;
     const ContactCheck& c = *o_.contact_check_;
     if (step_.pen_down && !pen_down_) {
