@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "hal/latest_value.h"
@@ -161,6 +162,7 @@ TEST(StreamingMock, ArmFollowsItsCommandsOnePacketLater) {
   q[0] = 0.001;
   ASSERT_TRUE(r.arm->write({q, Eigen::VectorXd::Zero(6)}));
   ArmState s;
+  const long missed_before = r.clock->missed_ticks();
   int packets = 0;
   for (; packets < 100; ++packets) {
     ASSERT_TRUE(r.clock->wait_for_tick());
@@ -169,7 +171,14 @@ TEST(StreamingMock, ArmFollowsItsCommandsOnePacketLater) {
   }
   EXPECT_LE(packets, 2);  // the next packet (or the one after, if one was in flight)
   EXPECT_DOUBLE_EQ(s.q_rad[0], 0.001);
-  EXPECT_NEAR(s.qd_rad_s[0], 0.001 * 500.0, 1e-9);  // moved in one period
+  // The packet that applied the command says the arm moved 1 mrad in one period. The reader
+  // sees only the newest packet: if a packet was overtaken (the test thread was late), the one
+  // it sees may be the next, with the arm at rest.
+  if (r.clock->missed_ticks() == missed_before) {
+    EXPECT_NEAR(s.qd_rad_s[0], 0.001 * 500.0, 1e-9);
+  } else {
+    EXPECT_TRUE(std::abs(s.qd_rad_s[0] - 0.5) < 1e-9 || s.qd_rad_s[0] == 0.0) << s.qd_rad_s[0];
+  }
   // A target beyond the speed limit faults the arm, as on a real controller.
   q[0] = 1.0;
   EXPECT_EQ(r.arm->write({q, Eigen::VectorXd::Zero(6)}).kind, ErrorKind::bad_command);
