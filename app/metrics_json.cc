@@ -46,6 +46,7 @@ nlohmann::json make_metrics_json(const scenario::Scenario& s, const tasks::RunOu
       {"ink",
        {{"strokes", ink.strokes},
         {"samples", ink.samples},
+        {"single_sample_dropouts", ink.single_sample_dropouts},
         {"length_mm", ink.length_m * 1e3},
         {"extent_x_mm", ink.extent_x_m * 1e3},
         {"extent_y_mm", ink.extent_y_m * 1e3},

@@ -2,6 +2,7 @@
 
 #include "tasks/force_controller_factory.h"
 #include "tasks/force_reference.h"
+#include "tasks/image_plan.h"
 #include "tasks/tracker_factory.h"
 
 #include <fmt/format.h>
@@ -196,6 +197,35 @@ void check_sim_only_keys(const PreparedRun& run) {
   }
 }
 
+// draw_image: the image file (absolute, or relative to the scenario file) and its plan. Errors
+// name the key at fault: the file for what is wrong with the picture, the placement otherwise.
+tasks::MotionPlan plan_image(const PreparedRun& run) {
+  const scenario::Scenario& s = run.scenario();
+  const auto& src = run.loaded.sources;
+  const scenario::ImageConfig& cfg = s.task.image;
+  if (s.cell != "ur5_draw") {
+    throw ScenarioError(src.where("task.type"), "task.type",
+                        "draw_image is a UR5 drawing task (cell: ur5_draw)");
+  }
+  if (cfg.path.empty()) {
+    throw ScenarioError(src.where("task.image"), "task.image.path",
+                        "draw_image needs the image to draw (task.image.path: a PNG, JPEG or BMP)");
+  }
+  const std::filesystem::path given(cfg.path);
+  const std::filesystem::path file =
+      given.is_absolute() ? given : run.loaded.file.parent_path() / given;
+  try {
+    return tasks::plan_draw_image(s, run.cell.robot, run.tool, run.home_q_rad, file);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const std::string key = what.find("leaves the") != std::string::npos ? "task.image.width_m"
+                            : what.find("reach") != std::string::npos
+                                ? "task.image.center_on_paper_m"
+                                : "task.image.path";
+    throw ScenarioError(src.where(key), key, what);
+  }
+}
+
 }  // namespace
 
 PreparedRun prepare_run(const std::filesystem::path& scenario_file,
@@ -267,6 +297,8 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
                             "parallel_lines is the UR5 drawing task (cell: ur5_draw)");
       }
       run.plan = tasks::plan_parallel_lines(s, run.cell.robot, run.tool, run.home_q_rad);
+    } else if (s.task.type == "draw_image") {
+      run.plan = plan_image(run);
     } else {
       run.plan = tasks::plan_hold(s, run.home_q_rad);
     }

@@ -27,12 +27,26 @@ void RenderObserver::update_ink_segments(const sim::World& world) {
   const auto& samples = ink_->samples();
   if (samples.size() == ink_samples_used_) return;
   const Eigen::Isometry3d X_W_base = world.site_pose_W("base");
-  for (size_t i = std::max<size_t>(ink_samples_used_, 1); i < samples.size(); ++i) {
-    if (samples[i].stroke != samples[i - 1].stroke) continue;
-    segments_W_.push_back(
-        {X_W_base * samples[i - 1].p_base_m, X_W_base * samples[i].p_base_m, pen_width_m_});
+  // With an ink texture the new segments are painted once and forgotten (a frame then costs the
+  // same however much ink there is); without one every frame redraws all of them as geoms.
+  const bool texture = renderer_.has_ink_texture();
+  std::vector<render::InkSegment>& out = texture ? new_segments_W_ : segments_W_;
+  for (size_t i = ink_samples_used_; i < samples.size(); ++i) {
+    const Eigen::Vector3d p_W = X_W_base * samples[i].p_base_m;
+    if (i == 0 || samples[i].stroke != samples[i - 1].stroke) {
+      // A dot where each stroke starts, so a one-sample stroke shows as in paper.png (the
+      // stroke's round line cap covers it otherwise). Texture only: a zero-length decor capsule
+      // does not render.
+      if (texture) out.push_back({p_W, p_W, pen_width_m_});
+      continue;
+    }
+    out.push_back({X_W_base * samples[i - 1].p_base_m, p_W, pen_width_m_});
   }
   ink_samples_used_ = samples.size();
+  if (texture) {
+    renderer_.paint_ink(world.data(), new_segments_W_);
+    new_segments_W_.clear();
+  }
 }
 
 void RenderObserver::on_tick(const sim::World& world) {

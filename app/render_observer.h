@@ -1,7 +1,9 @@
 #pragma once
 // Offscreen renders of a sim run: after each tick, when the next frame is due (fps of the
 // scenario, in sim time), renders every camera with the ink drawn so far and hands the frames
-// to the video recorder (MP4 + PNG frames). Sim only: it reads the MuJoCo world.
+// to the video recorder (MP4 + PNG frames). Sim only: it reads the MuJoCo world. The ink goes
+// into the paper's texture when the model has one (new samples painted once, so a frame costs
+// the same at any ink length), else it is redrawn as decor geoms every frame.
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -34,7 +36,10 @@ class RenderObserver {
   render::VideoRecorder recorder_;
   const tasks::InkRecorder* ink_;
   double pen_width_m_;
+  // All ink so far, for a renderer without an ink texture (drawn as geoms every frame).
   std::vector<render::InkSegment> segments_W_;
+  // Ink not yet painted into the renderer's ink texture (reused buffer).
+  std::vector<render::InkSegment> new_segments_W_;
   size_t ink_samples_used_ = 0;
   int frames_ = 0;
   int png_frames_ = 0;

@@ -7,6 +7,7 @@
 #include <csignal>
 #include <fstream>
 
+#include "app/drawing_outputs.h"
 #include "app/force_run.h"
 #include "app/metrics_json.h"
 #include "app/prepared_run.h"
@@ -26,6 +27,9 @@ namespace testbed::app {
 namespace fs = std::filesystem;
 
 namespace {
+
+// The pen's line width (the model's pen tip), for the renders, paper.png and strokes.svg.
+constexpr double kPenWidth_m = 0.0008;
 
 std::atomic<bool> g_stop_requested{false};
 extern "C" void request_stop(int) { g_stop_requested.store(true); }
@@ -58,8 +62,8 @@ int exit_code(tasks::RunStatus s) {
 
 // Removes what an earlier run left in the folder, so nothing stale sits beside new outputs.
 void clear_run_outputs(const fs::path& dir, const std::vector<std::string>& cameras) {
-  for (const char* f :
-       {"scenario.resolved.yaml", "log.csv", "ink.csv", "metrics.json", "paper.png"}) {
+  for (const char* f : {"scenario.resolved.yaml", "log.csv", "ink.csv", "metrics.json", "paper.png",
+                        "strokes.svg", "image.png"}) {
     fs::remove(dir / f);
   }
   for (const auto& c : cameras) fs::remove(dir / (c + ".mp4"));
@@ -124,7 +128,7 @@ int run_command(const RunRequest& request) {
   if (render) {
     try {
       renderer = std::make_unique<RenderObserver>(run.sim->world(), s.outputs.render, out_dir,
-                                                  drawing ? &ink : nullptr, 0.0008);
+                                                  drawing ? &ink : nullptr, kPenWidth_m);
     } catch (const std::exception& e) {
       fmt::print(stderr, "error: renderer: {}\n", e.what());
       return kExitHardwareFault;
@@ -217,6 +221,10 @@ int run_command(const RunRequest& request) {
         metrics["lines"] = {{"error", e.what()}};  // e.g. a run stopped before line 2
       }
     }
+    if (run.plan.image) {
+      metrics["drawing"] =
+          make_drawing_json(*run.plan.image, ink.strokes_on_paper(), runner.metrics().phases);
+    }
   }
   if (!run.belief_differences.empty()) {
     nlohmann::json d = nlohmann::json::array();
@@ -240,7 +248,10 @@ int run_command(const RunRequest& request) {
   if (drawing) {
     outputs::write_png(out_dir / "paper.png",
                        outputs::draw_paper(ink.paper_geometry(), ink.strokes_on_paper(),
-                                           {4.0, 0.8, 50.0, s.name}));
+                                           {4.0, kPenWidth_m * 1e3, 50.0, s.name}));
+  }
+  if (run.plan.image) {
+    write_drawing_files(out_dir, *run.plan.image, ink.paper_geometry(), kPenWidth_m);
   }
 
   try {
@@ -256,6 +267,7 @@ int run_command(const RunRequest& request) {
   fmt::print("outputs in {}/: report.html scenario.resolved.yaml log.csv metrics.json plots/",
              out_dir.string());
   if (drawing) fmt::print(" ink.csv paper.png");
+  if (run.plan.image) fmt::print(" strokes.svg image.png");
   if (renderer) {
     for (const auto& c : renderer->cameras()) fmt::print(" {}.mp4", c);
     fmt::print(" ({} video frames per camera", renderer->frames());

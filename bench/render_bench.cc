@@ -1,8 +1,10 @@
-// Offscreen rendering throughput (OSMesa llvmpipe, CPU only) at 640x480.
+// Offscreen rendering throughput (OSMesa llvmpipe, CPU only) at 640x480, and the cost of pen ink
+// per frame: decor geoms (redrawn every frame) against the paper's ink texture (painted once).
 // Build needs: benchmark::benchmark testbed_render (which brings MuJoCo, OpenCV and OSMesa).
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -16,6 +18,7 @@ namespace {
 
 using testbed::render::InkSegment;
 using testbed::render::InkShape;
+using testbed::render::MipmapPolicy;
 using testbed::render::OffscreenRenderer;
 
 constexpr int kWidth = 640;
@@ -39,11 +42,35 @@ constexpr char kSceneXml[] = R"(
 </mujoco>
 )";
 
+// The render scene plus an A4 sheet with an ink texture at 5 texels/mm, as in models/ur5_draw.xml,
+// seen from 1 m: ~170 px across, so the texture is minified ~9x (like the overview camera).
+constexpr char kSheetSceneXml[] = R"(
+<mujoco model="render_bench_sheet">
+  <visual>
+    <global offwidth="640" offheight="480"/>
+  </visual>
+  <asset>
+    <texture name="paper" type="2d" builtin="flat" rgb1="1 1 1" width="1485" height="1050"/>
+    <material name="paper" texture="paper" texrepeat="1 1"/>
+  </asset>
+  <worldbody>
+    <light pos="0 0 2" dir="0 0 -1" directional="true"/>
+    <geom name="floor" type="plane" size="1 1 0.01" rgba="0.8 0.8 0.8 1"/>
+    <geom name="paper" type="box" pos="-0.1 -0.1 0.001" size="0.1485 0.105 0.001" material="paper"/>
+    <camera name="top" pos="0 0 1" xyaxes="1 0 0 0 1 0" fovy="60"/>
+    <body name="box" pos="0.1 0.1 0.05">
+      <freejoint/>
+      <geom type="box" size="0.05 0.05 0.05" rgba="0.9 0.1 0.1 1"/>
+    </body>
+  </worldbody>
+</mujoco>
+)";
+
 struct Scene {
-  Scene() {
+  explicit Scene(const char* scene_xml = kSceneXml) {
     auto vfs = std::make_unique<mjVFS>();  // ~2 MB: not on the stack
     mj_defaultVFS(vfs.get());
-    const std::string xml = kSceneXml;
+    const std::string xml = scene_xml;
     mj_makeEmptyFileVFS(vfs.get(), "scene.xml", static_cast<int>(xml.size()));
     std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "scene.xml")], xml.data(), xml.size());
     char error[1000] = "";
@@ -143,6 +170,92 @@ BENCHMARK(BM_RenderWithInk)
     ->ArgsProduct({{1000, 5000}, {0, 1}, {1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// A pen drawing on the sheet: one Lissajous figure (~100 lobes, ~45 m of ink) sampled with n
+// connected segments, so every n draws the same picture, only more finely.
+std::vector<InkSegment> drawing_ink(int n) {
+  std::vector<InkSegment> ink;
+  ink.reserve(static_cast<std::size_t>(n));
+  auto point = [n](int i) {
+    const double t = 2.0 * M_PI * i / n;
+    return Eigen::Vector3d(-0.1 + 0.14 * std::sin(101.0 * t), -0.1 + 0.095 * std::sin(100.0 * t),
+                           0.002);
+  };
+  for (int i = 0; i < n; ++i) {
+    ink.push_back({point(i), point(i + 1), 0.0005});
+  }
+  return ink;
+}
+
+// New segments per frame on the texture paths: a 2 kHz pen trace at 30 fps.
+constexpr int kNewSegmentsPerFrame = 64;
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// One recording frame with n ink samples on the sheet. path 0: decor geoms (render(data, camera,
+// ink) with all n, as RenderObserver did); 1: ink texture, mipmaps regenerated on upload (the
+// default); 2: ink texture, mipmaps off (GL_LINEAR). On the texture paths the n segments are
+// painted before timing ("paint_us" per segment) and each frame paints kNewSegmentsPerFrame more
+// (a slice of a finely sampled drawing, a few mm of pen travel) and uploads them, as a frame of a
+// drawing does.
+//
+// This machine is shared, so the baseline is measured interleaved: every iteration renders the
+// same scene without ink on a second renderer first. "x_no_ink" is the ink frame's time over the
+// no-ink frame's; the reported time is the ink frame's alone.
+void BM_InkFrame(benchmark::State& state) {
+  Scene scene(kSheetSceneXml);
+  OffscreenRenderer baseline(scene.model, kWidth, kHeight);
+  OffscreenRenderer renderer(scene.model, kWidth, kHeight);
+  const int n = static_cast<int>(state.range(0));
+  const auto path = state.range(1);
+  const auto ink = drawing_ink(n);
+  static const auto fresh = drawing_ink(1000000);
+  std::size_t next = 0;
+  if (path != 0) {
+    renderer.set_ink_mipmaps(path == 1 ? MipmapPolicy::kRegenerate : MipmapPolicy::kDisable);
+    const auto t0 = Clock::now();
+    renderer.paint_ink(scene.data, ink);
+    state.counters["paint_us"] = 1e6 * seconds_since(t0) / n;
+    renderer.render(scene.data, "top");
+  }
+  double base_s = 0.0, ink_s = 0.0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    cv::Mat plain = baseline.render(scene.data, "top");
+    benchmark::DoNotOptimize(plain.data);
+    base_s += seconds_since(t0);
+    const auto t1 = Clock::now();
+    cv::Mat img;
+    if (path == 0) {
+      img = renderer.render(scene.data, "top", ink);
+    } else {
+      renderer.paint_ink(scene.data, std::span(fresh).subspan(next, kNewSegmentsPerFrame));
+      next = (next + kNewSegmentsPerFrame) % (fresh.size() - kNewSegmentsPerFrame);
+      img = renderer.render(scene.data, "top");
+    }
+    benchmark::DoNotOptimize(img.data);
+    const double frame_s = seconds_since(t1);
+    ink_s += frame_s;
+    state.SetIterationTime(frame_s);
+  }
+  const auto frames = static_cast<double>(state.iterations());
+  state.counters["fps"] = frames / ink_s;
+  state.counters["fps_no_ink"] = frames / base_s;
+  state.counters["x_no_ink"] = ink_s / base_s;
+  if (path == 0) {
+    state.counters["geoms"] = static_cast<double>(renderer.last_ink_stats().drawn);
+  }
+}
+BENCHMARK(BM_InkFrame)
+    ->ArgNames({"n", "path"})
+    ->ArgsProduct({{10, 1000, 100000, 1000000}, {0, 1, 2}})
+    ->MinTime(2.0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
 
 }  // namespace
 

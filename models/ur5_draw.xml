@@ -32,7 +32,10 @@
     <material name="floor" texture="floor" texrepeat="8 8" reflectance="0.05"/>
     <material name="table" rgba="0.55 0.4 0.25 1" specular="0.2"/>
     <material name="leg" rgba="0.3 0.3 0.3 1"/>
-    <material name="paper" rgba="1 1 1 1" specular="0.05"/>
+    <!-- The ink of the renders is painted into this texture (render/paper_ink_texture.h): 5 texels/mm
+         over the 297 x 210 mm sheet, mapped once over the box (texrepeat 1 1, not uniform). -->
+    <texture name="paper" type="2d" builtin="flat" rgb1="1 1 1" width="1485" height="1050"/>
+    <material name="paper" texture="paper" texrepeat="1 1" rgba="1 1 1 1" specular="0.05"/>
     <material name="ur_grey" rgba="0.72 0.74 0.76 1" specular="0.4" shininess="0.5"/>
     <material name="ur_blue" rgba="0.33 0.55 0.78 1" specular="0.4" shininess="0.5"/>
     <material name="holder" rgba="0.2 0.2 0.22 1"/>

@@ -4,6 +4,7 @@ add_library(testbed_render STATIC
   gl_context.cc
   ink.cc
   offscreen_renderer.cc
+  paper_ink_texture.cc
   video_recorder.cc
 )
 target_include_directories(testbed_render PUBLIC ${PROJECT_SOURCE_DIR})

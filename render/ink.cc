@@ -6,9 +6,6 @@
 namespace testbed::render {
 namespace {
 
-// Ink colour: dark blue, almost black, like a ballpoint pen.
-constexpr float kInkRgba[4] = {0.05f, 0.07f, 0.30f, 1.0f};
-
 // Lateral tolerance of the first merge pass, as a fraction of the stroke width: small enough that
 // merging cannot be seen at any sensible resolution.
 constexpr double kInitialTolerance = 0.05;

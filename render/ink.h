@@ -9,6 +9,10 @@
 
 namespace testbed::render {
 
+// Ink colour (RGBA, 0-1): dark blue, almost black, like a ballpoint pen. Shared by the decor geoms
+// and the paper texture so both paths show the same ink.
+inline constexpr float kInkRgba[4] = {0.05f, 0.07f, 0.30f, 1.0f};
+
 // One straight stroke of pen ink, in the world frame W, metres. from_W/to_W should lie on the
 // paper surface: the stroke is drawn as a capsule whose axis is that line, so its upper half shows
 // above the paper and nothing has to guess the paper's height or normal.

@@ -37,6 +37,8 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width_px, int hei
         std::max(height_px, offheight)));
   }
 
+  // Before any GL resource exists, so a misconfigured sheet throws with nothing to free.
+  paper_ink_ = PaperInkTexture::find(model_);
   gl_ = std::make_unique<GlContext>(width_px, height_px);
 
   mjv_defaultScene(&scene_);
@@ -102,6 +104,7 @@ cv::Mat OffscreenRenderer::render(const mjData* data, const std::string& camera_
   mjv_updateScene(model_, const_cast<mjData*>(data), &option_, nullptr, &camera_, mjCAT_ALL,
                   &scene_);
   add_ink(ink);
+  upload_ink_texture();
   mjr_render(mjrRect{0, 0, width_, height_}, &scene_, &context_);
   return read_pixels();
 }
@@ -115,6 +118,27 @@ cv::Mat OffscreenRenderer::read_pixels() {
   cv::flip(gl_rgb, bgr, 0);
   cv::cvtColor(bgr, bgr, cv::COLOR_RGB2BGR);
   return bgr;
+}
+
+void OffscreenRenderer::paint_ink(const mjData* data, std::span<const InkSegment> new_segments) {
+  if (!paper_ink_.has_value()) {
+    throw std::runtime_error(
+        "OffscreenRenderer: paint_ink needs a geom \"paper\" with a 2D texture in the model; "
+        "pass the ink to render() instead");
+  }
+  paper_ink_->paint(new_segments,
+                    PaperInkTexture::geom_pose_W(model_, data, paper_ink_->geom_id()));
+}
+
+void OffscreenRenderer::upload_ink_texture() {
+  if (!paper_ink_.has_value() || paper_ink_->dirty_rect().empty()) {
+    return;
+  }
+  const cv::Rect& r = paper_ink_->dirty_rect();
+  const cv::Mat& rgb = paper_ink_->image_rgb();
+  gl_->update_texture_rgb(context_.texture[paper_ink_->texture_id()], r.x, r.y, r.width, r.height,
+                          rgb.ptr(r.y, r.x), rgb.cols, ink_mipmaps_);
+  paper_ink_->clear_dirty();
 }
 
 void OffscreenRenderer::add_ink(std::span<const InkSegment> ink) {

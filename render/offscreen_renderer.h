@@ -4,17 +4,24 @@
 
 #include <memory>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "render/gl_context.h"
 #include "render/ink.h"
+#include "render/paper_ink_texture.h"
 
 namespace testbed::render {
 
-class GlContext;
-
 // Renders MuJoCo camera views offscreen into OpenCV images, optionally with pen ink on top.
+//
+// Two ways to show ink. When the model has a geom "paper" with a 2D texture (PaperInkTexture),
+// paint_ink() paints segments into that texture once, persistently, and the next render()
+// uploads only the changed texels: a frame then costs the same for any amount of ink. Otherwise
+// render(data, camera, ink) draws the ink it is handed as one decor geom per (merged) segment,
+// every frame.
 //
 // Owns its GL context, so several renderers can coexist; each render() makes its own context
 // current. Not thread-safe: use one renderer per thread. The model must outlive the renderer.
@@ -43,6 +50,25 @@ class OffscreenRenderer {
   // the GPU->CPU copy can be measured apart from drawing.
   cv::Mat read_pixels();
 
+  // True when the model's "paper" geom has a 2D texture that paint_ink() can paint.
+  bool has_ink_texture() const { return paper_ink_.has_value(); }
+
+  // Paints new ink (world frame W, metres; only segments not painted before) into the paper
+  // texture, with the paper at its pose in `data`. Persistent and incremental: the ink stays
+  // until the renderer is destroyed, and the next render() uploads only the texels it changed.
+  // Throws std::runtime_error when !has_ink_texture().
+  void paint_ink(const mjData* data, std::span<const InkSegment> new_segments);
+
+  // The paper texture's CPU side (texel mapping, dirty rectangle), or nullptr without one.
+  const PaperInkTexture* ink_texture() const {
+    return paper_ink_.has_value() ? &*paper_ink_ : nullptr;
+  }
+
+  // How the paper texture's mip levels follow the ink (GlContext::update_texture_rgb).
+  // kRegenerate by default: minified views (an overview camera) then average thin strokes
+  // instead of aliasing them, for a per-upload cost that depends on the texture size only.
+  void set_ink_mipmaps(MipmapPolicy policy) { ink_mipmaps_ = policy; }
+
   // Capsules by default; kBox renders ~5x faster under OSMesa (see InkShape).
   void set_ink_shape(InkShape shape) { ink_shape_ = shape; }
   InkShape ink_shape() const { return ink_shape_; }
@@ -56,6 +82,7 @@ class OffscreenRenderer {
  private:
   int camera_id(const std::string& camera_name) const;
   void add_ink(std::span<const InkSegment> ink);
+  void upload_ink_texture();
 
   const mjModel* model_;
   int width_;
@@ -70,6 +97,8 @@ class OffscreenRenderer {
   InkStats ink_stats_;
   InkShape ink_shape_ = InkShape::kCapsule;
   bool warned_ink_dropped_ = false;
+  std::optional<PaperInkTexture> paper_ink_;
+  MipmapPolicy ink_mipmaps_ = MipmapPolicy::kRegenerate;
 };
 
 }  // namespace testbed::render

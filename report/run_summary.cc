@@ -109,6 +109,19 @@ std::vector<Headline> headline_figures(const RunData& run) {
         at_most(0.5));
     add(out, "straightness, line 2", num(run, "lines.line2_straightness_mm"), "mm", "<= 0.5 mm",
         at_most(0.5));
+  } else if (run.metrics.contains("drawing")) {
+    // The image task's targets (issue "Draw any black-and-white image").
+    add(out, "ink vs image skeleton, chamfer mean", num(run, "drawing.fidelity.chamfer_mean_mm"),
+        "mm", "< 0.3 mm", [](double v) { return v < 0.3; });
+    add(out, "ink vs image skeleton, chamfer p95", num(run, "drawing.fidelity.chamfer_p95_mm"),
+        "mm", "< 1 mm", [](double v) { return v < 1.0; });
+    add(out, "skeleton within 0.5 mm of ink",
+        num(run, "drawing.fidelity.skeleton_within_0_5mm_percent"), "%");
+    add(out, "strokes", num(run, "drawing.strokes"), "");
+    add(out, "pen-up travel, final tour", num(run, "drawing.pen_up_mm.final"), "mm");
+    add(out, "pen-up travel, greedy nearest neighbour", num(run, "drawing.pen_up_mm.greedy"), "mm");
+    add(out, "planning time", num(run, "drawing.planning_s"), "s", "< 1 s",
+        [](double v) { return v < 1.0; });
   } else if (run.metrics.contains("square")) {
     add(out, "square side error x", num(run, "square.side_x_error_mm"), "mm", "|e| <= 0.5 mm",
         within(0.5));
@@ -187,10 +200,21 @@ std::string summary_section(const RunData& run, const std::vector<RunPlot>& plot
   if (!main_plot && !plots.empty()) main_plot = &plots.front();
   out += "<div class=\"pair\">\n";
   if (main_plot) out += html_figure(main_plot->files, main_plot->title, "plots");
+  if (fs::exists(run.dir / "image.png")) {
+    out +=
+        "<figure><img src=\"image.png\" alt=\"image\"><figcaption>image.png: the image that "
+        "was drawn</figcaption></figure>\n";
+  }
   if (fs::exists(run.dir / "paper.png")) {
     out +=
         "<figure><img src=\"paper.png\" alt=\"paper\"><figcaption>paper.png: the ink as it lies "
         "on the paper</figcaption></figure>\n";
+  }
+  if (fs::exists(run.dir / "strokes.svg")) {
+    out +=
+        "<figure><img src=\"strokes.svg\" alt=\"strokes\"><figcaption><a "
+        "href=\"strokes.svg\">strokes.svg</a>: the planned strokes, in drawing order (mm, for a "
+        "pen plotter)</figcaption></figure>\n";
   }
   out += "</div>\n";
   const std::vector<fs::path> videos = sorted_files(run.dir, ".mp4");

@@ -243,6 +243,49 @@ struct LinesConfig {
   }
 };
 
+// Seed 1's extra task (section 6): draw a black-and-white image. Lengths are on the paper.
+struct ImageConfig {
+  std::string path;       // PNG, JPEG or BMP; absolute, or relative to the scenario file
+  double width_m = 0.15;  // the image's width on the paper; its height follows the aspect
+  std::vector<double> center_on_paper_m = {0.0, 0.0};  // paper frame, from the sheet's centre
+  int threshold = -1;               // grey level below which a pixel is ink; -1: Otsu's threshold
+  bool invert = false;              // light lines on a dark ground
+  double min_speck_area_mm2 = 0.5;  // ink blobs smaller than this are dirt, not lines
+  std::string thinning = "zhang_suen";  // zhang_suen | guo_hall
+  double spur_length_mm = 2.0;          // skeleton branches shorter than this into a free end go
+  double simplify_tolerance_mm = 0.05;  // Douglas-Peucker on the strokes
+  double join_cutoff_mm = 1.5;          // closer strokes may be joined pen-down, if the join is ink
+  double max_join_turn_deg = 45.0;      // a line goes on through a junction when it turns less
+  double corner_angle_deg = 20.0;       // the pen stops at corners sharper than this
+  double tour_time_limit_s = 5.0;       // safety net for the tour search (it converges first)
+  double draw_speed_m_s = 0.03;
+  double travel_speed_m_s = 0.10;
+  double max_acceleration_m_s2 = 1.0;  // of the tool, within the UR5's
+  double lift_m = 0.005;               // pen-up height above the paper
+  double compression_m = 0.002;        // pen compression while drawing
+  template <class V>
+  void visit(V& v) {
+    v.field("path", path);
+    v.field("width_m", width_m, checks::in_range(0.005, 0.5));
+    v.field("center_on_paper_m", center_on_paper_m, checks::size_is(2));
+    v.field("threshold", threshold, checks::int_in_range(-1, 255));
+    v.field("invert", invert);
+    v.field("min_speck_area_mm2", min_speck_area_mm2, checks::non_negative());
+    v.field("thinning", thinning, checks::one_of({"zhang_suen", "guo_hall"}));
+    v.field("spur_length_mm", spur_length_mm, checks::non_negative());
+    v.field("simplify_tolerance_mm", simplify_tolerance_mm, checks::in_range(0.0, 5.0));
+    v.field("join_cutoff_mm", join_cutoff_mm, checks::non_negative());
+    v.field("max_join_turn_deg", max_join_turn_deg, checks::in_range(0.0, 90.0));
+    v.field("corner_angle_deg", corner_angle_deg, checks::in_range(0.0, 180.0));
+    v.field("tour_time_limit_s", tour_time_limit_s, checks::in_range(0.0, 600.0));
+    v.field("draw_speed_m_s", draw_speed_m_s, checks::in_range(1e-4, 0.5));
+    v.field("travel_speed_m_s", travel_speed_m_s, checks::in_range(1e-4, 0.5));
+    v.field("max_acceleration_m_s2", max_acceleration_m_s2, checks::in_range(0.01, 15.0));
+    v.field("lift_m", lift_m, checks::in_range(0.001, 0.2));
+    v.field("compression_m", compression_m, checks::non_negative());
+  }
+};
+
 // The force reference of a force-control experiment, from the start of force control.
 struct ForceReferenceConfig {
   // step: low_N, then high_N from step_time_s on. square: low_N, then high_N and low_N for
@@ -297,22 +340,26 @@ struct ForceTaskConfig {
 };
 
 struct TaskConfig {
-  std::string type = "draw_square";  // draw_square | parallel_lines | hold | force_control
+  // draw_square | parallel_lines | draw_image | hold | force_control
+  std::string type = "draw_square";
   std::vector<double> home_q_rad;    // empty: the model's "home" keyframe (sim) / required on hw
   double home_speed_fraction = 0.3;  // of each joint's speed limit, for moves to/from home
   double hold_s = 1.0;               // hold: how long to hold the home pose
   SquareConfig square;
   LinesConfig lines;
+  ImageConfig image;
   ForceTaskConfig force;
   template <class V>
   void visit(V& v) {
-    v.field("type", type,
-            checks::one_of({"draw_square", "parallel_lines", "hold", "force_control"}));
+    v.field(
+        "type", type,
+        checks::one_of({"draw_square", "parallel_lines", "draw_image", "hold", "force_control"}));
     v.field("home_q_rad", home_q_rad);
     v.field("home_speed_fraction", home_speed_fraction, checks::in_range(0.01, 1.0));
     v.field("hold_s", hold_s, checks::non_negative());
     v.field("square", square);
     v.field("lines", lines);
+    v.field("image", image);
     v.field("force", force);
   }
 };

@@ -10,6 +10,7 @@ InkMetrics measure_ink(const InkRecorder& ink) {
   const auto& samples = ink.samples();
   m.strokes = samples.empty() ? 0 : ink.stroke_count();
   m.samples = static_cast<long>(samples.size());
+  m.single_sample_dropouts = ink.single_sample_dropouts();
   if (samples.empty()) return m;
   for (const auto& stroke : ink.strokes_on_paper()) {
     for (size_t i = 1; i < stroke.size(); ++i) m.length_m += (stroke[i] - stroke[i - 1]).norm();

@@ -9,7 +9,8 @@ namespace testbed::tasks {
 struct InkMetrics {
   int strokes = 0;
   long samples = 0;
-  double length_m = 0.0;  // summed along each stroke
+  int single_sample_dropouts = 0;  // contact hops inside a stroke (InkRecorder)
+  double length_m = 0.0;           // summed along each stroke
   // Axis-aligned extent on the paper (paper x, paper y) and its centre.
   double extent_x_m = 0.0, extent_y_m = 0.0;
   double center_x_m = 0.0, center_y_m = 0.0;

@@ -16,10 +16,17 @@ InkRecorder::InkRecorder(const scenario::PaperConfig& paper, const std::filesyst
 }
 
 void InkRecorder::add(double t_s, const Eigen::Vector3d& p_tip_base_m, double contact_force_N) {
-  const bool pressing = contact_force_N > threshold_N_;
-  if (pressing && !pressing_) ++stroke_;
-  pressing_ = pressing;
-  if (!pressing) return;
+  if (contact_force_N <= threshold_N_) {
+    if (in_stroke_ && ++off_samples_ >= 2) in_stroke_ = false;
+    return;
+  }
+  if (!in_stroke_) {
+    ++stroke_;
+    in_stroke_ = true;
+  } else if (off_samples_ > 0) {
+    ++dropouts_;
+  }
+  off_samples_ = 0;
   samples_.push_back({stroke_, t_s, p_tip_base_m, contact_force_N});
   if (csv_) {
     csv_->row({static_cast<double>(stroke_), t_s, p_tip_base_m.x(), p_tip_base_m.y(),

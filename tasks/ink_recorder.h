@@ -2,6 +2,11 @@
 // Records where the pen puts ink: every sample where the tip presses on the paper (contact
 // force above a threshold), as ink.csv (stroke,t,x,y,z,force; robot base frame, m, s, N), and
 // the strokes for the paper image and the renderer.
+//
+// A stroke ends when the pen is off the paper for two samples in a row. A single sample off is
+// a contact hop shorter than one control period (the sliding tip vibrates on the stiff paper;
+// at 30 mm/s a hop of one 0.5 ms physics step skips 15 um): the line does not break there, the
+// sample is left out and counted (single_sample_dropouts), so a hop is visible, never hidden.
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <memory>
@@ -33,6 +38,7 @@ class InkRecorder {
   // The tool force above which the pen counts as pressing (inking) the paper.
   double contact_threshold_N() const { return threshold_N_; }
   int stroke_count() const { return stroke_ + 1; }
+  int single_sample_dropouts() const { return dropouts_; }
   // Strokes in the paper frame (origin at the sheet's centre, x along the paper).
   std::vector<outputs::Stroke> strokes_on_paper() const;
   // Paper-frame point of a base-frame point.
@@ -46,7 +52,9 @@ class InkRecorder {
   std::unique_ptr<outputs::AsyncCsvWriter> csv_;  // written off the control thread
   std::vector<InkSample> samples_;
   int stroke_ = -1;
-  bool pressing_ = false;
+  bool in_stroke_ = false;
+  int off_samples_ = 0;  // samples off the paper since the last one on it
+  int dropouts_ = 0;
 };
 
 }  // namespace testbed::tasks

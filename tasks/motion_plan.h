@@ -2,6 +2,7 @@
 // A task as a sequence of phases: joint-space moves, Cartesian tool paths, holds. Built from
 // the scenario before anything moves, so bad geometry is an error before motion.
 #include <Eigen/Geometry>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@ struct Phase {
   Eigen::VectorXd q_goal_rad;                        // joint_move
   std::vector<controllers::PathWaypoint> waypoints;  // tool_path (waypoints[0] = start)
   double hold_s = 0.0;                               // hold
+  controllers::PathLimits path_limits;               // tool_path: how its moves are timed
 };
 
 // What the lines task aimed for, to measure the ink against (paper frame, m).
@@ -28,10 +30,13 @@ struct LinesTarget {
   double length_m = 0.0, spacing_m = 0.0;
 };
 
+struct ImageTarget;  // tasks/image_plan.h
+
 struct MotionPlan {
   std::vector<Phase> phases;
   std::optional<LinesTarget> lines;
-  double expected_duration_s = 0.0;  // for progress display; the run may take a bit longer
+  std::shared_ptr<const ImageTarget> image;  // draw_image: the plan and what to measure against
+  double expected_duration_s = 0.0;          // for progress display; the run may take a bit longer
 };
 
 // The square of the demo: home, down onto the paper, four sides, up, home.

@@ -18,7 +18,7 @@ void PhaseExecutor::start(const Phase& phase, const Eigen::VectorXd& q_cmd_rad) 
   } else if (phase.kind == Phase::Kind::tool_path) {
     std::vector<controllers::PathWaypoint> wp = phase.waypoints;
     wp.front().X_base_tool = robot_.chain.tool_pose(q_cmd_rad, tool_.X_tool0_tip);
-    path_.emplace(std::move(wp));
+    path_.emplace(std::move(wp), phase.path_limits);
     tracker_.reset(q_cmd_rad);
     duration_s_ = path_->duration_s();
   }
