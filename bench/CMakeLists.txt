@@ -28,3 +28,7 @@ target_link_libraries(force_control_bench PRIVATE testbed_force_control)
 # The real-time loop's timing (a timed run: period deviation percentiles, missed cycles).
 testbed_add_bench(realtime_loop_bench realtime_loop_bench.cc)
 target_link_libraries(realtime_loop_bench PRIVATE testbed_tasks testbed_hal_mock)
+
+# The image planner (issue "Draw any black-and-white image"): time and pen-up travel vs greedy.
+testbed_add_bench(drawing_bench drawing_bench.cc)
+target_link_libraries(drawing_bench PRIVATE testbed_drawing)
