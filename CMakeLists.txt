@@ -8,7 +8,8 @@ project(testbed VERSION 0.1.0 LANGUAGES C CXX)
 #   scenario    (YAML schema; no robot code)
 #   outputs     (CSV logs, paper image; no robot code)
 #   tasks       <- controllers, hal, scenario, outputs (joins controllers to the HAL)
-#   app         <- tasks, hal backends, render (the testbed executable)
+#   sweep       <- scenario, report (many runs of one scenario, as child processes)
+#   app         <- tasks, hal backends, render, sweep (the testbed executable)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -64,6 +65,7 @@ add_subdirectory(scenario)
 add_subdirectory(outputs)
 add_subdirectory(report)
 add_subdirectory(tasks)
+add_subdirectory(sweep)
 add_subdirectory(app)
 
 # Tests and benchmarks are built when their packages are there: `make demo` installs only what

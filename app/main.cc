@@ -5,7 +5,9 @@
 #include "app/backends_command.h"
 #include "app/force_study_command.h"
 #include "app/run_command.h"
+#include "app/sweep_command.h"
 #include "scenario/json_schema.h"
+#include "sweep/sweep_file.h"
 
 #ifndef TESTBED_VERSION
 #define TESTBED_VERSION "0.0.0"
@@ -22,8 +24,9 @@ int main(int argc, char** argv) {
       "  testbed run scenarios/ur5_lines_ik.yaml --no-render --set controller.type=ik\n"
       "  testbed validate scenarios/irb120_force_step.yaml --set control.rate_hz=250\n"
       "  testbed force-study                             # seed 2: Table 3.1 and its report\n"
+      "  testbed sweep run scenarios/sweeps/force_stiffness.yaml --jobs 2\n"
       "Each command has --help. Exit codes: 0 done, 2 bad input, 3 safety stop, 4 hardware or\n"
-      "connection fault, 130 interrupted.");
+      "connection fault, 5 some sweep runs failed, 130 interrupted.");
 
   RunRequest run;
   CLI::App* run_cmd = cli.add_subcommand("run", "Run a scenario (sim: headless, with renders)");
@@ -43,7 +46,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> validate_overrides;
   CLI::App* validate_cmd =
       cli.add_subcommand("validate", "Check a scenario (and its model) without running it");
-  validate_cmd->add_option("scenario", validate_file, "Scenario file (YAML)")
+  validate_cmd->add_option("scenario", validate_file, "Scenario or sweep file (YAML)")
       ->required()
       ->check(CLI::ExistingFile);
   validate_cmd->add_option("--set", validate_overrides, "Override a value: key.path=value");
@@ -77,6 +80,43 @@ int main(int argc, char** argv) {
   study_cmd->add_option("--out", study.out_dir, "Output folder (default: renders/force_study)");
   study_cmd->footer("Example: testbed force-study --out /tmp/study   (about 25 s)");
 
+  SweepRequest sweep;
+  CLI::App* sweep_cmd = cli.add_subcommand(
+      "sweep", "Many runs of one scenario from a sweep file: plan, run, submit to Slurm, collect");
+  sweep_cmd->require_subcommand(1);
+  sweep_cmd->footer(
+      "Example: testbed sweep plan scenarios/sweeps/force_stiffness.yaml; sweep run ... --jobs 2;\n"
+      "sweep collect ... (results.csv, report.html). The file format: README, Parameter sweeps.");
+  const auto sweep_sub = [&](const char* name, const char* help) {
+    CLI::App* c = sweep_cmd->add_subcommand(name, help);
+    c->add_option("sweep_file", sweep.sweep_file, "Sweep file (YAML)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    c->add_option("--out", sweep.out_dir, "Output folder (default: the sweep file's out:)");
+    return c;
+  };
+  CLI::App* sweep_plan_cmd =
+      sweep_sub("plan", "List the runs (index, overrides) and check every run's scenario");
+  CLI::App* sweep_run_cmd =
+      sweep_sub("run", "Run every unfinished run on this machine, N processes at a time");
+  sweep_run_cmd->add_option("--jobs,-j", sweep.jobs, "Runs at a time (default: the cores)")
+      ->check(CLI::PositiveNumber);
+  CLI::App* sweep_one_cmd =
+      sweep_sub("run-one", "Run one run of the sweep (what each Slurm array task does)");
+  sweep_one_cmd->add_option("--index", sweep.index, "Run index (0-based)")->required();
+  CLI::App* sweep_submit_cmd =
+      sweep_sub("submit", "Submit the unfinished runs as a Slurm array job (sbatch)");
+  bool slurm_flag = false;
+  sweep_submit_cmd->add_flag("--slurm", slurm_flag, "Submit to Slurm (the one scheduler)")
+      ->required();
+  sweep_submit_cmd->add_option("--partition", sweep.slurm.partition, "Slurm partition");
+  sweep_submit_cmd->add_option("--time", sweep.slurm.time, "Time limit per task (e.g. 10:00)");
+  sweep_submit_cmd->add_option("--max-parallel", sweep.slurm.max_parallel,
+                               "Array tasks running at once (%K)");
+  sweep_submit_cmd->add_flag("--dry-run", sweep.dry_run, "Print the batch script, submit nothing");
+  CLI::App* sweep_collect_cmd =
+      sweep_sub("collect", "Write results.csv and report.html from the finished runs");
+
   CLI::App* backends_cmd = cli.add_subcommand(
       "backends", "List the HAL backends a scenario's devices can use, with their keys");
   backends_cmd->footer(
@@ -97,7 +137,17 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kExitBadInput;
   }
   if (*run_cmd) return run_command(run);
-  if (*validate_cmd) return validate_command(validate_file, validate_overrides);
+  if (*validate_cmd) {
+    if (validate_overrides.empty() && testbed::sweep::looks_like_sweep_file(validate_file)) {
+      return sweep_validate_command(validate_file);
+    }
+    return validate_command(validate_file, validate_overrides);
+  }
+  if (*sweep_plan_cmd) return sweep_plan_command(sweep);
+  if (*sweep_run_cmd) return sweep_run_command(sweep);
+  if (*sweep_one_cmd) return sweep_run_one_command(sweep);
+  if (*sweep_submit_cmd) return sweep_submit_command(sweep);
+  if (*sweep_collect_cmd) return sweep_collect_command(sweep);
   if (*report_cmd) return report_command(report_dir);
   if (*compare_cmd) return compare_command(compare_dirs, compare_out);
   if (*study_cmd) return force_study_command(study);

@@ -14,6 +14,7 @@ enum ExitCode : int {
   kExitBadInput = 2,
   kExitSafetyStop = 3,
   kExitHardwareFault = 4,
+  kExitRunsFailed = 5,     // testbed sweep run: some runs failed (listed), the others finished
   kExitInterrupted = 130,  // Ctrl-C / SIGTERM: the shell's convention
 };
 
