@@ -95,6 +95,18 @@ std::optional<LoadedSweep> load_and_validate(const SweepRequest& request) {
   }
 }
 
+// The runs, or nullopt after printing why the output folder could not be written
+// (permissions, a full disk).
+std::optional<sweep::LocalRunSummary> run_jobs(const std::vector<sweep::RunJob>& jobs,
+                                               const sweep::LocalRunOptions& options) {
+  try {
+    return sweep::run_locally(jobs, options);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return std::nullopt;
+  }
+}
+
 void print_summary(const sweep::LocalRunSummary& sum) {
   fmt::print("sweep: {} runs: {} finished now, {} already, {} failed{} in {:.1f} s wall\n",
              sum.total, sum.finished, sum.skipped, sum.failed.size(),
@@ -148,7 +160,9 @@ int sweep_run_command(const SweepRequest& request) {
   fmt::print("sweep {}: {} runs, {} at a time, into {}\n", s.file.name, jobs.size(), options.jobs,
              s.out_dir.string());
   std::fflush(stdout);
-  const sweep::LocalRunSummary sum = sweep::run_locally(jobs, options);
+  const std::optional<sweep::LocalRunSummary> ran = run_jobs(jobs, options);
+  if (!ran) return kExitBadInput;
+  const sweep::LocalRunSummary& sum = *ran;
   print_summary(sum);
   if (sum.interrupted) return kExitInterrupted;
   if (!sum.failed.empty()) {
@@ -176,9 +190,10 @@ int sweep_run_one_command(const SweepRequest& request) {
   options.finished_exit_codes = s.file.finished_exit_codes;
   const sweep::RunJob job =
       make_job(s, s.runs[static_cast<size_t>(request.index)], testbed_binary());
-  const sweep::LocalRunSummary sum = sweep::run_locally({job}, options);
-  if (sum.interrupted) return kExitInterrupted;
-  if (!sum.failed.empty()) return sweep::read_run_record(job.dir).exit_code;
+  const std::optional<sweep::LocalRunSummary> sum = run_jobs({job}, options);
+  if (!sum) return kExitBadInput;
+  if (sum->interrupted) return kExitInterrupted;
+  if (!sum->failed.empty()) return sweep::read_run_record(job.dir).exit_code;
   return kExitOk;
 }
 

@@ -254,13 +254,22 @@ TEST(LocalSweep, ABadOverrideKeyStopsTheSweepBeforeAnyRunNamingItsLine) {
   EXPECT_EQ(index.code, 2) << index.output;
 }
 
-TEST(LocalSweep, ValidateAcceptsTheShippedSweeps) {
+TEST(LocalSweep, ValidateAcceptsEveryShippedSweep) {
   const fs::path dir = fresh_dir("shipped");
-  const Exit r = run_testbed(
-      {"validate", std::string(TESTBED_SOURCE_DIR) + "/scenarios/sweeps/force_stiffness.yaml"},
-      dir);
-  EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("200 runs, every scenario valid"), std::string::npos) << r.output;
+  const std::map<std::string, int> runs = {
+      {"force_stiffness.yaml", 200}, {"force_seeds_50hz.yaml", 20}, {"force_seeds_250hz.yaml", 20}};
+  int seen = 0;
+  for (const auto& f : fs::directory_iterator(fs::path(TESTBED_SOURCE_DIR) / "scenarios/sweeps")) {
+    const std::string name = f.path().filename().string();
+    ASSERT_TRUE(runs.count(name)) << name << ": a shipped sweep this test does not know";
+    const Exit r = run_testbed({"validate", f.path().string()}, dir);
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find(std::to_string(runs.at(name)) + " runs, every scenario valid"),
+              std::string::npos)
+        << r.output;
+    ++seen;
+  }
+  EXPECT_EQ(seen, 3);
 }
 
 }  // namespace
