@@ -91,13 +91,21 @@ std::vector<std::string> write_plots(const SweepFile& sweep, const std::vector<R
     for (size_t k = 0; k < keys.size(); ++k) {
       if (!numeric[k]) continue;
       std::map<std::string, std::map<double, std::vector<double>>> groups;
+      std::map<std::string, int> lacking;  // finished runs without the figure, per group
+      std::set<double> xs;
       for (const Row& r : rows) {
-        if (!std::isfinite(r.figures[f])) continue;
+        if (r.record.state != RunRecord::State::kFinished) continue;
         std::string group;
         for (size_t c = 0; c < keys.size(); ++c) {
           if (!numeric[c]) group += (group.empty() ? "" : ", ") + r.run->values[c].second;
         }
-        groups[group][*as_number(r.run->values[k].second)].push_back(r.figures[f]);
+        const double x = *as_number(r.run->values[k].second);
+        xs.insert(x);
+        if (std::isfinite(r.figures[f])) {
+          groups[group][x].push_back(r.figures[f]);
+        } else {
+          ++lacking[group];
+        }
       }
       report::LineChart chart;
       chart.title = report::plplot_escape(sweep.figures[f].name + " against " + keys[k]);
@@ -116,24 +124,40 @@ std::vector<std::string> write_plots(const SweepFile& sweep, const std::vector<R
                             report::Series::Style::kLine,
                             report::series_colour(colour)};
         ++colour;
-        for (const auto& [x, ys] : by_x) {
+        for (const double x : xs) {
+          const auto at = by_x.find(x);
+          mean.x.push_back(x);
+          if (at == by_x.end()) {
+            // No run of this group has the figure here: a gap, not a line across.
+            mean.y.push_back(kNaN);
+            continue;
+          }
           double sum = 0;
-          for (double y : ys) {
+          for (double y : at->second) {
             points.x.push_back(x);
             points.y.push_back(y);
             sum += y;
           }
-          mean.x.push_back(x);
-          mean.y.push_back(sum / static_cast<double>(ys.size()));
+          mean.y.push_back(sum / static_cast<double>(at->second.size()));
         }
         chart.series.push_back(std::move(points));
-        if (mean.x.size() > 1) chart.series.push_back(std::move(mean));
+        if (by_x.size() > 1) chart.series.push_back(std::move(mean));
+      }
+      // Runs without the figure (a step that never settled) are not drawn: the caption says
+      // how many, so a short line is not read as a good one.
+      std::string caption = sweep.figures[f].name + " against " + keys[k];
+      if (!lacking.empty()) {
+        std::string list;
+        for (const auto& [group, n] : lacking) {
+          list +=
+              fmt::format("{}{} {}", list.empty() ? "" : ", ", group.empty() ? "runs" : group, n);
+        }
+        caption += fmt::format(" (finished runs without the figure, not drawn: {})", list);
       }
       const std::string stem = fmt::format("{}_vs_{}", sweep.figures[f].name, keys[k]);
       try {
         const auto files = report::write_line_chart(chart, out_dir / "plots" / stem);
-        html.push_back(
-            report::html_figure(files, sweep.figures[f].name + " against " + keys[k], "plots"));
+        html.push_back(report::html_figure(files, caption, "plots"));
       } catch (const std::invalid_argument&) {
         html.push_back(fmt::format("<p>{} against {}: no run has the figure.</p>",
                                    report::html_escape(sweep.figures[f].name),
