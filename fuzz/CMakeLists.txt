@@ -11,3 +11,10 @@ foreach(target scenario_fuzzer set_override_fuzzer)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(${target} PRIVATE yaml-cpp fmt::fmt)
 endforeach()
+# The sweep file's reader and plan (sweep/): text in, runs or a ScenarioError out.
+add_executable(sweep_file_fuzzer sweep_file_fuzzer.cc ${PROJECT_SOURCE_DIR}/sweep/sweep_file.cc
+                                 ${PROJECT_SOURCE_DIR}/sweep/sweep_plan.cc)
+target_include_directories(sweep_file_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(sweep_file_fuzzer PRIVATE ${fuzz_flags})
+target_link_options(sweep_file_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(sweep_file_fuzzer PRIVATE yaml-cpp fmt::fmt)

@@ -217,7 +217,8 @@ SweepFile parse_sweep_text(const std::string& yaml_text, const fs::path& file) {
     if (!croot["base"])
       at.fail(croot, "base", "missing: the base scenario (relative to this file)");
     s.base = (dir / at.text(croot["base"], "base")).lexically_normal();
-    if (!fs::is_regular_file(s.base)) {
+    std::error_code no_throw;  // a name too long or unreadable is "no file", not an abort
+    if (!fs::is_regular_file(s.base, no_throw)) {
       at.fail(croot["base"], "base", fmt::format("no scenario file at {}", s.base.string()));
     }
 
@@ -271,6 +272,16 @@ SweepFile parse_sweep_text(const std::string& yaml_text, const fs::path& file) {
     }
     if (s.grid.empty() && s.random.count == 0) {
       at.fail(croot, "grid", "nothing to sweep: give grid: and/or random:");
+    }
+    // The plan is built in memory: a bound on the runs keeps a typo (count: 100000 on three
+    // keys) an error instead of an out-of-memory abort.
+    double runs = s.random.count > 0 ? s.random.count : 1;
+    for (const GridAxis& a : s.grid) runs *= static_cast<double>(a.values.size());
+    if (runs > kMaxRuns) {
+      throw ScenarioError(
+          s.grid.empty() ? s.where(s.random.keys.front().key) : s.where(s.grid.front().key),
+          s.grid.empty() ? "random.count" : "grid",
+          fmt::format("{:.0f} runs; at most {} in one sweep", runs, kMaxRuns));
     }
 
     if (!croot["figures"]) at.fail(croot, "figures", "missing: name: metrics.json key path");

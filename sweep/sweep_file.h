@@ -65,6 +65,9 @@ struct SweepFile {
   std::string where(const std::string& key) const;
 };
 
+// Runs in one sweep at most (grid points x random samples).
+inline constexpr int kMaxRuns = 1000000;
+
 SweepFile parse_sweep_file(const std::filesystem::path& file);
 SweepFile parse_sweep_text(const std::string& yaml_text, const std::filesystem::path& file);
 

@@ -117,5 +117,18 @@ TEST_F(SweepFileTest, NothingToSweepAndNoFiguresAreErrors) {
             std::string::npos);
 }
 
+TEST_F(SweepFileTest, TooManyRunsIsAnErrorNotAnOutOfMemoryAbort) {
+  const std::string e = error_of(dir_,
+                                 "base: base.yaml\n"
+                                 "grid:\n"
+                                 "  a.x: {from: 0, to: 1, count: 1000}\n"
+                                 "  a.y: {from: 0, to: 1, count: 1000}\n"
+                                 "  a.z: {from: 0, to: 1, count: 1000}\n"
+                                 "figures: {f: run.sim_time_s}\n");
+  EXPECT_NE(e.find("bad.yaml:3:3: grid: 1000000000 runs; at most 1000000 in one sweep"),
+            std::string::npos)
+      << e;
+}
+
 }  // namespace
 }  // namespace testbed::sweep_test
