@@ -18,7 +18,7 @@ target_link_libraries(sysid_bench PRIVATE testbed_sysid)
 
 # Orocos KDL: the peer the kinematics benchmark compares against (no imported target).
 find_package(orocos_kdl REQUIRED)
-testbed_add_bench(kinematics_bench kinematics_bench.cc)
+testbed_add_bench(kinematics_bench kinematics_bench.cc kinematics_bench_irb120.cc)
 target_include_directories(kinematics_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(kinematics_bench PRIVATE testbed_kinematics ${orocos_kdl_LIBRARIES})
 

@@ -26,13 +26,18 @@
 #include <stdexcept>
 #include <vector>
 
+#include "bench/kdl_util.h"
 #include "kinematics/dh_chain.h"
 #include "kinematics/poe_chain.h"
 #include "kinematics/robots.h"
+#include "kinematics/ur5_fast.h"
 #include "kinematics/ur5_ik.h"
 
 namespace {
 
+using testbed::bench::from_kdl;
+using testbed::bench::pose_matches;
+using testbed::bench::to_kdl;
 using testbed::kinematics::DhChain;
 using testbed::kinematics::PoeChain;
 using testbed::kinematics::RobotSpec;
@@ -49,39 +54,8 @@ KDL::Chain kdl_ur5(const Ur5Geometry& g) {
   const double a[6] = {0.0, g.a2_m, g.a3_m, 0.0, 0.0, 0.0};
   const double alpha[6] = {kPi / 2.0, 0.0, 0.0, kPi / 2.0, -kPi / 2.0, 0.0};
   const double d[6] = {g.d1_m, 0.0, 0.0, g.d4_m, g.d5_m, g.d6_m};
-  KDL::Chain chain;
-  for (int i = 0; i < 6; ++i) {
-    chain.addSegment(
-        KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(a[i], alpha[i], d[i], 0.0)));
-  }
-  return chain;
-}
-
-KDL::JntArray to_kdl(const Eigen::VectorXd& q) {
-  KDL::JntArray out(static_cast<unsigned>(q.size()));
-  out.data = q;
-  return out;
-}
-
-KDL::Frame to_kdl(const Eigen::Isometry3d& X) {
-  const Eigen::Matrix3d& R = X.linear();
-  return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
-                                  R(2, 1), R(2, 2)),
-                    KDL::Vector(X.translation().x(), X.translation().y(), X.translation().z()));
-}
-
-Eigen::Isometry3d from_kdl(const KDL::Frame& F) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) X.linear()(r, c) = F.M(r, c);
-    X.translation()[r] = F.p[r];
-  }
-  return X;
-}
-
-bool pose_matches(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double tol) {
-  const Eigen::AngleAxisd aa(a.linear().transpose() * b.linear());
-  return (a.translation() - b.translation()).norm() <= tol && std::abs(aa.angle()) <= tol;
+  const double offset[6] = {};
+  return testbed::bench::kdl_chain_from_dh(a, alpha, d, offset);
 }
 
 // Everything both libraries need, built once: the chains, solvers, random joints, the poses
@@ -193,6 +167,16 @@ void BM_FkKdl(benchmark::State& state) {
 }
 BENCHMARK(BM_FkKdl);
 
+void BM_FkUr5Fast(benchmark::State& state) {
+  Fixture& f = fixture();
+  size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(testbed::kinematics::ur5_flange_pose(f.q[k]));
+    k = (k + 1) % f.q.size();
+  }
+}
+BENCHMARK(BM_FkUr5Fast);
+
 void BM_JacobianPoeSpatial(benchmark::State& state) {
   const auto& q = q_dynamic();
   size_t k = 0;
@@ -235,6 +219,16 @@ void BM_JacobianKdl(benchmark::State& state) {
 }
 BENCHMARK(BM_JacobianKdl);
 
+void BM_JacobianUr5Fast(benchmark::State& state) {
+  Fixture& f = fixture();
+  size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(testbed::kinematics::ur5_tool_jacobian(f.q[k]));
+    k = (k + 1) % f.q.size();
+  }
+}
+BENCHMARK(BM_JacobianUr5Fast);
+
 void BM_IkUr5Analytic(benchmark::State& state) {
   Fixture& f = fixture();
   size_t k = 0;
@@ -269,15 +263,9 @@ BENCHMARK(BM_IkKdlNrJl)->Unit(benchmark::kMicrosecond);
 
 // --- ratios and success rates ------------------------------------------------------------
 
-// Mean ns per call of fn(k) over `repeats` passes through the kCases inputs.
 template <typename Fn>
 double ns_per_call(int repeats, Fn&& fn) {
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int r = 0; r < repeats; ++r) {
-    for (size_t k = 0; k < static_cast<size_t>(kCases); ++k) fn(k);
-  }
-  const auto t1 = std::chrono::steady_clock::now();
-  return std::chrono::duration<double, std::nano>(t1 - t0).count() / (repeats * kCases);
+  return testbed::bench::ns_per_call(repeats, kCases, fn);
 }
 
 void BM_Summary(benchmark::State& state) {
@@ -294,6 +282,12 @@ void BM_Summary(benchmark::State& state) {
     const double fk_kdl = ns_per_call(200, [&](size_t k) {
       f.kdl_fk.JntToCart(f.kdl_q[k], F);
       benchmark::DoNotOptimize(F);
+    });
+    const double fk_fast = ns_per_call(200, [&](size_t k) {
+      benchmark::DoNotOptimize(testbed::kinematics::ur5_flange_pose(f.q[k]));
+    });
+    const double jac_fast = ns_per_call(200, [&](size_t k) {
+      benchmark::DoNotOptimize(testbed::kinematics::ur5_tool_jacobian(f.q[k]));
     });
     const double jac_poe =
         ns_per_call(200, [&](size_t k) { benchmark::DoNotOptimize(f.poe.spatial_jacobian(q[k])); });
@@ -337,10 +331,14 @@ void BM_Summary(benchmark::State& state) {
     state.counters["fk_kdl_ns"] = fk_kdl;
     state.counters["fk_kdl_over_dh"] = fk_kdl / fk_dh;
     state.counters["fk_kdl_over_poe"] = fk_kdl / fk_poe;
+    state.counters["fk_fast_ns"] = fk_fast;
+    state.counters["fk_kdl_over_fast"] = fk_kdl / fk_fast;
     state.counters["jac_poe_ns"] = jac_poe;
     state.counters["jac_dh_ns"] = jac_dh;
     state.counters["jac_kdl_ns"] = jac_kdl;
     state.counters["jac_kdl_over_dh"] = jac_kdl / jac_dh;
+    state.counters["jac_fast_ns"] = jac_fast;
+    state.counters["jac_kdl_over_fast"] = jac_kdl / jac_fast;
     state.counters["ik_ours_ns"] = ik_ours;
     state.counters["ik_lma_ns"] = ik_lma;
     state.counters["ik_nr_jl_ns"] = ik_nr_jl;
