@@ -14,16 +14,6 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kHalfPi = std::numbers::pi / 2.0;
 
-// Standard DH link transform A_i = Rz(theta) Tz(d) Tx(a) Rx(alpha), as in DhChain.
-Eigen::Isometry3d dh_link(double theta_rad, double d_m, double a_m, double alpha_rad) {
-  Eigen::Isometry3d A = Eigen::Isometry3d::Identity();
-  A.rotate(Eigen::AngleAxisd(theta_rad, Eigen::Vector3d::UnitZ()));
-  A.translate(Eigen::Vector3d(0.0, 0.0, d_m));
-  A.translate(Eigen::Vector3d(a_m, 0.0, 0.0));
-  A.rotate(Eigen::AngleAxisd(alpha_rad, Eigen::Vector3d::UnitX()));
-  return A;
-}
-
 int branch_index(int shoulder_sign, int wrist_sign, int elbow_sign) {
   return 4 * (shoulder_sign < 0) + 2 * (wrist_sign < 0) + (elbow_sign < 0);
 }
@@ -138,46 +128,66 @@ Ur5IkResult Ur5Ik::solve(const Eigen::Isometry3d& X_base_tool0,
 
   for (int s1 : {1, -1}) {
     const double theta1 = psi + kHalfPi + s1 * phi;
-    const Eigen::Vector3d z1(std::sin(theta1), -std::cos(theta1), 0.0);
+    const double c1 = std::cos(theta1), sin1 = std::sin(theta1);
+    // Frame 1's axes in the base: x1 = (c1, s1, 0), y1 = (0, 0, 1), z1 = (s1, -c1, 0).
+    const Eigen::Vector3d z1(sin1, -c1, 0.0);
     // z1 seen in the flange frame is (s5 c6, -s5 s6, c5): all of theta5, theta6 from it.
     const double a = x6.dot(z1), bb = y6.dot(z1), c = z6.dot(z1);
     const double sin5_abs = std::hypot(a, bb);
     const bool wrist_singular = sin5_abs < kWristSingularTol;
     for (int s5 : {1, -1}) {
       double theta5 = 0.0, theta6 = 0.0;
+      double cos5 = 0.0, sin5 = 0.0, cos6 = 0.0, sin6 = 0.0;
       if (wrist_singular) {
         // Axes 2, 3, 4 and 6 parallel: only theta4 +- theta6 is fixed. Report, and keep the
         // reference's theta6 so the solution is continuous with the current joints.
         theta5 = c > 0.0 ? 0.0 : kPi;
         theta6 = q_reference_rad[5];
+        cos5 = c > 0.0 ? 1.0 : -1.0;
+        cos6 = std::cos(theta6);
+        sin6 = std::sin(theta6);
       } else {
         theta5 = std::atan2(s5 * sin5_abs, c);
         theta6 = std::atan2(-s5 * bb, s5 * a);
+        // cos and sin of those two atan2s from their own arguments: no further trig.
+        const double norm5 = std::hypot(sin5_abs, c);
+        cos5 = c / norm5;
+        sin5 = s5 * sin5_abs / norm5;
+        cos6 = s5 * a / sin5_abs;
+        sin6 = -s5 * bb / sin5_abs;
       }
-      // The rest is the planar 3R arm between frames 1 and 4: T_14 = A1^-1 T_06 A6^-1 A5^-1.
-      const Eigen::Isometry3d X_1_4 = dh_link(theta1, g.d1_m, 0.0, kHalfPi).inverse() *
-                                      X_base_tool0 * dh_link(theta6, g.d6_m, 0.0, 0.0).inverse() *
-                                      dh_link(theta5, g.d5_m, 0.0, -kHalfPi).inverse();
-      const Eigen::Vector2d p_1_3 = X_1_4.translation().head<2>();  // frame 3 origin, in plane
+      // The rest is the planar 3R arm between frames 1 and 4 (T_14 = A1^-1 T_06 A6^-1 A5^-1),
+      // written out: A6 = Rz(t6) Tz(d6) and A5 = Rz(t5) Tz(d5) Rx(-pi/2) give, in the base,
+      //   x5 = c6 x6 - s6 y6, y5 = s6 x6 + c6 y6, z5 = z6, p_05 = p_06 - d6 z6 (the wrist point),
+      //   x4 = c5 x5 - s5 z5, z4 = -y5, p_04 = p_05 - d5 z4.
+      const Eigen::Vector3d x5 = cos6 * x6 - sin6 * y6, y5 = sin6 * x6 + cos6 * y6;
+      const Eigen::Vector3d x4 = cos5 * x5 - sin5 * z6;
+      const Eigen::Vector3d p_base_4 = p_base_wrist + g.d5_m * y5;
+      // Into frame 1 (origin (0, 0, d1)): frame 4's origin in the arm plane (its offset from
+      // frame 3's is along z1, so this is also frame 3's) and the in-plane angle of x4.
+      const double dz_m = p_base_4.z() - g.d1_m;
+      const Eigen::Vector2d p_1_3(c1 * p_base_4.x() + sin1 * p_base_4.y(), dz_m);
+      // Rz(theta2 + theta3 + theta4) = R_14 Rx(pi/2)^T: its first column is x4 in frame 1.
+      const double theta234 = std::atan2(x4.z(), c1 * x4.x() + sin1 * x4.y());
       double elbow_arg =
           (p_1_3.squaredNorm() - g.a2_m * g.a2_m - g.a3_m * g.a3_m) / (2.0 * g.a2_m * g.a3_m);
       bool elbow_singular = false;
       const bool elbow_reachable =
           clamp_acos_arg(elbow_arg, elbow_singular, Ur5Ik::kAcosSingularTol);
-      // Rz(theta2 + theta3 + theta4) = R_14 Rx(pi/2)^T.
-      const Eigen::Matrix3d Rz234 =
-          X_1_4.linear() * Eigen::AngleAxisd(-kHalfPi, Eigen::Vector3d::UnitX()).matrix();
-      const double theta234 = std::atan2(Rz234(1, 0), Rz234(0, 0));
+      const double elbow_abs_rad = elbow_reachable ? std::acos(elbow_arg) : 0.0;
+      // sin(acos(x)) = sqrt((1 - x)(1 + x)) (1 - x is exact near the stretched elbow, where
+      // 1 - x^2 would lose digits), cos(acos(x)) = x: the elbow needs no sin or cos.
+      const double sin3_abs = std::sqrt(std::max(0.0, (1.0 - elbow_arg) * (1.0 + elbow_arg)));
+      const double angle_1_3 = std::atan2(p_1_3.y(), p_1_3.x());
       for (int s3 : {1, -1}) {
         Ur5IkBranch& b = result.branches[static_cast<size_t>(branch_index(s1, s5, s3))];
         if (!elbow_reachable) {
           b.status = Ur5IkStatus::kUnreachable;
           continue;
         }
-        const double theta3 = s3 * std::acos(elbow_arg);
+        const double theta3 = s3 * elbow_abs_rad;
         const double theta2 =
-            std::atan2(p_1_3.y(), p_1_3.x()) -
-            std::atan2(g.a3_m * std::sin(theta3), g.a2_m + g.a3_m * std::cos(theta3));
+            angle_1_3 - std::atan2(g.a3_m * s3 * sin3_abs, g.a2_m + g.a3_m * elbow_arg);
         const double theta4 = theta234 - theta2 - theta3;
         const double raw[6] = {theta1, theta2, theta3, theta4, theta5, theta6};
         b.shoulder_singular = shoulder_singular;
