@@ -1,5 +1,8 @@
 #pragma once
 // Angle helpers shared by the closed-form IK solvers (UR5, IRB120).
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <optional>
 
 namespace testbed::kinematics {
@@ -10,7 +13,21 @@ namespace testbed::kinematics {
 bool clamp_acos_arg(double& x, bool& singular, double tolerance);
 
 // The representation theta + 2 pi k inside [lo, hi] closest to the reference; nullopt if none.
-std::optional<double> closest_representation(double theta_rad, double reference_rad, double lo,
-                                             double hi);
+// Inline: the IK solvers call it for every joint of every branch (48 times per solve).
+inline std::optional<double> closest_representation(double theta_rad, double reference_rad,
+                                                    double lo, double hi) {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  constexpr double kTurnsPerRad = 1.0 / kTwoPi;  // a multiply, not a division per joint
+  // |theta + 2 pi k - reference| is convex in k with its minimum at the rounded k0: if that
+  // candidate is inside the limits it is the answer (the usual case) ...
+  const double k0 = std::floor((reference_rad - theta_rad) * kTurnsPerRad + 0.5);
+  const double nearest = theta_rad + kTwoPi * k0;
+  if (nearest >= lo && nearest <= hi) return nearest;
+  // ... else k0 clamped to the in-limit range of k is.
+  const double k_lo = std::ceil((lo - theta_rad) * kTurnsPerRad);
+  const double k_hi = std::floor((hi - theta_rad) * kTurnsPerRad);
+  if (!(k_lo <= k_hi)) return std::nullopt;  // no turn fits (NaN too)
+  return theta_rad + kTwoPi * std::clamp(k0, k_lo, k_hi);
+}
 
 }  // namespace testbed::kinematics

@@ -14,6 +14,11 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kHalfPi = std::numbers::pi / 2.0;
 
+// theta + pi or theta - pi, whichever stays in (-pi, pi]: atan2(-y, -x) from atan2(y, x).
+double turned_by_pi(double theta_rad) {
+  return theta_rad > 0.0 ? theta_rad - kPi : theta_rad + kPi;
+}
+
 int branch_index(int shoulder_sign, int wrist_sign, int elbow_sign) {
   return 4 * (shoulder_sign < 0) + 2 * (wrist_sign < 0) + (elbow_sign < 0);
 }
@@ -133,8 +138,13 @@ Ur5IkResult Ur5Ik::solve(const Eigen::Isometry3d& X_base_tool0,
     const Eigen::Vector3d z1(sin1, -c1, 0.0);
     // z1 seen in the flange frame is (s5 c6, -s5 s6, c5): all of theta5, theta6 from it.
     const double a = x6.dot(z1), bb = y6.dot(z1), c = z6.dot(z1);
-    const double sin5_abs = std::hypot(a, bb);
+    const double sin5_abs = std::sqrt(a * a + bb * bb);  // |z1| = 1: no overflow to guard
     const bool wrist_singular = sin5_abs < kWristSingularTol;
+    // The wrist-flipped branch (s5 = -1) negates theta5 and turns theta6 by pi, so each atan2
+    // is taken once; 1 / |z1| normalises cos and sin of theta5 against rounding in R.
+    const double theta5_up = wrist_singular ? 0.0 : std::atan2(sin5_abs, c);
+    const double theta6_up = wrist_singular ? 0.0 : std::atan2(-bb, a);
+    const double inv_norm5 = 1.0 / std::sqrt(a * a + bb * bb + c * c);
     for (int s5 : {1, -1}) {
       double theta5 = 0.0, theta6 = 0.0;
       double cos5 = 0.0, sin5 = 0.0, cos6 = 0.0, sin6 = 0.0;
@@ -147,12 +157,11 @@ Ur5IkResult Ur5Ik::solve(const Eigen::Isometry3d& X_base_tool0,
         cos6 = std::cos(theta6);
         sin6 = std::sin(theta6);
       } else {
-        theta5 = std::atan2(s5 * sin5_abs, c);
-        theta6 = std::atan2(-s5 * bb, s5 * a);
+        theta5 = s5 * theta5_up;
+        theta6 = s5 > 0 ? theta6_up : turned_by_pi(theta6_up);
         // cos and sin of those two atan2s from their own arguments: no further trig.
-        const double norm5 = std::hypot(sin5_abs, c);
-        cos5 = c / norm5;
-        sin5 = s5 * sin5_abs / norm5;
+        cos5 = c * inv_norm5;
+        sin5 = s5 * sin5_abs * inv_norm5;
         cos6 = s5 * a / sin5_abs;
         sin6 = -s5 * bb / sin5_abs;
       }
@@ -179,6 +188,9 @@ Ur5IkResult Ur5Ik::solve(const Eigen::Isometry3d& X_base_tool0,
       // 1 - x^2 would lose digits), cos(acos(x)) = x: the elbow needs no sin or cos.
       const double sin3_abs = std::sqrt(std::max(0.0, (1.0 - elbow_arg) * (1.0 + elbow_arg)));
       const double angle_1_3 = std::atan2(p_1_3.y(), p_1_3.x());
+      // Angle of the elbow-to-wrist link seen from the shoulder, for s3 = +1; atan2 is odd in
+      // its first argument, so the s3 = -1 branch is its negative.
+      const double forearm_rad = std::atan2(g.a3_m * sin3_abs, g.a2_m + g.a3_m * elbow_arg);
       for (int s3 : {1, -1}) {
         Ur5IkBranch& b = result.branches[static_cast<size_t>(branch_index(s1, s5, s3))];
         if (!elbow_reachable) {
@@ -186,8 +198,7 @@ Ur5IkResult Ur5Ik::solve(const Eigen::Isometry3d& X_base_tool0,
           continue;
         }
         const double theta3 = s3 * elbow_abs_rad;
-        const double theta2 =
-            angle_1_3 - std::atan2(g.a3_m * s3 * sin3_abs, g.a2_m + g.a3_m * elbow_arg);
+        const double theta2 = angle_1_3 - s3 * forearm_rad;
         const double theta4 = theta234 - theta2 - theta3;
         const double raw[6] = {theta1, theta2, theta3, theta4, theta5, theta6};
         b.shoulder_singular = shoulder_singular;
