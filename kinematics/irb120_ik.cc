@@ -29,11 +29,9 @@ void set_status(Irb120IkBranch& b) {
   }
 }
 
-Eigen::Matrix3d rot_z(double angle_rad) {
-  return Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-}
-Eigen::Matrix3d rot_y(double angle_rad) {
-  return Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
+// theta + pi or theta - pi, whichever stays in (-pi, pi]: atan2(-y, -x) from atan2(y, x).
+double turned_by_pi(double theta_rad) {
+  return theta_rad > 0.0 ? theta_rad - kPi : theta_rad + kPi;
 }
 
 }  // namespace
@@ -138,38 +136,61 @@ Irb120IkResult Irb120Ik::solve(const Eigen::Isometry3d& X_base_flange,
   const double psi_rad = std::atan2(g.a2_m, g.c3_m);
   const double v_m = p_base_centre.z() - g.c1_m;
 
+  // Shared by both shoulder branches (each atan2 once).
+  const double phi = std::atan2(p_base_centre.y(), p_base_centre.x());
+  const double beta = std::atan2(g.b_m, n_m + g.a1_m);
+
   for (int s1 : {1, -1}) {
     double theta1 = 0.0;
     if (theta1_from_reference) {
       theta1 = theta_reference_rad[0] + (s1 > 0 ? 0.0 : kPi);
     } else {
-      const double phi = std::atan2(p_base_centre.y(), p_base_centre.x());
-      const double beta = std::atan2(g.b_m, n_m + g.a1_m);
       theta1 = s1 > 0 ? phi - beta : phi + beta - kPi;
     }
+    const double cos1 = std::cos(theta1), sin1 = std::sin(theta1);
     // Wrist centre from J2 in the arm plane: (u forward along the upper arm's tilt, v up).
     const double u_m = s1 > 0 ? n_m : -(n_m + 2.0 * g.a1_m);
     double elbow_arg = (u_m * u_m + v_m * v_m - g.c2_m * g.c2_m - k_m * k_m) / (2.0 * g.c2_m * k_m);
     bool elbow_singular = false;
     const bool elbow_reachable =
         clamp_acos_arg(elbow_arg, elbow_singular, Irb120Ik::kAcosSingularTol);
-    for (int s3 : {1, -1}) {
-      if (!elbow_reachable) {
+    if (!elbow_reachable) {
+      for (int s3 : {1, -1}) {
         for (int s5 : {1, -1}) {
           result.branches[static_cast<size_t>(branch_index(s1, s3, s5))].status =
               Irb120IkStatus::kUnreachable;
         }
-        continue;
       }
-      const double elbow_rad = s3 * std::acos(elbow_arg);  // t3 + psi
+      continue;
+    }
+    // The elbow-down branch negates the acos: sin is odd and cos even, and so is the forearm's
+    // atan2 in its first argument, so each is taken once for both elbow branches.
+    const double elbow_up_rad = std::acos(elbow_arg);  // t3 + psi for s3 = +1
+    const double sin_elbow_up = std::sin(elbow_up_rad), cos_elbow = std::cos(elbow_up_rad);
+    const double forearm_up_rad = std::atan2(k_m * sin_elbow_up, g.c2_m + k_m * cos_elbow);
+    const double upper_arm_rad = std::atan2(u_m, v_m);
+    for (int s3 : {1, -1}) {
+      const double elbow_rad = s3 * elbow_up_rad;
       const double theta3 = elbow_rad - psi_rad;
-      const double theta2 = std::atan2(u_m, v_m) - std::atan2(k_m * std::sin(elbow_rad),
-                                                              g.c2_m + k_m * std::cos(elbow_rad));
-      // Wrist: M = (Rz(t1) Ry(t2 + t3))^T R = Rz(t4) Ry(t5) Rz(t6).
-      const Eigen::Matrix3d M =
-          (rot_z(theta1) * rot_y(theta2 + theta3)).transpose() * R_base_flange_opw;
-      const double sin5_abs = std::hypot(M(0, 2), M(1, 2));
+      const double theta2 = upper_arm_rad - s3 * forearm_up_rad;
+      // Wrist: M = (Rz(t1) Ry(t2 + t3))^T R = Rz(t4) Ry(t5) Rz(t6), with R_03 = Rz(t1) Ry(t23)
+      // written out from cos and sin.
+      const double theta23 = theta2 + theta3;
+      const double cos23 = std::cos(theta23), sin23 = std::sin(theta23);
+      Eigen::Matrix3d R_base_3;
+      R_base_3 << cos1 * cos23, -sin1, cos1 * sin23,  //
+          sin1 * cos23, cos1, sin1 * sin23,           //
+          -sin23, 0.0, cos23;
+      const Eigen::Matrix3d M = R_base_3.transpose() * R_base_flange_opw;
+      const double sin5_abs = std::sqrt(M(0, 2) * M(0, 2) + M(1, 2) * M(1, 2));
       const bool wrist_singular = sin5_abs < kWristSingularTol;
+      // The wrist-flipped branch (s5 = -1) negates t5 and turns t4 and t6 by pi.
+      double theta4_up = 0.0, theta5_up = 0.0, theta6_up = 0.0;
+      if (!wrist_singular) {
+        theta4_up = std::atan2(M(1, 2), M(0, 2));
+        theta5_up = std::atan2(sin5_abs, M(2, 2));
+        theta6_up = std::atan2(M(2, 1), -M(2, 0));
+      }
       for (int s5 : {1, -1}) {
         Irb120IkBranch& b = result.branches[static_cast<size_t>(branch_index(s1, s3, s5))];
         b.shoulder_singular = shoulder_singular;
@@ -180,9 +201,9 @@ Irb120IkResult Irb120Ik::solve(const Eigen::Isometry3d& X_base_flange,
         set_status(b);
         double theta[6] = {theta1, theta2, theta3, 0.0, 0.0, 0.0};
         if (!wrist_singular) {
-          theta[3] = std::atan2(s5 * M(1, 2), s5 * M(0, 2));
-          theta[4] = std::atan2(s5 * sin5_abs, M(2, 2));
-          theta[5] = std::atan2(s5 * M(2, 1), -s5 * M(2, 0));
+          theta[3] = s5 > 0 ? theta4_up : turned_by_pi(theta4_up);
+          theta[4] = s5 * theta5_up;
+          theta[5] = s5 > 0 ? theta6_up : turned_by_pi(theta6_up);
         }
         double q[6];
         for (int j = 0; j < 6; ++j) q[j] = theta[j] + kIrb120OpwOffsetRad[j];
