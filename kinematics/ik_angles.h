@@ -20,7 +20,10 @@ inline std::optional<double> closest_representation(double theta_rad, double ref
   constexpr double kTurnsPerRad = 1.0 / kTwoPi;  // a multiply, not a division per joint
   // |theta + 2 pi k - reference| is convex in k with its minimum at the rounded k0: if that
   // candidate is inside the limits it is the answer (the usual case) ...
-  const double k0 = std::floor((reference_rad - theta_rad) * kTurnsPerRad + 0.5);
+  // Round to nearest by the 1.5 * 2^52 shift (exact for |x| < 2^51): floor and nearbyint are
+  // library calls or long sequences without SSE4.1, and this runs 34-48 times per solve.
+  constexpr double kRoundShift = 6755399441055744.0;
+  const double k0 = ((reference_rad - theta_rad) * kTurnsPerRad + kRoundShift) - kRoundShift;
   const double nearest = theta_rad + kTwoPi * k0;
   if (nearest >= lo && nearest <= hi) return nearest;
   // ... else k0 clamped to the in-limit range of k is.

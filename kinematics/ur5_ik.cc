@@ -136,6 +136,9 @@ Ur5IkResult Ur5Ik::solve(const Eigen::Isometry3d& X_base_tool0,
     const double c1 = std::cos(theta1), sin1 = std::sin(theta1);
     // Frame 1's axes in the base: x1 = (c1, s1, 0), y1 = (0, 0, 1), z1 = (s1, -c1, 0).
     const Eigen::Vector3d z1(sin1, -c1, 0.0);
+    // Joints shared by several branches get their representation once.
+    const std::optional<double> q1 =
+        closest_representation(theta1, q_reference_rad[0], q_min_rad_[0], q_max_rad_[0]);
     // z1 seen in the flange frame is (s5 c6, -s5 s6, c5): all of theta5, theta6 from it.
     const double a = x6.dot(z1), bb = y6.dot(z1), c = z6.dot(z1);
     const double sin5_abs = std::sqrt(a * a + bb * bb);  // |z1| = 1: no overflow to guard
@@ -169,6 +172,10 @@ Ur5IkResult Ur5Ik::solve(const Eigen::Isometry3d& X_base_tool0,
       // written out: A6 = Rz(t6) Tz(d6) and A5 = Rz(t5) Tz(d5) Rx(-pi/2) give, in the base,
       //   x5 = c6 x6 - s6 y6, y5 = s6 x6 + c6 y6, z5 = z6, p_05 = p_06 - d6 z6 (the wrist point),
       //   x4 = c5 x5 - s5 z5, z4 = -y5, p_04 = p_05 - d5 z4.
+      const std::optional<double> q5 =
+          closest_representation(theta5, q_reference_rad[4], q_min_rad_[4], q_max_rad_[4]);
+      const std::optional<double> q6 =
+          closest_representation(theta6, q_reference_rad[5], q_min_rad_[5], q_max_rad_[5]);
       const Eigen::Vector3d x5 = cos6 * x6 - sin6 * y6, y5 = sin6 * x6 + cos6 * y6;
       const Eigen::Vector3d x4 = cos5 * x5 - sin5 * z6;
       const Eigen::Vector3d p_base_4 = p_base_wrist + g.d5_m * y5;
@@ -200,20 +207,24 @@ Ur5IkResult Ur5Ik::solve(const Eigen::Isometry3d& X_base_tool0,
         const double theta3 = s3 * elbow_abs_rad;
         const double theta2 = angle_1_3 - s3 * forearm_rad;
         const double theta4 = theta234 - theta2 - theta3;
-        const double raw[6] = {theta1, theta2, theta3, theta4, theta5, theta6};
+        const std::optional<double> q[6] = {
+            q1,
+            closest_representation(theta2, q_reference_rad[1], q_min_rad_[1], q_max_rad_[1]),
+            closest_representation(theta3, q_reference_rad[2], q_min_rad_[2], q_max_rad_[2]),
+            closest_representation(theta4, q_reference_rad[3], q_min_rad_[3], q_max_rad_[3]),
+            q5,
+            q6};
         b.shoulder_singular = shoulder_singular;
         b.wrist_singular = wrist_singular;
         b.theta6_from_hint = wrist_singular;
         b.elbow_singular = elbow_singular;
         set_status(b);
         for (int j = 0; j < 6; ++j) {
-          const std::optional<double> q =
-              closest_representation(raw[j], q_reference_rad[j], q_min_rad_[j], q_max_rad_[j]);
-          if (!q) {
+          if (!q[j]) {
             b.status = Ur5IkStatus::kOutsideLimits;
             break;
           }
-          b.q_rad[j] = *q;
+          b.q_rad[j] = *q[j];
         }
       }
     }
