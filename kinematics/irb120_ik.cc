@@ -148,6 +148,9 @@ Irb120IkResult Irb120Ik::solve(const Eigen::Isometry3d& X_base_flange,
       theta1 = s1 > 0 ? phi - beta : phi + beta - kPi;
     }
     const double cos1 = std::cos(theta1), sin1 = std::sin(theta1);
+    // Joints shared by several branches get their representation once (chain angles).
+    const std::optional<double> q1 = closest_representation(
+        theta1 + kIrb120OpwOffsetRad[0], q_reference_rad[0], q_min_rad_[0], q_max_rad_[0]);
     // Wrist centre from J2 in the arm plane: (u forward along the upper arm's tilt, v up).
     const double u_m = s1 > 0 ? n_m : -(n_m + 2.0 * g.a1_m);
     double elbow_arg = (u_m * u_m + v_m * v_m - g.c2_m * g.c2_m - k_m * k_m) / (2.0 * g.c2_m * k_m);
@@ -173,6 +176,10 @@ Irb120IkResult Irb120Ik::solve(const Eigen::Isometry3d& X_base_flange,
       const double elbow_rad = s3 * elbow_up_rad;
       const double theta3 = elbow_rad - psi_rad;
       const double theta2 = upper_arm_rad - s3 * forearm_up_rad;
+      const std::optional<double> q2 = closest_representation(
+          theta2 + kIrb120OpwOffsetRad[1], q_reference_rad[1], q_min_rad_[1], q_max_rad_[1]);
+      const std::optional<double> q3 = closest_representation(
+          theta3 + kIrb120OpwOffsetRad[2], q_reference_rad[2], q_min_rad_[2], q_max_rad_[2]);
       // Wrist: M = (Rz(t1) Ry(t2 + t3))^T R = Rz(t4) Ry(t5) Rz(t6), with R_03 = Rz(t1) Ry(t23)
       // written out from cos and sin.
       const double theta23 = theta2 + theta3;
@@ -223,7 +230,11 @@ Irb120IkResult Irb120Ik::solve(const Eigen::Isometry3d& X_base_flange,
         }
         for (int j = 0; j < 6; ++j) {
           const std::optional<double> qj =
-              closest_representation(q[j], q_reference_rad[j], q_min_rad_[j], q_max_rad_[j]);
+              j == 0   ? q1
+              : j == 1 ? q2
+              : j == 2
+                  ? q3
+                  : closest_representation(q[j], q_reference_rad[j], q_min_rad_[j], q_max_rad_[j]);
           if (!qj) {
             b.status = Irb120IkStatus::kOutsideLimits;
             break;

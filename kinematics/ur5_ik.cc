@@ -123,17 +123,24 @@ Ur5IkResult Ur5Ik::solve(const Eigen::Isometry3d& X_base_tool0,
   // theta1: the wrist point p_05 (axes 5 and 6 meet there) lies at distance d4 from the plane
   // of axes 2-4, which contains axis 1; i.e. p_05 . z1 = d4 with z1 = (s1, -c1, 0).
   const Eigen::Vector3d p_base_wrist = p_base_tool0 - g.d6_m * z6;
-  const double r_wrist_m = std::hypot(p_base_wrist.x(), p_base_wrist.y());
+  const double r_wrist_m =
+      std::sqrt(p_base_wrist.x() * p_base_wrist.x() + p_base_wrist.y() * p_base_wrist.y());
   double shoulder_arg = r_wrist_m > 0.0 ? g.d4_m / r_wrist_m : 2.0;
   bool shoulder_singular = false;
   if (!clamp_acos_arg(shoulder_arg, shoulder_singular, Ur5Ik::kAcosSingularTol))
     return result;  // all unreachable
   const double phi = std::acos(shoulder_arg);
   const double psi = std::atan2(p_base_wrist.y(), p_base_wrist.x());
+  // cos and sin of psi and phi from their arguments, for theta1's by angle addition.
+  const double cos_psi = p_base_wrist.x() / r_wrist_m, sin_psi = p_base_wrist.y() / r_wrist_m;
+  const double cos_phi = shoulder_arg;
+  const double sin_phi = std::sqrt(std::max(0.0, (1.0 - shoulder_arg) * (1.0 + shoulder_arg)));
 
   for (int s1 : {1, -1}) {
     const double theta1 = psi + kHalfPi + s1 * phi;
-    const double c1 = std::cos(theta1), sin1 = std::sin(theta1);
+    // theta1 = psi + s1 phi + pi/2: cos = -sin(psi + s1 phi), sin = cos(psi + s1 phi).
+    const double c1 = -(sin_psi * cos_phi + s1 * cos_psi * sin_phi);
+    const double sin1 = cos_psi * cos_phi - s1 * sin_psi * sin_phi;
     // Frame 1's axes in the base: x1 = (c1, s1, 0), y1 = (0, 0, 1), z1 = (s1, -c1, 0).
     const Eigen::Vector3d z1(sin1, -c1, 0.0);
     // Joints shared by several branches get their representation once.
