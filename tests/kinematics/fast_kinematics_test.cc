@@ -14,6 +14,8 @@
 namespace testbed::kinematics {
 namespace {
 
+using test::random_q;
+
 constexpr int kCases = 10000;
 
 struct Robot {
@@ -30,14 +32,6 @@ Robot ur5() {
 Robot irb120() {
   return {irb120_spec(), PoeChain::from_dh(irb120_chain()), irb120_flange_pose,
           [](const Vector6d& q, const Eigen::Vector3d& p) { return irb120_tool_jacobian(q, p); }};
-}
-
-Vector6d random_q(const RobotSpec& spec, std::mt19937& rng) {
-  Vector6d q;
-  for (int i = 0; i < 6; ++i) {
-    q[i] = std::uniform_real_distribution<double>(spec.q_min_rad[i], spec.q_max_rad[i])(rng);
-  }
-  return q;
 }
 
 // A tool offset like the pen's, with a rotation that must not enter the Jacobian.

@@ -26,6 +26,15 @@ inline Eigen::VectorXd random_ur5_q(std::mt19937& rng) {
   return q;
 }
 
+// Uniform joints within a robot's limits.
+inline Vector6d random_q(const RobotSpec& spec, std::mt19937& rng) {
+  Vector6d q;
+  for (int i = 0; i < 6; ++i) {
+    q[i] = std::uniform_real_distribution<double>(spec.q_min_rad[i], spec.q_max_rad[i])(rng);
+  }
+  return q;
+}
+
 // Largest entry-wise difference of two poses (rotation entries and translation in m).
 inline double pose_max_abs_diff(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff();
