@@ -138,6 +138,7 @@ Irb120IkResult Irb120Ik::solve(const Eigen::Isometry3d& X_base_flange,
 
   // Shared by both shoulder branches (each atan2 once).
   const double phi = std::atan2(p_base_centre.y(), p_base_centre.x());
+  const double r_xy_m = std::sqrt(r_xy_sq);
   const double beta = std::atan2(g.b_m, n_m + g.a1_m);
 
   for (int s1 : {1, -1}) {
@@ -147,7 +148,23 @@ Irb120IkResult Irb120Ik::solve(const Eigen::Isometry3d& X_base_flange,
     } else {
       theta1 = s1 > 0 ? phi - beta : phi + beta - kPi;
     }
-    const double cos1 = std::cos(theta1), sin1 = std::sin(theta1);
+    // cos and sin of theta1 by angle addition from phi's and beta's arguments (both have the
+    // hypotenuse |C_xy|); by sincos when theta1 comes from the reference.
+    double cos1 = 0.0, sin1 = 0.0;
+    if (theta1_from_reference || !(r_xy_m > 0.0)) {
+      cos1 = std::cos(theta1);
+      sin1 = std::sin(theta1);
+    } else {
+      const double cos_phi = p_base_centre.x() / r_xy_m, sin_phi = p_base_centre.y() / r_xy_m;
+      const double cos_beta = (n_m + g.a1_m) / r_xy_m, sin_beta = g.b_m / r_xy_m;
+      if (s1 > 0) {  // phi - beta
+        cos1 = cos_phi * cos_beta + sin_phi * sin_beta;
+        sin1 = sin_phi * cos_beta - cos_phi * sin_beta;
+      } else {  // phi + beta - pi
+        cos1 = -(cos_phi * cos_beta - sin_phi * sin_beta);
+        sin1 = -(sin_phi * cos_beta + cos_phi * sin_beta);
+      }
+    }
     // Joints shared by several branches get their representation once (chain angles).
     const std::optional<double> q1 = closest_representation(
         theta1 + kIrb120OpwOffsetRad[0], q_reference_rad[0], q_min_rad_[0], q_max_rad_[0]);
@@ -169,7 +186,9 @@ Irb120IkResult Irb120Ik::solve(const Eigen::Isometry3d& X_base_flange,
     // The elbow-down branch negates the acos: sin is odd and cos even, and so is the forearm's
     // atan2 in its first argument, so each is taken once for both elbow branches.
     const double elbow_up_rad = std::acos(elbow_arg);  // t3 + psi for s3 = +1
-    const double sin_elbow_up = std::sin(elbow_up_rad), cos_elbow = std::cos(elbow_up_rad);
+    // sin(acos(x)) = sqrt((1 - x)(1 + x)), cos(acos(x)) = x: no sincos for the elbow.
+    const double sin_elbow_up = std::sqrt(std::max(0.0, (1.0 - elbow_arg) * (1.0 + elbow_arg)));
+    const double cos_elbow = elbow_arg;
     const double forearm_up_rad = std::atan2(k_m * sin_elbow_up, g.c2_m + k_m * cos_elbow);
     const double upper_arm_rad = std::atan2(u_m, v_m);
     for (int s3 : {1, -1}) {
