@@ -191,6 +191,22 @@ Irb120IkResult Irb120Ik::solve(const Eigen::Isometry3d& X_base_flange,
     const double cos_elbow = elbow_arg;
     const double forearm_up_rad = std::atan2(k_m * sin_elbow_up, g.c2_m + k_m * cos_elbow);
     const double upper_arm_rad = std::atan2(u_m, v_m);
+    // cos and sin of theta2 + theta3 = (upper_arm - psi) + s3 (elbow - forearm) by angle
+    // addition from the arguments of those atan2s and acos (no sincos per elbow branch).
+    const double h_upper = std::sqrt(u_m * u_m + v_m * v_m);
+    const double x_forearm = g.c2_m + k_m * cos_elbow, y_forearm = k_m * sin_elbow_up;
+    const double h_forearm = std::sqrt(x_forearm * x_forearm + y_forearm * y_forearm);
+    const bool by_addition = h_upper > 0.0 && h_forearm > 0.0;
+    double cos_a = 0.0, sin_a = 0.0, cos_b = 0.0, sin_b = 0.0;
+    if (by_addition) {
+      const double cos_u = v_m / h_upper, sin_u = u_m / h_upper;
+      const double cos_p = g.c3_m / k_m, sin_p = g.a2_m / k_m;
+      const double cos_f = x_forearm / h_forearm, sin_f = y_forearm / h_forearm;
+      cos_a = cos_u * cos_p + sin_u * sin_p;
+      sin_a = sin_u * cos_p - cos_u * sin_p;
+      cos_b = cos_elbow * cos_f + sin_elbow_up * sin_f;
+      sin_b = sin_elbow_up * cos_f - cos_elbow * sin_f;
+    }
     for (int s3 : {1, -1}) {
       const double elbow_rad = s3 * elbow_up_rad;
       const double theta3 = elbow_rad - psi_rad;
@@ -202,7 +218,8 @@ Irb120IkResult Irb120Ik::solve(const Eigen::Isometry3d& X_base_flange,
       // Wrist: M = (Rz(t1) Ry(t2 + t3))^T R = Rz(t4) Ry(t5) Rz(t6), with R_03 = Rz(t1) Ry(t23)
       // written out from cos and sin.
       const double theta23 = theta2 + theta3;
-      const double cos23 = std::cos(theta23), sin23 = std::sin(theta23);
+      const double cos23 = by_addition ? cos_a * cos_b - s3 * sin_a * sin_b : std::cos(theta23);
+      const double sin23 = by_addition ? sin_a * cos_b + s3 * cos_a * sin_b : std::sin(theta23);
       Eigen::Matrix3d R_base_3;
       R_base_3 << cos1 * cos23, -sin1, cos1 * sin23,  //
           sin1 * cos23, cos1, sin1 * sin23,           //
