@@ -1,5 +1,7 @@
-// UR5 kinematics throughput: our PoE and DH forward kinematics, Jacobians and the closed-form
-// IK, against Orocos KDL on the same chain in the same run.
+// UR5 kinematics throughput: our PoE and DH forward kinematics and Jacobians (the reference
+// implementations), the hand-unrolled closed-form ones (kinematics/ur5_fast.h) and the
+// closed-form IK, against Orocos KDL on the same chain in the same run. The IRB120's are in
+// kinematics_bench_irb120.cc, linked into the same binary.
 // Build needs: testbed_kinematics benchmark::benchmark orocos-kdl (liborocos-kdl-dev).
 //
 // BM_* report ns per call. BM_Summary times each pair back to back and reports the ratios

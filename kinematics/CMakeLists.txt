@@ -1,5 +1,5 @@
 # testbed_kinematics: robot kinematics on Eigen. Bottom layer: depends on nothing of ours.
-add_library(testbed_kinematics STATIC ik_angles.cc dh_chain.cc robots.cc se3.cc poe_chain.cc ur5_ik.cc ur5_fast.cc irb120_fast.cc
-                                        manipulability.cc irb120_ik.cc)
+add_library(testbed_kinematics STATIC ik_angles.cc dh_chain.cc robots.cc se3.cc poe_chain.cc ur5_ik.cc
+                                        manipulability.cc irb120_ik.cc ur5_fast.cc irb120_fast.cc)
 target_include_directories(testbed_kinematics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_kinematics PUBLIC Eigen3::Eigen PRIVATE testbed_warnings)
