@@ -139,7 +139,8 @@ Irb120IkResult Irb120Ik::solve(const Eigen::Isometry3d& X_base_flange,
   // Shared by both shoulder branches (each atan2 once).
   const double phi = std::atan2(p_base_centre.y(), p_base_centre.x());
   const double r_xy_m = std::sqrt(r_xy_sq);
-  const double beta = std::atan2(g.b_m, n_m + g.a1_m);
+  // n + a1 = radial >= 0, so with no b offset (the IRB120) beta is exactly atan2(0, .) = 0.
+  const double beta = g.b_m == 0.0 ? 0.0 : std::atan2(g.b_m, n_m + g.a1_m);
 
   for (int s1 : {1, -1}) {
     double theta1 = 0.0;
