@@ -141,7 +141,7 @@ LocalRunSummary run_locally(const std::vector<RunJob>& jobs, const LocalRunOptio
     if (g_stop_signal.load() != 0) break;
     const bool ok = finished_code(code);
     RunRecord r{ok ? RunRecord::State::kFinished : RunRecord::State::kFailed, code, wall_s,
-                ok ? "" : last_lines(job.dir / kStderrFile, 5)};
+                ok ? "" : failure_message(job.dir)};
     write_run_record(job.dir, r);
     if (ok) {
       ++summary.finished;

@@ -57,14 +57,42 @@ void clear_run_record(const fs::path& dir) {
 std::string last_lines(const fs::path& file, size_t lines) {
   std::ifstream in(file);
   std::deque<std::string> tail;
+  bool in_sanitizer_stats = false;
   for (std::string line; std::getline(in, line);) {
     if (line.empty()) continue;
+    // LeakSanitizer's statistics block ("Suppressions used:" between dashed lines) ends the
+    // stderr of a sanitizer build's run; it says nothing about why the run failed.
+    if (line == "Suppressions used:") {
+      in_sanitizer_stats = true;
+      if (!tail.empty() && tail.back().find_first_not_of('-') == std::string::npos) tail.pop_back();
+      continue;
+    }
+    if (in_sanitizer_stats) {
+      if (line.find_first_not_of('-') == std::string::npos) in_sanitizer_stats = false;
+      continue;
+    }
     tail.push_back(line);
-    if (tail.size() > lines) tail.pop_front();
+    // One line of room: the dashed line that may open a sanitizer block is dropped later.
+    if (tail.size() > lines + 1) tail.pop_front();
   }
+  while (tail.size() > lines) tail.pop_front();
   std::string s;
   for (const auto& l : tail) s += (s.empty() ? "" : "\n") + l;
   return s;
+}
+
+std::string failure_message(const fs::path& run_dir) {
+  try {
+    std::ifstream in(run_dir / "metrics.json");
+    if (in) {
+      const nlohmann::json m = nlohmann::json::parse(in);
+      const std::string message = m.at("outcome").value("message", "");
+      if (!message.empty() && message != "completed") return message;
+    }
+  } catch (const std::exception&) {
+    // A run that died mid-write leaves no readable metrics: its stderr says more.
+  }
+  return last_lines(run_dir / kStderrFile, 5);
 }
 
 }  // namespace testbed::sweep

@@ -34,4 +34,8 @@ void clear_run_record(const std::filesystem::path& dir);
 // The last `lines` lines of a text file (empty if it cannot be read).
 std::string last_lines(const std::filesystem::path& file, size_t lines);
 
+// Why a run failed, in words: its metrics.json outcome message when the run wrote one (a safety
+// stop, a lost device), else the last lines of its stderr.
+std::string failure_message(const std::filesystem::path& run_dir);
+
 }  // namespace testbed::sweep
