@@ -5,16 +5,12 @@
 #include "controllers/cartesian_path.h"
 #include "controllers/differential_ik.h"
 #include "kinematics/robots.h"
+#include "tests/ur5_draw_home.h"
 
 namespace testbed::controllers {
 namespace {
 
-Eigen::VectorXd home() {
-  Eigen::VectorXd q(6);
-  q << 2.8965934465011887, -1.4233245393762441, 2.2011200039255541, -2.3485917913442069,
-      -1.570796326794897, -0.24500655347430991;
-  return q;
-}
+Eigen::VectorXd home() { return test_data::ur5_draw_home_q_rad(); }
 
 Eigen::Isometry3d pen_offset() {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();

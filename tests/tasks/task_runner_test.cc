@@ -9,16 +9,12 @@
 #include "tasks/motion_plan.h"
 #include "tasks/task_runner.h"
 #include "tasks/tracker_factory.h"
+#include "tests/ur5_draw_home.h"
 
 namespace testbed::tasks {
 namespace {
 
-Eigen::VectorXd home() {
-  Eigen::VectorXd q(6);
-  q << 2.8965934465011887, -1.4233245393762441, 2.2011200039255541, -2.3485917913442069,
-      -1.570796326794897, -0.24500655347430991;
-  return q;
-}
+Eigen::VectorXd home() { return test_data::ur5_draw_home_q_rad(); }
 
 struct Fixture {
   scenario::Scenario s;
