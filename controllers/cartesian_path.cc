@@ -14,15 +14,6 @@ double rotation_angle(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   return Eigen::AngleAxisd(b.linear() * a.linear().transpose()).angle();
 }
 
-// Shortest quintic move of `length` within the speed and acceleration limits.
-double run_duration_s(double length, double max_speed, double max_acceleration) {
-  double T = quintic_duration_s(length, max_speed);
-  if (std::isfinite(max_acceleration) && max_acceleration > 0.0) {
-    T = std::max(T, std::sqrt(10.0 / std::sqrt(3.0) * length / max_acceleration));
-  }
-  return T;
-}
-
 }  // namespace
 
 CartesianPath::CartesianPath(std::vector<PathWaypoint> waypoints, double max_angular_speed_rad_s)
@@ -68,7 +59,7 @@ CartesianPath::CartesianPath(std::vector<PathWaypoint> waypoints, const PathLimi
       cruise.emplace(length, min_speed, limits.max_acceleration_m_s2);
       t += std::max(cruise->duration_s, quintic_duration_s(angle, limits.max_angular_speed_rad_s));
     } else {
-      t += std::max(run_duration_s(length, min_speed, limits.max_acceleration_m_s2),
+      t += std::max(quintic_duration_s(length, min_speed, limits.max_acceleration_m_s2),
                     quintic_duration_s(angle, limits.max_angular_speed_rad_s));
     }
     run_cruise_.push_back(cruise);

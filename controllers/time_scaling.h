@@ -24,6 +24,15 @@ inline double quintic_duration_s(double length, double max_speed) {
   return max_speed > 0.0 ? std::max(1e-3, 15.0 / 8.0 * length / max_speed) : 0.0;
 }
 
+// Shortest quintic move of `length` within both the speed limit and the acceleration limit
+// (the quintic's peak acceleration is 10/sqrt(3) L/T^2); an infinite or zero acceleration limit
+// leaves the speed limit alone.
+inline double quintic_duration_s(double length, double max_speed, double max_acceleration) {
+  const double T = quintic_duration_s(length, max_speed);
+  if (!std::isfinite(max_acceleration) || max_acceleration <= 0.0) return T;
+  return std::max(T, std::sqrt(10.0 / std::sqrt(3.0) * length / max_acceleration));
+}
+
 // A rest-to-rest move of `length` that cruises at max_speed between two minimum-jerk ramps
 // (speed 0 -> v as 10u^3 - 15u^4 + 6u^5 over ramp_s = 15/8 v / max_acceleration, whose peak
 // acceleration is max_acceleration). Duration length / v + ramp_s: a long pen stroke takes about
@@ -40,8 +49,7 @@ struct CruiseProfile {
     if (cruises) {
       duration_s = length / max_speed + ramp_s;
     } else {
-      duration_s = std::max({quintic_duration_s(length, max_speed),
-                             std::sqrt(10.0 / std::sqrt(3.0) * length / max_acceleration), 1e-3});
+      duration_s = quintic_duration_s(length, max_speed, max_acceleration);
     }
   }
 

@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 #include <stdexcept>
 
+#include "controllers/time_scaling.h"
 #include "drawing/pen_joins.h"
 #include "kinematics/ur5_ik.h"
 
@@ -97,8 +98,7 @@ drawing::DrawingOptions drawing_options(const scenario::ImageConfig& c) {
   // speed) priced as the pen-up travel that takes as long at the travel speed.
   const double h = c.lift_m + c.compression_m;
   const double one_move_s =
-      std::max(15.0 / 8.0 * h / c.draw_speed_m_s,
-               std::sqrt(10.0 / std::sqrt(3.0) * h / c.max_acceleration_m_s2));
+      controllers::quintic_duration_s(h, c.draw_speed_m_s, c.max_acceleration_m_s2);
   o.lift_cost_m = 2.0 * one_move_s * c.travel_speed_m_s * 8.0 / 15.0;
   return o;
 }
