@@ -7,6 +7,7 @@
 #include "app/run_command.h"
 #include "app/sweep_command.h"
 #include "app/virtual_command.h"
+#include "app/virtual_sensor_command.h"
 #include "scenario/json_schema.h"
 #include "sweep/sweep_file.h"
 
@@ -147,6 +148,33 @@ int main(int argc, char** argv) {
       "Example: testbed virtual ur & testbed run scenarios/ur5_lines_ik.yaml --set "
       "devices.arm.backend=ur --set devices.arm.ur.host=127.0.0.1");
 
+  VirtualSensorRequest vsensor;
+  CLI::App* virtual_sensor_cmd = virtual_cmd->add_subcommand(
+      "sensor", "A serial force sensor on a pty: seed 2's Arduino or an OptoForce DAQ");
+  virtual_sensor_cmd->add_option("--protocol", vsensor.protocol, "arduino or optoforce")
+      ->check(CLI::IsMember({"arduino", "optoforce"}));
+  virtual_sensor_cmd->add_option("--baud", vsensor.baud,
+                                 "The device's speed (default: 115200 arduino, 1000000 optoforce)");
+  virtual_sensor_cmd->add_option("--force-from", vsensor.force_from,
+                                 "FILE.csv[:COLUMN]: time_s and a force column (name or index), "
+                                 "e.g. a sim run's log.csv:plate_force_N");
+  virtual_sensor_cmd->add_option("--constant", vsensor.constant_N, "A constant force (N)");
+  virtual_sensor_cmd->add_option("--noise-N", vsensor.noise_sd_N, "Gaussian noise SD (N)");
+  virtual_sensor_cmd
+      ->add_option("--sensitivity", vsensor.sensitivity_counts_per_N,
+                   "optoforce: counts per N, x y z (default 50 50 50)")
+      ->expected(3);
+  virtual_sensor_cmd->add_option("--fault", vsensor.faults,
+                                 "KIND@SECONDS[:DURATION] from the host's first request: "
+                                 "garbage@2, silent@2, unplug@2");
+  virtual_sensor_cmd->add_option("--duration", vsensor.duration_s,
+                                 "Seconds to serve (0: until Ctrl-C)");
+  virtual_sensor_cmd->add_option("--seed", vsensor.seed, "Noise and garbage seed");
+  virtual_sensor_cmd->footer(
+      "Example: testbed virtual sensor --constant 2.5 & testbed run "
+      "scenarios/irb120_force_step.yaml --set devices.plate.backend=serial --set "
+      "devices.plate.serial.port=/dev/pts/N");
+
   CLI::App* backends_cmd = cli.add_subcommand(
       "backends", "List the HAL backends a scenario's devices can use, with their keys");
   backends_cmd->footer(
@@ -183,6 +211,7 @@ int main(int argc, char** argv) {
   if (*study_cmd) return force_study_command(study);
   if (*backends_cmd) return backends_command();
   if (*virtual_ur_cmd) return virtual_ur_command(vur);
+  if (*virtual_sensor_cmd) return virtual_sensor_command(vsensor);
   if (*schema_cmd) {
     fmt::print("{}", testbed::scenario::scenario_json_schema());
     return 0;

@@ -17,7 +17,7 @@ add_library(testbed_hal_sim STATIC sim/sim_backend.cc sim/sim_devices.cc sim/sim
 target_link_libraries(testbed_hal_sim PUBLIC testbed_hal testbed_sim testbed_sensing PRIVATE fmt::fmt testbed_warnings)
 
 # The backend registry: scenario device names -> backends, one rig from devices of several.
-add_library(testbed_hal_backends STATIC backends/backend_registry.cc)
+add_library(testbed_hal_backends STATIC backends/backend_registry.cc backends/serial_section.cc)
 target_link_libraries(testbed_hal_backends PUBLIC testbed_hal testbed_hal_sim testbed_hal_mock testbed_hal_ur
                                                   testbed_scenario PRIVATE fmt::fmt testbed_warnings)
 
@@ -33,4 +33,7 @@ add_subdirectory(protocols/rtde)
 add_subdirectory(protocols/urscript)
 add_subdirectory(protocols/dashboard)
 add_subdirectory(protocols/primary)
+add_subdirectory(protocols/arduino)
+add_subdirectory(protocols/optoforce)
 add_subdirectory(ur)
+add_subdirectory(serial)

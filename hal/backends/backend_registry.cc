@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "hal/backends/serial_section.h"
 #include "hal/command/command_fingerprint_sensor.h"
 #include "hal/mock/mock_backend.h"
 #include "hal/mock/streaming_mock.h"
@@ -69,6 +70,13 @@ const std::vector<Backend>& registry() {
        "PGM).",
        false, false, false, [] { return scenario::to_yaml(scenario::CommandBackendConfig{}); },
        true},
+      {"serial",
+       "Force sensors on a serial port (tool_force, plate, wrist; with any arm: a sim arm with a "
+       "serial plate sensor is hardware in the loop): seed 2's Arduino strain gauge (protocol "
+       "arduino, 't' polled, one axis) or an OptoForce/OnRobot OMD DAQ (optoforce, 3 axes); or "
+       "`testbed virtual sensor`'s pty.",
+       false, true, false, [] { return scenario::to_yaml(scenario::SerialBackendConfig{}); },
+       false},
   };
   return backends;
 }
@@ -148,6 +156,7 @@ void check_devices(const scenario::DevicesConfig& devices, const CellContext& ce
     if (name != "arm" && name != "tool_force" && c.backend == "ur") {
       throw BackendConfigError(key, fmt::format("a UR controller has no {} sensor", name));
     }
+    if (c.backend == "serial") check_serial_config(c.serial, name);
     if (c.backend == "mock_rt") {
       const double rate_hz = stream_rate_hz(c.mock_rt, cell);
       if (name == "arm" && std::abs(rate_hz * cell.control_period_s - 1.0) > 1e-9) {
@@ -211,6 +220,10 @@ AssembledRig assemble_rig(const scenario::DevicesConfig& devices, const CellCont
     const scenario::DeviceConfig& c = device_config(devices, name);
     if (c.backend == "sim") return out.sim->force_sensor(name);
     if (c.backend == "ur") return std::make_shared<ur::UrToolForce>(name, ur_connection);
+    if (c.backend == "serial") {
+      return std::make_shared<serial::SerialForceSensor>(
+          name, serial_options(c.serial, name == "plate" ? "plate" : "tool0"));
+    }
     if (c.backend == "mock") {
       auto s = std::make_shared<mock::MockForceSensor>(name, mock_sensor_info(name), clock);
       s->set_force(vec3(c.mock.force_N));

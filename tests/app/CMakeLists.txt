@@ -34,3 +34,9 @@ endif()
 if(TESTBED_SANITIZE)
   target_compile_definitions(ur_hil_test PRIVATE TESTBED_SANITIZED=1)
 endif()
+
+# The serial backend against `testbed virtual sensor` through a pty (both child processes).
+testbed_add_test(NAME serial_hil_test SOURCES serial_backend_test.cc
+                 LIBS nlohmann_json::nlohmann_json testbed_hal_serial)
+target_compile_definitions(serial_hil_test PRIVATE TESTBED_BINARY="$<TARGET_FILE:testbed>")
+add_dependencies(serial_hil_test testbed)

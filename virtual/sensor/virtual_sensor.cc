@@ -1,0 +1,196 @@
+#include "virtual/sensor/virtual_sensor.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+
+#include "hal/protocols/arduino/force_line.h"
+
+namespace testbed::virtual_sensor {
+
+namespace arduino = hal::protocols::arduino;
+namespace optoforce = hal::protocols::optoforce;
+using hal::net::IoStatus;
+using hal::net::Milliseconds;
+using SteadyClock = std::chrono::steady_clock;
+
+SensorFault parse_fault(const std::string& text) {
+  const auto at = text.find('@');
+  if (at == std::string::npos) {
+    throw std::invalid_argument(fmt::format("--fault {}: expected KIND@SECONDS[:DURATION]", text));
+  }
+  const std::string kind = text.substr(0, at);
+  SensorFault f;
+  if (kind == "garbage") {
+    f.kind = SensorFault::Kind::garbage;
+  } else if (kind == "silent") {
+    f.kind = SensorFault::Kind::silent;
+  } else if (kind == "unplug") {
+    f.kind = SensorFault::Kind::unplug;
+  } else {
+    throw std::invalid_argument(
+        fmt::format("--fault {}: no fault '{}' (garbage, silent, unplug)", text, kind));
+  }
+  std::string rest = text.substr(at + 1);
+  const auto colon = rest.find(':');
+  try {
+    std::size_t used = 0;
+    f.at_s = std::stod(rest.substr(0, colon), &used);
+    if (used != rest.substr(0, colon).size()) throw std::invalid_argument("trailing");
+    if (colon != std::string::npos) {
+      f.for_s = std::stod(rest.substr(colon + 1), &used);
+      if (used != rest.size() - colon - 1) throw std::invalid_argument("trailing");
+    }
+  } catch (const std::exception&) {
+    throw std::invalid_argument(
+        fmt::format("--fault {}: '{}' is not SECONDS[:DURATION]", text, rest));
+  }
+  if (!(f.at_s >= 0.0) || !(f.for_s >= 0.0)) {
+    throw std::invalid_argument(fmt::format("--fault {}: times must be >= 0", text));
+  }
+  return f;
+}
+
+VirtualSensor::VirtualSensor(VirtualSensorOptions options)
+    : options_(std::move(options)),
+      baud_(options_.baud > 0                  ? options_.baud
+            : options_.protocol == "optoforce" ? optoforce::kDefaultBaud
+                                               : arduino::kDefaultBaud),
+      pty_(hal::net::Pty::open()),
+      rng_(options_.seed),
+      config_frames_(optoforce::kConfigHeader, optoforce::kConfigFrameBytes) {}
+
+bool VirtualSensor::host_speed_matches() const { return pty_.host_baud() == baud_; }
+
+double VirtualSensor::force_at(double t_s) {
+  double f = options_.profile.at(t_s);
+  if (options_.noise_sd_N > 0.0) f += options_.noise_sd_N * noise_(rng_);
+  return f;
+}
+
+bool VirtualSensor::fault_active(SensorFault::Kind kind, double t_s) const {
+  return std::any_of(options_.faults.begin(), options_.faults.end(), [&](const SensorFault& f) {
+    return f.kind == kind && t_s >= f.at_s && (f.for_s == 0.0 || t_s < f.at_s + f.for_s);
+  });
+}
+
+void VirtualSensor::send_garbage(std::size_t n) {
+  std::uniform_int_distribution<int> byte(0, 255);
+  std::vector<std::uint8_t> junk(n);
+  for (auto& b : junk) b = static_cast<std::uint8_t>(byte(rng_));
+  pty_.write_all(junk.data(), junk.size(), Milliseconds(50));
+}
+
+void VirtualSensor::handle_arduino(const std::uint8_t* data, std::size_t n, double t_s) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (data[i] != arduino::kRequestByte) continue;  // the sketch ignores anything else
+    if (fault_active(SensorFault::Kind::silent, t_s)) continue;
+    std::string reply;
+    if (fault_active(SensorFault::Kind::garbage, t_s)) {
+      // A malformed line: never a number (it starts with a letter), sometimes over-long.
+      std::uniform_int_distribution<int> length(0, 40), printable(33, 126);
+      reply = "x";
+      for (int k = length(rng_); k > 0; --k) reply.push_back(static_cast<char>(printable(rng_)));
+      reply += "\r\n";
+    } else {
+      reply = arduino::format_force_line(force_at(t_s));
+    }
+    pty_.write_all(reply.data(), reply.size(), Milliseconds(50));
+    ++answers_;
+  }
+}
+
+void VirtualSensor::handle_optoforce_bytes(const std::uint8_t* data, std::size_t n, double t_s) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!config_frames_.push(data[i])) continue;
+    const std::optional<optoforce::Config> c = optoforce::decode_config(config_frames_.frame());
+    if (!c) continue;
+    streaming_ = c->speed != optoforce::Speed::stop;
+    frame_period_s_ = streaming_ ? 1.0 / optoforce::rate_hz(c->speed) : 0.0;
+    if (c->zero) zero_offset_N_ = options_.profile.at(t_s);
+  }
+}
+
+void VirtualSensor::send_data_frame(double t_s) {
+  if (fault_active(SensorFault::Kind::silent, t_s)) return;
+  if (fault_active(SensorFault::Kind::garbage, t_s))
+    return send_garbage(optoforce::kDataFrameBytes);
+  optoforce::DataFrame f;
+  f.sample_counter = sample_counter_++;
+  const double force_N = force_at(t_s) - zero_offset_N_;
+  const double counts = std::round(force_N * options_.sensitivity_counts_per_N[2]);
+  f.counts[2] = static_cast<std::int16_t>(std::clamp(counts, -32768.0, 32767.0));
+  const optoforce::Bytes bytes = optoforce::encode_data(f);
+  pty_.write_all(bytes.data(), bytes.size(), Milliseconds(50));
+  ++answers_;
+}
+
+int VirtualSensor::serve(const std::atomic<bool>& stop) {
+  const auto started = SteadyClock::now();
+  std::optional<SteadyClock::time_point> contact;  // the host's first request or configuration
+  auto next_frame = SteadyClock::now();
+  std::uint8_t buf[256];
+  const bool is_arduino = options_.protocol == "arduino";
+  for (long cycle = 0; !stop && cycle < (1L << 40); ++cycle) {
+    const auto now = SteadyClock::now();
+    if (options_.duration_s > 0.0 &&
+        std::chrono::duration<double>(now - started).count() >= options_.duration_s) {
+      break;
+    }
+    const double t_s = contact ? std::chrono::duration<double>(now - *contact).count() : 0.0;
+    if (contact && fault_active(SensorFault::Kind::unplug, t_s)) {
+      pty_.close();
+      // Unplugged: nothing more to serve; stay until stopped so the run that saw it can end.
+      while (!stop && (options_.duration_s <= 0.0 ||
+                       std::chrono::duration<double>(SteadyClock::now() - started).count() <
+                           options_.duration_s)) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+      return 0;
+    }
+    Milliseconds wait(10);
+    if (streaming_) {
+      if (now >= next_frame) {
+        send_data_frame(t_s);
+        next_frame += std::chrono::duration_cast<SteadyClock::duration>(
+            std::chrono::duration<double>(frame_period_s_));
+        if (next_frame < now) next_frame = now;  // behind: skip, never a burst
+      }
+      const auto left = next_frame - SteadyClock::now();
+      if (left < std::chrono::milliseconds(1)) {
+        std::this_thread::sleep_until(next_frame);
+        wait = Milliseconds(0);
+      } else {
+        wait = std::min(wait, std::chrono::duration_cast<Milliseconds>(left));
+      }
+    }
+    std::size_t got = 0;
+    const IoStatus s = pty_.read_some(buf, sizeof buf, got, wait);
+    if (s == IoStatus::closed || s == IoStatus::error) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      continue;
+    }
+    if (got == 0) continue;
+    // What the host sent at another speed is noise to this device.
+    if (!host_speed_matches()) continue;
+    if (!contact) {
+      contact = SteadyClock::now();
+      next_frame = *contact;
+    }
+    const double t_rx = std::chrono::duration<double>(SteadyClock::now() - *contact).count();
+    if (is_arduino) {
+      handle_arduino(buf, got, t_rx);
+    } else {
+      handle_optoforce_bytes(buf, got, t_rx);
+    }
+  }
+  return 0;
+}
+
+}  // namespace testbed::virtual_sensor
