@@ -32,3 +32,10 @@ target_link_libraries(realtime_loop_bench PRIVATE testbed_tasks testbed_hal_mock
 # The image planner (issue "Draw any black-and-white image"): time and pen-up travel vs greedy.
 testbed_add_bench(drawing_bench drawing_bench.cc)
 target_link_libraries(drawing_bench PRIVATE testbed_drawing)
+
+# The serial force sensors through a pty (a timed run: latency and frame-interval percentiles).
+add_executable(serial_bench serial_bench.cc)
+target_include_directories(serial_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(serial_bench PRIVATE testbed_virtual_sensor testbed_net
+                                           testbed_protocol_arduino testbed_protocol_optoforce
+                                           testbed_warnings)

@@ -40,3 +40,13 @@ target_include_directories(rtde_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(rtde_fuzzer PRIVATE ${fuzz_flags})
 target_link_options(rtde_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(rtde_fuzzer PRIVATE fmt::fmt)
+# The serial force sensors' codecs (hal/protocols/arduino, hal/protocols/optoforce).
+add_executable(arduino_fuzzer arduino_fuzzer.cc
+               ${PROJECT_SOURCE_DIR}/hal/protocols/arduino/force_line.cc)
+add_executable(optoforce_fuzzer optoforce_fuzzer.cc
+               ${PROJECT_SOURCE_DIR}/hal/protocols/optoforce/daq.cc)
+foreach(target arduino_fuzzer optoforce_fuzzer)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(${target} PRIVATE ${fuzz_flags})
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()
