@@ -40,3 +40,18 @@ testbed_add_test(NAME serial_hil_test SOURCES serial_backend_test.cc
                  LIBS nlohmann_json::nlohmann_json testbed_hal_serial)
 target_compile_definitions(serial_hil_test PRIVATE TESTBED_BINARY="$<TARGET_FILE:testbed>")
 add_dependencies(serial_hil_test testbed)
+
+# On a real serial force sensor (opt-in): cmake -DTESTBED_SERIAL_SENSOR_PORT=/dev/ttyACM0
+# [-DTESTBED_SERIAL_SENSOR_PROTOCOL=optoforce]. The simulated cell holds its pose for 2 s with
+# the plate force read from the sensor through the serial backend; nothing real moves.
+set(TESTBED_SERIAL_SENSOR_PORT "" CACHE STRING "A real serial force sensor's port: adds its test")
+set(TESTBED_SERIAL_SENSOR_PROTOCOL "arduino" CACHE STRING "arduino or optoforce")
+if(TESTBED_SERIAL_SENSOR_PORT)
+  add_test(NAME RealSerialSensor.ReadsThroughTheSerialBackend
+           COMMAND $<TARGET_FILE:testbed> run ${PROJECT_SOURCE_DIR}/scenarios/irb120_force_step.yaml
+                   --no-render --set task.type=hold --set task.hold_s=2 --set duration_s=5
+                   --set devices.plate.backend=serial
+                   --set devices.plate.serial.port=${TESTBED_SERIAL_SENSOR_PORT}
+                   --set devices.plate.serial.protocol=${TESTBED_SERIAL_SENSOR_PROTOCOL}
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/real_serial_sensor)
+endif()

@@ -201,6 +201,22 @@ TEST(SerialMixedRig, ForceStepRunsWithTheSerialPlateAndLogsWhatTheDeviceServed) 
   EXPECT_GT(*std::max_element(plate_true.begin(), plate_true.end()), 3.0);
 }
 
+TEST(SerialMixedRig, OptoForcePlateLogsCountsOverSensitivityOnEveryRow) {
+  // 1.234 N served as round(1.234 x 40) = 49 counts: the loop's plate force is 49 / 40 N.
+  const fs::path out = out_dir("serial_mixed_rig_optoforce");
+  VirtualSensorProcess device(
+      out, {"--protocol", "optoforce", "--constant", "1.234", "--sensitivity", "50", "50", "40"});
+  ASSERT_TRUE(device.ready()) << device.output();
+  const RunResult run = run_testbed(
+      mixed_rig_args(device.port, out / "run") +
+      " --set devices.plate.serial.protocol=optoforce --set devices.plate.serial.zero=false"
+      " --set devices.plate.serial.sensitivity_counts_per_N=[50,50,40]");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::vector<double> plate = column(out / "run" / "log.csv", "plate_force_N");
+  ASSERT_GT(plate.size(), 100u);
+  for (double f : plate) ASSERT_DOUBLE_EQ(f, 49.0 / 40.0);
+}
+
 struct FaultCase {
   const char* name;
   const char* fault;
@@ -274,6 +290,40 @@ TEST(SerialBadInput, ASerialDeviceWithoutAPortIsBadInput) {
                                     " --set devices.plate.backend=serial");
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find("devices.plate.serial.port"), std::string::npos) << run.output;
+}
+
+TEST(SerialBadInput, AnOptoForceRateTheDaqHasNotGotIsBadInput) {
+  const RunResult run = run_testbed(
+      "validate " + scenario("irb120_force_step.yaml") +
+      " --set devices.plate.backend=serial --set devices.plate.serial.port=/dev/ttyUSB0"
+      " --set devices.plate.serial.protocol=optoforce --set devices.plate.serial.rate_hz=500"
+      " --set devices.plate.serial.sensitivity_counts_per_N=[50,50,40]");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("devices.plate.serial.rate_hz"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("500 Hz"), std::string::npos) << run.output;
+}
+
+TEST(SerialBadInput, AnOptoForceWithoutItsSensitivityIsBadInput) {
+  const RunResult run =
+      run_testbed("validate " + scenario("irb120_force_step.yaml") +
+                  " --set devices.wrist.backend=serial --set devices.wrist.serial.port=/dev/ttyUSB0"
+                  " --set devices.wrist.serial.protocol=optoforce");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("devices.wrist.serial.sensitivity_counts_per_N"), std::string::npos)
+      << run.output;
+}
+
+TEST(VirtualSensorBadInput, AnUnknownFaultIsNamed) {
+  const RunResult run = run_testbed("virtual sensor --fault melt@2 --duration 1");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("no fault 'melt'"), std::string::npos) << run.output;
+}
+
+TEST(VirtualSensorBadInput, AMissingProfileFileIsNamed) {
+  const RunResult run =
+      run_testbed("virtual sensor --force-from /nonexistent/log.csv:plate_force_N");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("/nonexistent/log.csv: cannot open"), std::string::npos) << run.output;
 }
 
 }  // namespace

@@ -156,12 +156,15 @@ int VirtualSensor::serve(const std::atomic<bool>& stop) {
     }
     Milliseconds wait(10);
     if (streaming_) {
-      if (now >= next_frame) {
+      // The DAQ samples on its own clock: a late thread sends the frames it owes (up to 0.1 s
+      // of them, then it skips), so the rate holds on average as on the device.
+      const auto period = std::chrono::duration_cast<SteadyClock::duration>(
+          std::chrono::duration<double>(frame_period_s_));
+      for (int owed = 0; now >= next_frame && owed < 100; ++owed) {
         send_data_frame(t_s);
-        next_frame += std::chrono::duration_cast<SteadyClock::duration>(
-            std::chrono::duration<double>(frame_period_s_));
-        if (next_frame < now) next_frame = now;  // behind: skip, never a burst
+        next_frame += period;
       }
+      if (next_frame < now - std::chrono::milliseconds(100)) next_frame = now;
       const auto left = next_frame - SteadyClock::now();
       if (left < std::chrono::milliseconds(1)) {
         std::this_thread::sleep_until(next_frame);
