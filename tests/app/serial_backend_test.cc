@@ -219,6 +219,7 @@ TEST(SerialMixedRig, OptoForcePlateLogsCountsOverSensitivityOnEveryRow) {
 
 struct FaultCase {
   const char* name;
+  const char* protocol;
   const char* fault;
   const char* cause;  // in the run's message
 };
@@ -230,12 +231,14 @@ TEST_P(SerialFaults, EndInExit4WithTheCauseNamedAndTheLogKept) {
   const FaultCase c = GetParam();
   const fs::path out = out_dir(std::string("serial_fault_") + c.name);
   VirtualSensorProcess device(out,
-                              {"--protocol", "arduino", "--constant", "1.5", "--fault", c.fault});
+                              {"--protocol", c.protocol, "--constant", "1.5", "--fault", c.fault});
   ASSERT_TRUE(device.ready()) << device.output();
   // A long hold so the fault lands while the loop runs, however fast the sim runs.
-  const RunResult run = run_testbed(mixed_rig_args(device.port, out / "run") +
-                                    " --set task.force.control_s=600 --set duration_s=700 --set "
-                                    "devices.plate.serial.timeout_s=0.5");
+  const RunResult run =
+      run_testbed(mixed_rig_args(device.port, out / "run") +
+                  " --set task.force.control_s=600 --set duration_s=700 --set "
+                  "devices.plate.serial.timeout_s=0.5 --set devices.plate.serial.protocol=" +
+                  c.protocol + " --set devices.plate.serial.sensitivity_counts_per_N=[50,50,50]");
   EXPECT_EQ(run.exit_code, 4) << run.output;
   EXPECT_NE(run.output.find("plate (serial " + device.port + "): " + c.cause), std::string::npos)
       << run.output;
@@ -243,11 +246,15 @@ TEST_P(SerialFaults, EndInExit4WithTheCauseNamedAndTheLogKept) {
   EXPECT_GT(column(out / "run" / "log.csv", "plate_force_N").size(), 0u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Serial, SerialFaults,
-                         ::testing::Values(FaultCase{"garbage", "garbage@1",
-                                                     "10 bad frames in a row"},
-                                           FaultCase{"silent", "silent@1", "no good frame for"},
-                                           FaultCase{"unplug", "unplug@1", "the port hung up"}));
+INSTANTIATE_TEST_SUITE_P(
+    Serial, SerialFaults,
+    ::testing::Values(FaultCase{"garbage", "arduino", "garbage@1", "10 bad frames in a row"},
+                      FaultCase{"silent", "arduino", "silent@1", "no good frame for"},
+                      FaultCase{"unplug", "arduino", "unplug@1", "the port hung up"},
+                      FaultCase{"optoforce_garbage", "optoforce", "garbage@1",
+                                "10 bad frames in a row"},
+                      FaultCase{"optoforce_silent", "optoforce", "silent@1", "no good frame for"},
+                      FaultCase{"optoforce_unplug", "optoforce", "unplug@1", "the port hung up"}));
 
 // --- bad input: nothing moves ---
 
