@@ -217,6 +217,36 @@ TEST(SerialMixedRig, OptoForcePlateLogsCountsOverSensitivityOnEveryRow) {
   for (double f : plate) ASSERT_DOUBLE_EQ(f, 49.0 / 40.0);
 }
 
+TEST(SerialSensor, ServesASimRunsPlateForceFromItsLog) {
+  // The plate force of a sim run (its log.csv) streamed by the virtual sensor: every reading is
+  // one of the log's values to the line's 5 decimals, and they walk through the log (the noisy
+  // load cell gives a new value every sample).
+  const fs::path out = out_dir("serial_from_sim_log");
+  const RunResult sim = run_testbed("run " + scenario("irb120_force_step.yaml") +
+                                    " --no-render --out " + (out / "sim").string());
+  ASSERT_EQ(sim.exit_code, 0) << sim.output;
+  std::vector<double> logged = column(out / "sim" / "log.csv", "plate_force_N");
+  logged.erase(std::remove_if(logged.begin(), logged.end(), [](double v) { return std::isnan(v); }),
+               logged.end());
+  ASSERT_GT(logged.size(), 100u);
+  std::sort(logged.begin(), logged.end());
+  VirtualSensorProcess device(out, {"--protocol", "arduino", "--force-from",
+                                    (out / "sim" / "log.csv").string() + ":plate_force_N"});
+  ASSERT_TRUE(device.ready()) << device.output();
+  SerialForceSensor sensor("plate", arduino_options(device.port));
+  ASSERT_TRUE(sensor.configure()) << sensor.last_error();
+  const auto readings = collect(sensor, 200);
+  ASSERT_EQ(readings.size(), 200u);
+  std::set<double> distinct;
+  for (const auto& r : readings) {
+    const double f = r.force_N.z();
+    const auto it = std::lower_bound(logged.begin(), logged.end(), f - 0.5e-5 - 1e-12);
+    ASSERT_TRUE(it != logged.end() && std::abs(*it - f) <= 0.5e-5 + 1e-12) << f;
+    distinct.insert(f);
+  }
+  EXPECT_GT(distinct.size(), 20u);
+}
+
 struct FaultCase {
   const char* name;
   const char* protocol;
