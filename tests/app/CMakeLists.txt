@@ -46,6 +46,8 @@ add_dependencies(serial_hil_test testbed)
 # the plate force read from the sensor through the serial backend; nothing real moves.
 set(TESTBED_SERIAL_SENSOR_PORT "" CACHE STRING "A real serial force sensor's port: adds its test")
 set(TESTBED_SERIAL_SENSOR_PROTOCOL "arduino" CACHE STRING "arduino or optoforce")
+set(TESTBED_SERIAL_SENSOR_SENSITIVITY "[1,1,1]" CACHE STRING
+    "optoforce: counts per N, x y z, from the sensor's calibration sheet")
 if(TESTBED_SERIAL_SENSOR_PORT)
   add_test(NAME RealSerialSensor.ReadsThroughTheSerialBackend
            COMMAND $<TARGET_FILE:testbed> run ${PROJECT_SOURCE_DIR}/scenarios/irb120_force_step.yaml
@@ -53,5 +55,6 @@ if(TESTBED_SERIAL_SENSOR_PORT)
                    --set devices.plate.backend=serial
                    --set devices.plate.serial.port=${TESTBED_SERIAL_SENSOR_PORT}
                    --set devices.plate.serial.protocol=${TESTBED_SERIAL_SENSOR_PROTOCOL}
+                   --set devices.plate.serial.sensitivity_counts_per_N=${TESTBED_SERIAL_SENSOR_SENSITIVITY}
                    --out ${CMAKE_CURRENT_BINARY_DIR}/real_serial_sensor)
 endif()
