@@ -29,10 +29,12 @@ SerialForceSensor::SerialForceSensor(std::string name, SerialSensorOptions optio
     : ForceSensor(std::move(name)), options_(std::move(options)) {
   info_.frame = options_.frame;
   info_.axes = options_.protocol == SerialProtocol::arduino ? 1 : 3;
-  // arduino: half a request period on average between the sample and its request, plus the
-  // thesis's moving average of 150 samples; not modelled here (the firmware's rate is unknown).
-  info_.latency_s =
-      options_.protocol == SerialProtocol::arduino ? 0.5 / options_.request_rate_hz : 1e-3;
+  // How old a reading is: arduino, half a request period on average (the line answers the last
+  // request; the sketch's moving average adds its own group delay, which depends on its loop
+  // rate and is not known here); optoforce, one DAQ frame.
+  info_.latency_s = options_.protocol == SerialProtocol::arduino
+                        ? 0.5 / options_.request_rate_hz
+                        : 1.0 / std::max(1.0, protocols::optoforce::rate_hz(options_.daq.speed));
 }
 
 SerialForceSensor::~SerialForceSensor() { stop_thread(); }

@@ -119,6 +119,29 @@ TEST(SerialSensor, ArduinoServesTheScriptedProfileAndNothingElse) {
   EXPECT_EQ(seen.size(), profile.size());
 }
 
+TEST(SerialSensor, ABurstOfBadFramesIsCountedAndSkippedNeverRead) {
+  // 0.1 s of malformed lines (about 20 at 200 requests/s, over the limit of 10 only if it were
+  // one run; the limit here is 1000): counted, and no reading is anything but the constant.
+  VirtualSensorProcess device(
+      out_dir("serial_arduino_burst"),
+      {"--protocol", "arduino", "--constant", "0.75", "--fault", "garbage@0.3:0.1"});
+  ASSERT_TRUE(device.ready()) << device.output();
+  SerialSensorOptions o = arduino_options(device.port);
+  o.max_bad_frames_in_row = 1000;
+  SerialForceSensor sensor("plate", o);
+  ASSERT_TRUE(sensor.configure()) << sensor.last_error();
+  ASSERT_TRUE(sensor.activate());
+  for (int i = 0; i < 2000 && (sensor.bad_frames() == 0 || sensor.good_frames() < 150); ++i) {
+    hal::ForceReading r;
+    ASSERT_TRUE(sensor.read(r)) << sensor.last_error();
+    ASSERT_DOUBLE_EQ(r.force_N.z(), 0.75);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_GT(sensor.bad_frames(), 0);
+  EXPECT_GE(sensor.good_frames(), 150);
+  EXPECT_EQ(sensor.state(), hal::LifecycleState::active);
+}
+
 TEST(SerialSensor, OptoForceReadsCountsOverSensitivity) {
   // 1.234 N x 40 counts/N = 49.36 -> 49 counts on the wire -> 49 / 40 = 1.225 N.
   VirtualSensorProcess device(
