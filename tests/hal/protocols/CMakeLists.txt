@@ -6,3 +6,13 @@ testbed_add_test(NAME protocol_dashboard_test SOURCES dashboard_test.cc
 testbed_add_test(NAME protocol_primary_test SOURCES primary_test.cc LIBS testbed_protocol_primary)
 testbed_add_test(NAME protocol_serial_sensors_test SOURCES arduino_test.cc optoforce_test.cc
                  LIBS testbed_protocol_arduino testbed_protocol_optoforce)
+# The serial codecs' fuzzers replayed on their seed corpora and regressions in the ordinary
+# build (the fuzzer's own checks, driven by a plain main).
+foreach(codec arduino optoforce)
+  add_executable(${codec}_fuzz_replay fuzz_replay_main.cc
+                                      ${PROJECT_SOURCE_DIR}/fuzz/${codec}_fuzzer.cc)
+  target_include_directories(${codec}_fuzz_replay PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${codec}_fuzz_replay PRIVATE testbed_protocol_${codec} testbed_warnings)
+  add_test(NAME FuzzRegression.${codec}CorpusKeepsTheFuzzerInvariants
+           COMMAND ${codec}_fuzz_replay ${PROJECT_SOURCE_DIR}/fuzz ${codec})
+endforeach()
