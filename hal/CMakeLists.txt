@@ -17,7 +17,7 @@ add_library(testbed_hal_sim STATIC sim/sim_backend.cc sim/sim_devices.cc sim/sim
 target_link_libraries(testbed_hal_sim PUBLIC testbed_hal testbed_sim testbed_sensing PRIVATE fmt::fmt testbed_warnings)
 
 # The backend registry: scenario device names -> backends, one rig from devices of several.
-add_library(testbed_hal_backends STATIC backends/backend_registry.cc backends/serial_section.cc)
+add_library(testbed_hal_backends STATIC backends/backend_registry.cc)
 target_link_libraries(testbed_hal_backends PUBLIC testbed_hal testbed_hal_sim testbed_hal_mock testbed_hal_ur
                                                   testbed_scenario PRIVATE fmt::fmt testbed_warnings)
 
