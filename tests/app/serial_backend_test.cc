@@ -290,7 +290,7 @@ TEST_P(SerialFaults, EndInExit4WithTheCauseNamedAndTheLogKept) {
   const RunResult run =
       run_testbed(mixed_rig_args(device.port, out / "run") +
                   " --set task.force.control_s=600 --set duration_s=700 --set "
-                  "devices.plate.serial.timeout_s=0.5 --set devices.plate.serial.protocol=" +
+                  "devices.plate.serial.timeout_s=1 --set devices.plate.serial.protocol=" +
                   c.protocol + " --set devices.plate.serial.sensitivity_counts_per_N=[50,50,50]");
   EXPECT_EQ(run.exit_code, 4) << run.output;
   EXPECT_NE(run.output.find("plate (serial " + device.port + "): " + c.cause), std::string::npos)
