@@ -83,14 +83,22 @@ tidy: build
 	run-clang-tidy -p $(BUILD) -quiet \
 	  '$(CURDIR)/(app|controllers|hal|kinematics|outputs|render|scenario|sim|sysid|tasks)/.*\.cc$$'
 
+# Each program prints its figures and ratios; all of them also land in
+# $(BUILD)/bench/summary.json ({"name": value}, units in the names: tools/bench_summary.py).
+BENCH_OUT = $(BUILD)/bench/results
+bench_gb = TESTBED_BENCH_JSON=$(BENCH_OUT)/$(1).figures.json ./$(BUILD)/bench/$(1) \
+	--benchmark_out=$(BENCH_OUT)/$(1).json --benchmark_out_format=json
+
 bench: build
-	./$(BUILD)/bench/sim_bench
-	./$(BUILD)/bench/render_bench
-	./$(BUILD)/bench/kinematics_bench
-	./$(BUILD)/bench/force_control_bench
-	./$(BUILD)/bench/sysid_bench
-	./$(BUILD)/bench/realtime_loop_bench 10
-	bash bench/ur_loop_bench.sh ./$(BUILD)/testbed 60
+	rm -rf $(BENCH_OUT) && mkdir -p $(BENCH_OUT)
+	$(call bench_gb,sim_bench)
+	$(call bench_gb,render_bench)
+	$(call bench_gb,kinematics_bench)
+	$(call bench_gb,force_control_bench)
+	$(call bench_gb,sysid_bench)
+	TESTBED_BENCH_JSON=$(BENCH_OUT)/realtime_loop_bench.json ./$(BUILD)/bench/realtime_loop_bench 10
+	TESTBED_BENCH_JSON=$(BENCH_OUT)/ur_loop_bench.json bash bench/ur_loop_bench.sh ./$(BUILD)/testbed 60
+	python3 tools/bench_summary.py $(BENCH_OUT) $(BUILD)/bench/summary.json
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) build-fuzz

@@ -4,7 +4,7 @@ function(testbed_add_bench name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE TESTBED_MODELS_DIR="${TESTBED_MODELS_DIR}")
-  target_link_libraries(${name} PRIVATE benchmark::benchmark testbed_warnings)
+  target_link_libraries(${name} PRIVATE benchmark::benchmark nlohmann_json::nlohmann_json testbed_warnings)
 endfunction()
 
 testbed_add_bench(sim_bench sim_bench.cc)

@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "bench/summary_json.h"
+
 namespace testbed::bench {
 
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -36,14 +38,17 @@ class RatioReporter : public benchmark::ConsoleReporter {
     for (const Pair& p : pairs_) {
       const auto a = times_ns_.find(p.name), b = times_ns_.find(p.baseline);
       if (a == times_ns_.end() || b == times_ns_.end()) continue;
-      std::printf("  %-45s %8.3f  (%s)\n", p.name.c_str(),
-                  a->second / (b->second * p.baseline_factor), p.what.c_str());
+      const double ratio = a->second / (b->second * p.baseline_factor);
+      std::printf("  %-45s %8.3f  (%s)\n", p.name.c_str(), ratio, p.what.c_str());
+      figures_[p.name + " / " + p.baseline + "_ratio"] = ratio;
     }
+    write_summary_json(figures_);
   }
 
  private:
   std::vector<Pair> pairs_;
   std::map<std::string, double> times_ns_;
+  std::map<std::string, double> figures_;  // the ratios, for summary.json
 };
 
 }  // namespace testbed::bench

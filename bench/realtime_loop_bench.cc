@@ -9,9 +9,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "bench/hold_plan.h"
+#include "bench/summary_json.h"
 #include "hal/mock/streaming_mock.h"
 #include "hal/realtime_clock.h"
 #include "kinematics/robots.h"
@@ -27,7 +30,7 @@ double percentile(std::vector<double> v, double p) {
   return v[static_cast<size_t>(p * static_cast<double>(v.size() - 1) + 0.5)];
 }
 
-void measure(double rate_hz, double seconds) {
+void measure(double rate_hz, double seconds, std::map<std::string, double>& figures) {
   const auto spec = kinematics::ur5_spec();
   Eigen::VectorXd home(6);
   home << 0.0, -1.57, 1.57, -1.57, -1.57, 0.0;
@@ -61,6 +64,12 @@ void measure(double rate_hz, double seconds) {
     sum += deviation_ms.back();
   }
   const tasks::LoopStats& st = loop.stats();
+  const std::string key = std::to_string(static_cast<int>(rate_hz)) + "hz_";
+  figures[key + "deviation_p50_ms"] = percentile(deviation_ms, 0.5);
+  figures[key + "deviation_p99_ms"] = percentile(deviation_ms, 0.99);
+  figures[key + "deviation_max_ms"] = *std::max_element(deviation_ms.begin(), deviation_ms.end());
+  figures[key + "missed_cycles"] = static_cast<double>(st.missed_cycles);
+  figures[key + "cycles"] = static_cast<double>(st.cycles);
   std::printf(
       "%5.0f Hz  %6ld cycles  |dt - period| ms: mean %.4f p50 %.4f p99 %.4f max %.4f  missed %ld  "
       "late %ld  compute p99 %.1f us  log rows dropped %ld  SCHED_FIFO %s\n",
@@ -76,6 +85,8 @@ int main(int argc, char** argv) {
   const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
   std::printf("real-time control loop against a streaming arm (mock_rt), %.0f s per rate\n",
               seconds);
-  for (double rate_hz : {125.0, 500.0}) measure(rate_hz, seconds);
+  std::map<std::string, double> figures;
+  for (double rate_hz : {125.0, 500.0}) measure(rate_hz, seconds, figures);
+  testbed::bench::write_summary_json(figures);
   return 0;
 }

@@ -35,8 +35,9 @@ testbed::hal::sim::SimCellSpec spec(const std::string& model) {
   return s;
 }
 
-void BM_RawMjStep(benchmark::State& state, const std::string& model) {
+void RawMjStep(benchmark::State& state, const std::string& model, int collision) {
   testbed::sim::World world(model_path(model));
+  world.mutable_model()->opt.collision = collision;
   world.reset_to_keyframe("home");
   mjData* d = world.mutable_data();
   const mjModel* m = world.model();
@@ -48,6 +49,16 @@ void BM_RawMjStep(benchmark::State& state, const std::string& model) {
   }
   state.counters["physics_steps_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+// The models' predefined contact pairs (collision="predefined")...
+void BM_RawMjStep(benchmark::State& state, const std::string& model) {
+  RawMjStep(state, model, mjCOL_PAIR);
+}
+// ... against MuJoCo's dynamic broadphase, which found the same pairs (tests/models Contacts.*):
+// the models' collision choice as a ratio.
+void BM_RawMjStepDynamicCollision(benchmark::State& state, const std::string& model) {
+  RawMjStep(state, model, mjCOL_DYNAMIC);
 }
 
 void BM_ControlCycle(benchmark::State& state, const std::string& model) {
@@ -106,8 +117,11 @@ void BM_ControlLoop(benchmark::State& state, const std::string& model) {
 
 }  // namespace
 
+BENCHMARK_CAPTURE(BM_RawMjStepDynamicCollision, ur5_draw, std::string("ur5_draw"));
 BENCHMARK_CAPTURE(BM_RawMjStep, ur5_draw, std::string("ur5_draw"));
 BENCHMARK_CAPTURE(BM_ControlCycle, ur5_draw, std::string("ur5_draw"));
+BENCHMARK_CAPTURE(BM_RawMjStepDynamicCollision, irb120_fingerprint,
+                  std::string("irb120_fingerprint"));
 BENCHMARK_CAPTURE(BM_RawMjStep, irb120_fingerprint, std::string("irb120_fingerprint"));
 BENCHMARK_CAPTURE(BM_ControlCycle, irb120_fingerprint, std::string("irb120_fingerprint"));
 BENCHMARK_CAPTURE(BM_ControlLoop, ur5_draw, std::string("ur5_draw"));
@@ -117,6 +131,10 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   const double steps = kControlPeriodS / 0.0005;
   testbed::bench::RatioReporter reporter({
+      {"BM_RawMjStep/ur5_draw", "BM_RawMjStepDynamicCollision/ur5_draw", 1.0,
+       "mj_step with the predefined contact pairs / with the dynamic broadphase"},
+      {"BM_RawMjStep/irb120_fingerprint", "BM_RawMjStepDynamicCollision/irb120_fingerprint", 1.0,
+       "mj_step with the predefined contact pairs / with the dynamic broadphase"},
       {"BM_ControlCycle/ur5_draw", "BM_RawMjStep/ur5_draw", steps,
        "control cycle / (16 x raw mj_step): HAL + servo + logging overhead"},
       {"BM_ControlCycle/irb120_fingerprint", "BM_RawMjStep/irb120_fingerprint", steps,

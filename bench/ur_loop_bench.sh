@@ -12,6 +12,8 @@ here="$(cd "$(dirname "$0")/.." && pwd)"
 work="$(mktemp -d /tmp/testbed_ur_loop_XXXXXX)"
 vpid=""
 trap '[[ -n "$vpid" ]] && kill -INT "$vpid" 2> /dev/null; rm -rf "$work"' EXIT
+# With TESTBED_BENCH_JSON set, the figures also go to that file as {"name": value} (make bench).
+[[ -n "${TESTBED_BENCH_JSON:-}" ]] && echo "{}" > "$TESTBED_BENCH_JSON"
 echo "| rate | controller | period mean ms | p99 ms | max ms | p99 deviation ms | max deviation ms | missed | late | compute p99 ms |"
 echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 for spec in "125 cb3" "500 e-series"; do
@@ -29,7 +31,7 @@ for spec in "125 cb3" "500 e-series"; do
     --set devices.arm.ur.script_port="$secondary" > "$work/run_$rate.txt" 2>&1 || true
   kill -INT "$vpid"; wait "$vpid" || true; vpid=""
   python3 - "$work/run_$rate/metrics.json" "$rate" "$version" << 'PY'
-import json, sys
+import json, os, sys
 m = json.load(open(sys.argv[1]))
 r = m["run"]
 p = r["cycle_period_s"]
@@ -37,5 +39,15 @@ nominal = p["nominal"]
 print(f"| {sys.argv[2]} Hz | {sys.argv[3]} | {p['mean']*1e3:.4f} | {p['p99']*1e3:.3f} | {p['max']*1e3:.3f} | "
       f"{(p['p99']-nominal)*1e3:.3f} | {(p['max']-nominal)*1e3:.3f} | {r['missed_cycles']} of {r['cycles']} | "
       f"{r['late_cycles']} | {r['cycle_compute_s']['p99']*1e3:.3f} |")
+out = os.environ.get("TESTBED_BENCH_JSON")
+if out:
+    figures = json.load(open(out))
+    key = f"{sys.argv[2]}hz_{sys.argv[3]}_"
+    figures.update({key + "period_p99_ms": p["p99"] * 1e3,
+                    key + "deviation_p99_ms": (p["p99"] - nominal) * 1e3,
+                    key + "deviation_max_ms": (p["max"] - nominal) * 1e3,
+                    key + "missed_cycles": r["missed_cycles"], key + "cycles": r["cycles"],
+                    key + "compute_p99_ms": r["cycle_compute_s"]["p99"] * 1e3})
+    json.dump(figures, open(out, "w"), indent=2)
 PY
 done

@@ -11,7 +11,7 @@
 -->
 <mujoco model="irb120_fingerprint">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.0005" integrator="Euler"/>
+  <option timestep="0.0005" integrator="Euler" collision="predefined"/>
   <size nconmax="200" njmax="600"/>
   <visual>
     <global offwidth="1280" offheight="720"/>
@@ -212,6 +212,29 @@
     <force name="wrist_force" site="wrist_ft"/>
     <torque name="wrist_torque" site="wrist_ft"/>
   </sensor>
+
+  <!--
+  Contacts: collision="predefined" tests these pairs only: the probe tip against every surface
+  it can press (the load-cell plate with its pads, the three sprung mounts with their pads, the
+  table and the floor). MuJoCo's dynamic broadphase also paired the mounts with each other; they
+  sit centimetres apart on vertical springs and never touch (tests/models checks the gap), and
+  the broadphase cost a third of every step. A <pair> does not mix its geoms' parameters, so each
+  states what the dynamic mixing of the two geoms gave (condim max, friction max, solref/solimp
+  averaged: equal here). tests/models (Contacts.*) check both against the geoms.
+  -->
+  <contact>
+    <pair geom1="probe_tip_geom" geom2="plate" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="fp_pad_0" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="fp_pad_1" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="fpc_phone_body" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="fp_pad_fpc_phone" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="ome_phone_body" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="fp_pad_ome_phone" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="ref_board_body" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="fp_pad_ref_board" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="table" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="floor" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
+  </contact>
 
   <keyframe>
     <key name="home" qpos="-0.085505293678204516 0.42914716568918088 0.48939708310516467 0 0.65225207800055107 -0.085336850173992548 0 0 0 0 0" ctrl="-0.085505293678204516 0.42914716568918088 0.48939708310516467 0 0.65225207800055107 -0.085336850173992548"/>

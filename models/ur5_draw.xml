@@ -8,7 +8,7 @@
 -->
 <mujoco model="ur5_draw">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.0005" integrator="Euler"/>
+  <option timestep="0.0005" integrator="Euler" collision="predefined"/>
   <size nconmax="200" njmax="600"/>
   <visual>
     <global offwidth="1280" offheight="720"/>
@@ -150,6 +150,20 @@
     <general name="wrist_2_joint" joint="wrist_2_joint" gaintype="fixed" gainprm="5000" biastype="affine" biasprm="0 -5000 -45" ctrlrange="-6.283185307179586 6.283185307179586" forcerange="-28 28"/>
     <general name="wrist_3_joint" joint="wrist_3_joint" gaintype="fixed" gainprm="5000" biastype="affine" biasprm="0 -5000 -45" ctrlrange="-6.283185307179586 6.283185307179586" forcerange="-28 28"/>
   </actuator>
+
+  <!--
+  Contacts: collision="predefined" tests these pairs only. Only the pen tip can touch anything
+  (the link visuals are contype 0), so MuJoCo's dynamic broadphase found exactly these candidates
+  while costing a third of every step (2.2.2 sweeps all bodies each step). A <pair> does not mix
+  its geoms' parameters (it takes the pair defaults), so each pair states what the dynamic mixing
+  of two "contact"-class geoms gave: condim max, friction max (slide, slide, spin, roll, roll),
+  solref/solimp averaged (equal here). tests/models (Contacts.*) check both against the geoms.
+  -->
+  <contact>
+    <pair geom1="pen_tip_geom" geom2="paper" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.5 0.95 0.001"/>
+    <pair geom1="pen_tip_geom" geom2="table" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.5 0.95 0.001"/>
+    <pair geom1="pen_tip_geom" geom2="floor" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.5 0.95 0.001"/>
+  </contact>
 
   <keyframe>
     <key name="home" qpos="2.8965934465011887 -1.4233245393762441 2.2011200039255541 -2.3485917913442069 -1.570796326794897 -0.24500655347430991 0" ctrl="2.8965934465011887 -1.4233245393762441 2.2011200039255541 -2.3485917913442069 -1.570796326794897 -0.24500655347430991"/>
