@@ -28,3 +28,11 @@ if(CMAKE_GENERATOR STREQUAL "Ninja")
   add_test(NAME DemoTarget.DependsOnNoTestOrBenchmark
            COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-demo-deps.sh ${CMAKE_BINARY_DIR})
 endif()
+
+# A fresh build tree has no test costs, so ctest -j would start the long end-to-end tests in
+# declaration order, some of them last. Seed it with measured costs (tools/ctest_cost_seed.sh);
+# ctest replaces them with its own after the first run.
+set(testbed_cost_file ${CMAKE_BINARY_DIR}/Testing/Temporary/CTestCostData.txt)
+if(NOT EXISTS ${testbed_cost_file})
+  configure_file(${PROJECT_SOURCE_DIR}/tools/ctest_costs.txt ${testbed_cost_file} COPYONLY)
+endif()
