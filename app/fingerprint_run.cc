@@ -142,7 +142,35 @@ FingerprintRunResult run_fingerprint_task(PreparedRun& run, const tasks::RunOpti
   const scenario::Scenario& s = run.scenario();
   const scenario::FingerprintTaskConfig& f = s.task.fingerprint;
   const double dt = 1.0 / s.control.rate_hz;
-  tasks::FingerprintTaskSettings settings{f, *run.program, f.sensor};
+  tasks::FingerprintTaskSettings settings{f, *run.program, f.sensor, {}};
+  // Every capture goes to disk as it is taken, with its row (flushed): a watcher (the console)
+  // shows it while the program goes on, and a run that crashes keeps what it captured. A PNG of
+  // a sensor's few thousand pixels takes well under a millisecond, and the press holds still
+  // while a capture is taken anyway.
+  fs::create_directories(out_dir / "captures");
+  std::ofstream csv(out_dir / "captures.csv");
+  csv << "index,sensor,press,step,t_s,force_ref_N,force_measured_N,force_true_N,tip_x_m,tip_y_m,"
+         "tip_z_m,tip_roll_rad,tip_pitch_rad,tip_yaw_rad,contact_area_mm2,sharpness,file\n";
+  csv.flush();
+  std::map<int, sensing::FingerprintQuality> quality_of;
+  FingerprintRunResult result;
+  const auto write_capture = [&](const tasks::FingerprintCaptureRecord& c) {
+    const std::string file = fmt::format("captures/capture_{:03d}_{}.png", c.index, c.sensor);
+    const hal::FingerprintImage& im = c.image;
+    cv::Mat mat(im.height_px, im.width_px, CV_8UC1, const_cast<std::uint8_t*>(im.grey.data()));
+    outputs::write_png(out_dir / file, mat.clone());
+    ++result.captures_written;
+    const sensing::FingerprintQuality q = sensing::measure_quality(frame_of(im));
+    quality_of[c.index] = q;
+    csv << fmt::format(
+        "{},{},{},{},{:.6f},{:.6g},{:.6g},{:.6g},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},"
+        "{:.6f},{:.4f},{:.6g},{}\n",
+        c.index, c.sensor, c.press, c.step, c.t_s, c.reference_N, c.measured_N, c.true_N,
+        c.p_base_tip_m.x(), c.p_base_tip_m.y(), c.p_base_tip_m.z(), c.rpy_base_tip_rad.x(),
+        c.rpy_base_tip_rad.y(), c.rpy_base_tip_rad.z(), q.contact_area_mm2, q.sharpness, file);
+    csv.flush();
+  };
+  settings.on_capture = write_capture;
   tasks::FingerprintTruth truth;
   if (run.sim && run.sim->sim_fingerprint()) {
     const hal::sim::SimFingerprintSensor* fp = run.sim->sim_fingerprint();
@@ -155,7 +183,6 @@ FingerprintRunResult run_fingerprint_task(PreparedRun& run, const tasks::RunOpti
   tasks::FingerprintTask task(
       run.rig(), run.cell.robot, run.tool, tasks::make_pose_tracker(s, run.cell.robot, run.tool),
       safety, tasks::make_force_controller(s.force_controller, dt), settings, truth);
-  FingerprintRunResult result;
   try {
     result.outcome = task.run(options);
   } catch (const std::exception& e) {
@@ -167,28 +194,13 @@ FingerprintRunResult run_fingerprint_task(PreparedRun& run, const tasks::RunOpti
   result.phases = m.phases;
   result.loop = task.loop_stats();
 
-  // Every capture to disk, with its row.
-  fs::create_directories(out_dir / "captures");
-  std::ofstream csv(out_dir / "captures.csv");
-  csv << "index,sensor,press,step,t_s,force_ref_N,force_measured_N,force_true_N,tip_x_m,tip_y_m,"
-         "tip_z_m,tip_roll_rad,tip_pitch_rad,tip_yaw_rad,contact_area_mm2,sharpness,file\n";
+  // The metrics of every capture (each was written as it was taken).
   std::map<std::string, std::vector<double>> err_N, err_ref_N, force_at, area_at, sharp_at;
   std::vector<double> all_err_N, all_ref_N, all_force, all_area, all_sharp;
-  nlohmann::json per_capture = nlohmann::json::array();
   for (const tasks::FingerprintCaptureRecord& c : m.captures) {
-    const std::string file = fmt::format("captures/capture_{:03d}_{}.png", c.index, c.sensor);
-    const hal::FingerprintImage& im = c.image;
-    cv::Mat mat(im.height_px, im.width_px, CV_8UC1, const_cast<std::uint8_t*>(im.grey.data()));
-    outputs::write_png(out_dir / file, mat.clone());
-    ++result.captures_written;
-    const sensing::FingerprintQuality q = sensing::measure_quality(frame_of(im));
+    if (!quality_of.count(c.index)) write_capture(c);
+    const sensing::FingerprintQuality q = quality_of[c.index];
     const double force = std::isnan(c.true_N) ? c.measured_N : c.true_N;
-    csv << fmt::format(
-        "{},{},{},{},{:.6f},{:.6g},{:.6g},{:.6g},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},"
-        "{:.6f},{:.4f},{:.6g},{}\n",
-        c.index, c.sensor, c.press, c.step, c.t_s, c.reference_N, c.measured_N, c.true_N,
-        c.p_base_tip_m.x(), c.p_base_tip_m.y(), c.p_base_tip_m.z(), c.rpy_base_tip_rad.x(),
-        c.rpy_base_tip_rad.y(), c.rpy_base_tip_rad.z(), q.contact_area_mm2, q.sharpness, file);
     err_N[c.sensor].push_back(force - c.reference_N);
     err_ref_N[c.sensor].push_back(c.reference_N);
     force_at[c.sensor].push_back(force);

@@ -450,6 +450,7 @@ class FingerprintTask::Plan : public CyclePlan {
     }
     metrics.captures.push_back(std::move(c));
     if (!metrics.presses.empty()) metrics.presses.back().t_capture_s = t;
+    if (o_.settings_.on_capture) o_.settings_.on_capture(metrics.captures.back());
   }
 
   // Ends the run: on a sensor, after lifting the probe; elsewhere at once (arm held).

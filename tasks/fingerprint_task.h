@@ -16,7 +16,7 @@
 // sensor, retracts first, then ends the run (exit 3 / 130); the loop's other checks hold the
 // arm at once. A press that does not settle within press_timeout_s, an approach that finds no
 // surface, a capture the sensor refuses: safety stops naming the step. Captures made before a
-// stop are kept (the app writes them after any end).
+// stop are kept (the app writes each as it is taken: settings.on_capture).
 #include <Eigen/Geometry>
 #include <functional>
 #include <limits>
@@ -106,6 +106,9 @@ struct FingerprintTaskSettings {
   scenario::FingerprintTaskConfig config;
   CompiledProgram program;
   std::string loop_sensor = "wrist";
+  // Called on the control thread as each capture is taken (the app writes it to the run folder
+  // at once, so a watcher such as the console sees it while the program goes on).
+  std::function<void(const FingerprintCaptureRecord&)> on_capture;
 };
 
 class FingerprintTask {
