@@ -9,7 +9,8 @@ project(testbed VERSION 0.1.0 LANGUAGES C CXX)
 #   outputs     (CSV logs, paper image; no robot code)
 #   tasks       <- controllers, hal, scenario, outputs (joins controllers to the HAL)
 #   sweep       <- scenario, report (many runs of one scenario, as child processes)
-#   app         <- tasks, hal backends, render, sweep (the testbed executable)
+#   console     <- scenario (the operator's web page; runs are child processes)
+#   app         <- tasks, hal backends, render, sweep, console (the testbed executable)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -68,6 +69,7 @@ add_subdirectory(drawing)
 add_subdirectory(report)
 add_subdirectory(tasks)
 add_subdirectory(sweep)
+add_subdirectory(console)
 add_subdirectory(app)
 
 # Tests and benchmarks are built when their packages are there: `make demo` installs only what

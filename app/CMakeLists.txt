@@ -14,9 +14,13 @@ target_sources(testbed_app PRIVATE sweep_command.cc)
 # `testbed virtual ur` (virtual/ur does the work).
 target_sources(testbed_app PRIVATE virtual_command.cc)
 target_link_libraries(testbed_app PRIVATE testbed_virtual_ur)
+# `testbed console` (console/ does the work).
+target_sources(testbed_app PRIVATE console_command.cc)
+target_link_libraries(testbed_app PUBLIC testbed_console)
 
 add_executable(testbed main.cc)
 target_compile_definitions(testbed PRIVATE TESTBED_VERSION="${PROJECT_VERSION}")
 target_link_libraries(testbed PRIVATE testbed_app CLI11::CLI11 fmt::fmt testbed_warnings)
 # The binary is build/testbed (README): no bin/ subfolder.
 set_target_properties(testbed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+install(TARGETS testbed RUNTIME DESTINATION bin)

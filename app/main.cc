@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/backends_command.h"
+#include "app/console_command.h"
 #include "app/force_study_command.h"
 #include "app/run_command.h"
 #include "app/sweep_command.h"
@@ -147,6 +148,21 @@ int main(int argc, char** argv) {
       "Example: testbed virtual ur & testbed run scenarios/ur5_lines_ik.yaml --set "
       "devices.arm.backend=ur --set devices.arm.ur.host=127.0.0.1");
 
+  testbed::console::ConsoleOptions console_options;
+  CLI::App* console_cmd = cli.add_subcommand(
+      "console", "The operator's web page: the rig, the scenarios, Start/Stop, live force");
+  console_cmd->add_option("--host", console_options.host, "Address to serve on (127.0.0.1)");
+  console_cmd->add_option("--port", console_options.port, "Port (0: a free one; default 8080)");
+  console_cmd->add_option("--scenarios", console_options.scenarios_dir, "Scenarios folder")
+      ->check(CLI::ExistingDirectory);
+  console_cmd->add_option("--runs", console_options.runs_dir,
+                          "Where runs go (default renders/console)");
+  console_cmd->add_flag("--allow-remote", console_options.allow_remote,
+                        "Allow a --host other than loopback (anyone with the token can move the "
+                        "robot)");
+  console_cmd->footer(
+      "Example: testbed console   (prints the page's URL with its token; open it in a browser)");
+
   CLI::App* backends_cmd = cli.add_subcommand(
       "backends", "List the HAL backends a scenario's devices can use, with their keys");
   backends_cmd->footer(
@@ -182,6 +198,7 @@ int main(int argc, char** argv) {
   if (*compare_cmd) return compare_command(compare_dirs, compare_out);
   if (*study_cmd) return force_study_command(study);
   if (*backends_cmd) return backends_command();
+  if (*console_cmd) return console_command(console_options);
   if (*virtual_ur_cmd) return virtual_ur_command(vur);
   if (*schema_cmd) {
     fmt::print("{}", testbed::scenario::scenario_json_schema());

@@ -1,0 +1,62 @@
+#include "console/request_guard.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <stdexcept>
+
+namespace testbed::console {
+
+std::string make_token() {
+  unsigned char bytes[16];
+  const int fd = ::open("/dev/urandom", O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error("cannot open /dev/urandom for the console's token");
+  std::size_t got = 0;
+  while (got < sizeof bytes) {
+    const ssize_t n = ::read(fd, bytes + got, sizeof bytes - got);
+    if (n <= 0) break;
+    got += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  if (got != sizeof bytes) throw std::runtime_error("short read from /dev/urandom");
+  static const char* kHex = "0123456789abcdef";
+  std::string token;
+  for (unsigned char b : bytes) {
+    token += kHex[b >> 4];
+    token += kHex[b & 15];
+  }
+  return token;
+}
+
+bool constant_time_equal(const std::string& a, const std::string& b) {
+  if (a.size() != b.size()) return false;
+  unsigned char diff = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    diff |= static_cast<unsigned char>(a[i] ^ b[i]);
+  }
+  return diff == 0;
+}
+
+std::optional<std::string> refuse_robot_request(const GuardInput& in, const std::string& token) {
+  // A browser tells where a request comes from; a page of another origin is refused first, so
+  // a guessed or leaked token is no use to it.
+  if (!in.origin.empty() && in.origin != "http://" + in.host) {
+    return "cross-origin request refused (Origin " + in.origin + " is not this console)";
+  }
+  if (!in.fetch_site.empty() && in.fetch_site != "same-origin" && in.fetch_site != "none") {
+    return "cross-site request refused (Sec-Fetch-Site: " + in.fetch_site + ")";
+  }
+  const std::string& given = !in.token_header.empty() ? in.token_header : in.token_query;
+  if (given.empty()) {
+    return "this endpoint moves the robot: it needs the console's token (X-Testbed-Token header "
+           "or ?token=, printed when the console started)";
+  }
+  if (!constant_time_equal(given, token)) return "wrong token";
+  return std::nullopt;
+}
+
+bool is_loopback_host(const std::string& host) {
+  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+}
+
+}  // namespace testbed::console

@@ -1,0 +1,31 @@
+#pragma once
+// Who may move the robot. The console binds loopback by default, but any page the operator's
+// browser opens can send requests to loopback; so every endpoint that starts or stops a run
+// needs the per-start token (printed on the terminal, in the page's own URL, never served by
+// the console), and a POST from a page on another origin is refused even with it.
+#include <optional>
+#include <string>
+
+namespace testbed::console {
+
+// 16 bytes from the kernel's random source, as 32 hex digits; throws std::runtime_error.
+std::string make_token();
+
+struct GuardInput {
+  std::string token_header;  // X-Testbed-Token
+  std::string token_query;   // ?token=
+  std::string origin;        // Origin (empty: not sent, as by curl)
+  std::string host;          // Host
+  std::string fetch_site;    // Sec-Fetch-Site (empty: not sent)
+};
+
+// nullopt: allowed; else the reason for a 403.
+std::optional<std::string> refuse_robot_request(const GuardInput& in, const std::string& token);
+
+// Equal strings in time independent of where they differ.
+bool constant_time_equal(const std::string& a, const std::string& b);
+
+// True for addresses that only this machine can reach: 127.0.0.0/8, ::1, localhost.
+bool is_loopback_host(const std::string& host);
+
+}  // namespace testbed::console
