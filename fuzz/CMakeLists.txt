@@ -40,3 +40,13 @@ target_include_directories(rtde_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(rtde_fuzzer PRIVATE ${fuzz_flags})
 target_link_options(rtde_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(rtde_fuzzer PRIVATE fmt::fmt)
+# The console's wire input (console/): POST /api/run's body and the run-folder CSV tailer.
+add_executable(console_request_fuzzer console_request_fuzzer.cc
+               ${PROJECT_SOURCE_DIR}/console/run_request.cc
+               ${PROJECT_SOURCE_DIR}/console/scenario_catalog.cc
+               ${PROJECT_SOURCE_DIR}/console/csv_tail.cc
+               ${PROJECT_SOURCE_DIR}/scenario/loader.cc ${PROJECT_SOURCE_DIR}/scenario/yaml_reader.cc)
+target_include_directories(console_request_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(console_request_fuzzer PRIVATE ${fuzz_flags})
+target_link_options(console_request_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(console_request_fuzzer PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)

@@ -45,6 +45,8 @@ function select(id) {
   renderParams();
   updateButtons();
   showDrawingPreview();
+  // The capture gallery belongs to the fingerprint bench (or a run that made captures).
+  $('gallery').hidden = !(current && current.task === 'fingerprint_program') && !captures.length;
 }
 
 function renderParams() {
@@ -209,6 +211,9 @@ function resetLive() {
   $('thumbs').innerHTML = '';
   $('capture-image').removeAttribute('src');
   $('capture-info').textContent = 'no capture yet';
+  $('capture-count').textContent = '0';
+  $('capture-image').hidden = true;
+  $('gallery').hidden = !(current && current.task === 'fingerprint_program');
   $('frame').hidden = true;
   updateCheck();
 }
@@ -237,6 +242,7 @@ function drawChart() {
 
 function addCapture(c) {
   captures.push(c);
+  $('gallery').hidden = false;
   const img = document.createElement('img');
   img.src = c.url;
   img.title = `#${c.index} ${c.sensor}`;
@@ -253,6 +259,7 @@ function showCapture(k) {
   captureIndex = k;
   const c = captures[k];
   $('capture-image').src = c.url;
+  $('capture-image').hidden = false;
   const p = c.pose || [];
   $('capture-info').textContent =
     `#${c.index} on ${c.sensor}: ${fmt(c.force_N, 2)} N at capture (reference ${fmt(c.force_ref_N, 2)} N${c.force_is_true ? ', true force' : ', measured'}); ` +
