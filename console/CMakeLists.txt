@@ -3,7 +3,7 @@
 # here is exactly a `testbed run` and cannot take the console down.
 pkg_check_modules(CPPHTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_library(testbed_console STATIC event_hub.cc request_guard.cc run_request.cc scenario_catalog.cc
-                                   child_run.cc csv_tail.cc run_tail.cc file_serving.cc
+                                   child_run.cc csv_tail.cc run_tail.cc file_serving.cc folder_watch.cc
                                    console_server.cc)
 target_include_directories(testbed_console PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(testbed_console PRIVATE

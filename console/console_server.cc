@@ -13,6 +13,7 @@
 #include "console/child_run.h"
 #include "console/event_hub.h"
 #include "console/file_serving.h"
+#include "console/folder_watch.h"
 #include "console/request_guard.h"
 #include "console/run_request.h"
 #include "console/run_tail.h"
@@ -131,25 +132,38 @@ struct ConsoleServer::Impl {
 
   void publish_state_locked() { hub.publish("state", state_json_locked().dump()); }
 
-  // The poller: the run folder's tail at poll_hz, and the run's end once the child is reaped
-  // (a last read first, so the final rows are in before "ended").
+  // The poller: the run folder's tail as soon as the run writes to it (at most poll_hz times
+  // a second, and at least every 100 ms), and the run's end once the child is reaped (a last
+  // read first, so the final rows are in before "ended").
   void poll_loop() {
-    const auto period = std::chrono::duration<double>(1.0 / std::max(1.0, options.poll_hz));
+    const auto min_gap = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(1.0 / std::max(1.0, options.poll_hz)));
+    FolderWatch watch;
+    fs::path watched;
+    auto last = std::chrono::steady_clock::now();
     while (!shutting_down.load()) {
-      const auto next = std::chrono::steady_clock::now() + period;
+      fs::path dir;
       {
         std::lock_guard<std::mutex> lock(mutex);
-        const long before = tail ? tail->rows_seen() : 0;
-        if (tail) tail->poll();
-        if (tail && before == 0 && tail->rows_seen() > 0) publish_state_locked();  // lights
-        if (pending_exit) {
-          last_exit = pending_exit;
-          pending_exit.reset();
-          state = "ended";
-          publish_state_locked();
-        }
+        if (tail) dir = run_dir;
       }
-      std::this_thread::sleep_until(next);
+      if (dir != watched) {
+        watch.watch(dir);
+        watched = dir;
+      }
+      watch.wait(std::chrono::milliseconds(100));
+      std::this_thread::sleep_until(last + min_gap);
+      last = std::chrono::steady_clock::now();
+      std::lock_guard<std::mutex> lock(mutex);
+      const long before = tail ? tail->rows_seen() : 0;
+      if (tail) tail->poll();
+      if (tail && before == 0 && tail->rows_seen() > 0) publish_state_locked();  // lights
+      if (pending_exit) {
+        last_exit = pending_exit;
+        pending_exit.reset();
+        state = "ended";
+        publish_state_locked();
+      }
     }
   }
 

@@ -29,7 +29,7 @@ struct ConsoleOptions {
   std::filesystem::path testbed_binary;  // empty: this executable (/proc/self/exe)
   std::string token;                     // empty: a fresh random one
   double stop_grace_s = 10.0;            // SIGINT, then SIGKILL after this
-  double poll_hz = 20.0;                 // the run folder's tail, and the events' rate
+  double poll_hz = 30.0;  // the most the run folder is read (and events sent) a second
   // What the registry says of a backend (summary, simulated): the app fills it from
   // hal/backends so the console needs no change when a backend is added.
   std::function<nlohmann::json(const std::string& backend)> describe_backend;

@@ -1,6 +1,7 @@
 #include "console/run_tail.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace testbed::console {
@@ -44,7 +45,12 @@ void RunTail::poll() {
   poll_log();
   poll_captures();
   poll_ink();
-  if (polls_++ % 10 == 0) poll_frames();  // a directory listing twice a second is plenty
+  // A directory listing twice a second is plenty for a camera still.
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_frames_poll_ >= std::chrono::milliseconds(500)) {
+    last_frames_poll_ = now;
+    poll_frames();
+  }
 }
 
 void RunTail::poll_log() {

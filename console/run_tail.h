@@ -6,6 +6,7 @@
 // poll publishes what is new as events; everything kept for a page that connects later is
 // bounded (decimated when long).
 #include <array>
+#include <chrono>
 #include <deque>
 #include <filesystem>
 #include <mutex>
@@ -48,7 +49,7 @@ class RunTail {
   EventHub& hub_;
   PaperFrame paper_;
   CsvTail log_, captures_, ink_;
-  int polls_ = 0;
+  std::chrono::steady_clock::time_point last_frames_poll_{};
   std::string last_frame_;
 
   mutable std::mutex mutex_;
