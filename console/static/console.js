@@ -180,6 +180,7 @@ async function start() {
     $('request-error').textContent = `HTTP ${r.status}: ${r.body.field ? r.body.field + ': ' : ''}${r.body.error || ''}`;
     return;
   }
+  $('check').dataset.mine = r.body.run;  // the run this page started (tests wait for its end)
   resetLive();
 }
 
@@ -345,6 +346,7 @@ function showState(j) {
     report.hidden = true;
   }
   $('check').dataset.state = j.state;
+  $('check').dataset.run = j.run ? j.run.name : '';
   $('check').dataset.exit = j.run && j.run.exit_code !== undefined ? j.run.exit_code : '';
   $('check').dataset.report = report.hidden ? '' : report.getAttribute('href');
   updateButtons();

@@ -84,23 +84,31 @@ def check_case(browser, shots, name, url, need):
         return json.loads(r.get('result', {}).get('value') or 'null')
 
     def screenshot(file):
-        data = browser.call('Page.captureScreenshot', {'format': 'png'}, session)['data']
+        # Three quarters of the 1280 px window: small enough to commit (docs/).
+        clip = {'x': 0, 'y': 0, 'width': 1280, 'height': 1000, 'scale': 0.75}
+        data = browser.call('Page.captureScreenshot', {'format': 'png', 'clip': clip},
+                            session)['data']
         with open(os.path.join(shots, file), 'wb') as f:
             f.write(base64.b64decode(data))
 
-    started, during_taken, check = False, False, None
+    during_taken, check = False, None
     deadline = time.monotonic() + 300
     while time.monotonic() < deadline:
         check = page_check()
         if check:
             state = check.get('state')
-            started |= state in ('running', 'stopping', 'ended')
+            # The page may first show the previous run (its snapshot): only the run this page
+            # started counts.
+            mine = bool(check.get('mine')) and check.get('run') == check.get('mine')
+            if not mine:
+                time.sleep(0.1)
+                continue
             shown = int(check.get('captures', 0)) >= 2 if need == 'captures' else \
                 int(check.get('ink', 0)) >= 1500
             if state == 'running' and shown and not during_taken:
                 screenshot(f'{name}_running.png')
                 during_taken = True
-            if started and state == 'ended':
+            if state == 'ended':
                 break
         time.sleep(0.2)
     time.sleep(0.5)  # the last redraw (the page redraws 10 times a second)
@@ -109,7 +117,7 @@ def check_case(browser, shots, name, url, need):
     if not during_taken:  # the run was quicker than a poll: the end shows the same panels
         screenshot(f'{name}_running.png')
     problems = []
-    if not check or check.get('state') != 'ended':
+    if not check or check.get('state') != 'ended' or check.get('run') != check.get('mine'):
         problems.append(f'the run did not end in time (page: {check})')
     else:
         if check.get('exit') != '0':
