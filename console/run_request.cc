@@ -119,7 +119,10 @@ std::variant<StartRequest, RequestError> parse_start_request(
   if (j.contains("params")) {
     const nlohmann::json& params = j["params"];
     if (!params.is_object()) return bad(400, "params", "params must be a JSON object");
-    for (const auto& [name, value] : params.items()) {
+    for (const auto& item : params.items()) {
+      // (Not a structured binding: clang cannot capture one in the lambda below.)
+      const std::string& name = item.key();
+      const nlohmann::json& value = item.value();
       const auto spec = std::find_if(info->params.begin(), info->params.end(),
                                      [&](const ParamSpec& p) { return p.name == name; });
       if (spec == info->params.end()) {

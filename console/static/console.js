@@ -45,6 +45,8 @@ function select(id) {
   renderParams();
   updateButtons();
   showDrawingPreview();
+  // Before a run the selected scenario's devices, not connected (the run connects them).
+  if (current && runState !== 'running' && runState !== 'stopping') showRig(current.devices);
   // The capture gallery belongs to the fingerprint bench (or a run that made captures).
   $('gallery').hidden = !(current && current.task === 'fingerprint_program') && !captures.length;
 }
@@ -312,23 +314,26 @@ function drawPaper() {
   updateCheck();
 }
 
+// The rig panel: each device, its backend and the seed's light.
+function showRig(devices) {
+  const rig = $('rig');
+  rig.innerHTML = '';
+  for (const d of devices) {
+    const li = document.createElement('li');
+    const light = document.createElement('span');
+    light.className = 'light ' + (d.light || 'red');
+    li.appendChild(light);
+    const kind = d.about && d.about.known ? (d.about.simulated ? 'simulated' : 'no physics or hardware') : '';
+    li.appendChild(document.createTextNode(` ${d.device}: ${d.backend}${kind ? ' (' + kind + ')' : ''}`));
+    if (d.about && d.about.summary) li.title = d.about.summary;
+    rig.appendChild(li);
+  }
+}
+
 function showState(j) {
   runState = j.state;
   $('run-state').textContent = j.run ? `${j.state}: ${j.run.name}` : j.state;
-  const rig = $('rig');
-  if (j.devices && j.devices.length) {
-    rig.innerHTML = '';
-    for (const d of j.devices) {
-      const li = document.createElement('li');
-      const light = document.createElement('span');
-      light.className = 'light ' + d.light;
-      li.appendChild(light);
-      const kind = d.about && d.about.known ? (d.about.simulated ? 'simulated' : 'no physics or hardware') : '';
-      li.appendChild(document.createTextNode(` ${d.device}: ${d.backend}${kind ? ' (' + kind + ')' : ''}`));
-      if (d.about && d.about.summary) li.title = d.about.summary;
-      rig.appendChild(li);
-    }
-  }
+  if (j.devices && j.devices.length) showRig(j.devices);
   const result = $('run-result');
   const report = $('report-link');
   const folder = $('folder-link');

@@ -21,26 +21,13 @@ using nlohmann::json;
 
 // A hold of the UR5 on mock devices: the arm streams in real time (mock_rt), so the run lasts
 // as long as it is told and can be stopped; the pen's force sensor reads a constant 1.5 N.
-constexpr const char* kHoldYaml = R"(name: console_hold
-cell: ur5_draw
-duration_s: 60
-task: {type: hold, hold_s: 40}
-devices:
-  arm: {backend: mock_rt}
-  tool_force: {backend: mock, mock: {force_N: [0, 0, 1.5]}}
-outputs: {render: {enabled: false}}
-)";
-
-// The same hold, 0.5 s long.
-constexpr const char* kShortHoldYaml = R"(name: console_short_hold
-cell: ur5_draw
-duration_s: 10
-task: {type: hold, hold_s: 0.5}
-devices:
-  arm: {backend: mock_rt}
-  tool_force: {backend: mock, mock: {force_N: [0, 0, 1.5]}}
-outputs: {render: {enabled: false}}
-)";
+std::string hold_yaml(const std::string& name, double hold_s) {
+  return "name: " + name +
+         "\ncell: ur5_draw\nduration_s: 60\ntask: {type: hold, hold_s: " + std::to_string(hold_s) +
+         "}\ndevices:\n  arm: {backend: mock_rt}\n"
+         "  tool_force: {backend: mock, mock: {force_N: [0, 0, 1.5]}}\n"
+         "outputs: {render: {enabled: false}}\n";
+}
 
 class ConsoleServerTest : public ::testing::Test {
  protected:
@@ -49,8 +36,9 @@ class ConsoleServerTest : public ::testing::Test {
     root_ = fs::temp_directory_path() / ("console_test_" + name + "_" + std::to_string(getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_ / "scenarios");
-    std::ofstream(root_ / "scenarios" / "console_hold.yaml") << kHoldYaml;
-    std::ofstream(root_ / "scenarios" / "console_short_hold.yaml") << kShortHoldYaml;
+    std::ofstream(root_ / "scenarios" / "console_hold.yaml") << hold_yaml("console_hold", 40);
+    std::ofstream(root_ / "scenarios" / "console_short_hold.yaml")
+        << hold_yaml("console_short_hold", 0.5);
     fs::copy_file(fs::path(TESTBED_SOURCE_DIR) / "scenarios" / "fingerprint_program_2.yaml",
                   root_ / "scenarios" / "fingerprint_program_2.yaml");
     ConsoleOptions o;
