@@ -273,6 +273,17 @@ struct ConsoleServer::Impl {
   }
 
   void routes() {
+    if (is_loopback_host(options.host)) {
+      http.set_pre_routing_handler([](const httplib::Request& req, httplib::Response& res) {
+        if (loopback_host_header(req.get_header_value("Host"))) {
+          return httplib::Server::HandlerResponse::Unhandled;
+        }
+        send_error(res, 403, "host",
+                   "this console answers requests for 127.0.0.1 or localhost only (Host: " +
+                       req.get_header_value("Host").substr(0, 200) + ")");
+        return httplib::Server::HandlerResponse::Handled;
+      });
+    }
     http.Get("/", [this](const httplib::Request&, httplib::Response& res) {
       serve_file(res, resolve_inside(static_dir, "index.html"));
     });

@@ -1,5 +1,6 @@
 #include "console/request_guard.h"
 
+#include <arpa/inet.h>
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -55,8 +56,23 @@ std::optional<std::string> refuse_robot_request(const GuardInput& in, const std:
   return std::nullopt;
 }
 
+bool loopback_host_header(const std::string& host_header) {
+  std::string host = host_header;
+  if (!host.empty() && host.front() == '[') {  // [::1]:port
+    const auto end = host.find(']');
+    if (end == std::string::npos) return false;
+    host = host.substr(1, end - 1);
+  } else if (const auto colon = host.rfind(':'); colon != std::string::npos) {
+    host = host.substr(0, colon);
+  }
+  return is_loopback_host(host);
+}
+
 bool is_loopback_host(const std::string& host) {
-  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+  if (host == "localhost" || host == "::1") return true;
+  // A real dotted quad in 127.0.0.0/8 ("127.0.0.1.evil.example" is a name, not an address).
+  in_addr a{};
+  return ::inet_pton(AF_INET, host.c_str(), &a) == 1 && (ntohl(a.s_addr) >> 24) == 127;
 }
 
 }  // namespace testbed::console

@@ -25,6 +25,11 @@ std::optional<std::string> refuse_robot_request(const GuardInput& in, const std:
 // Equal strings in time independent of where they differ.
 bool constant_time_equal(const std::string& a, const std::string& b);
 
+// A console bound to loopback answers only requests that name a loopback host in their Host
+// header ("127.0.0.1:8080", "localhost:8080", "[::1]:8080"): a page whose own name was made to
+// resolve to 127.0.0.1 (DNS rebinding) names its own host there and is refused.
+bool loopback_host_header(const std::string& host_header);
+
 // True for addresses that only this machine can reach: 127.0.0.0/8, ::1, localhost.
 bool is_loopback_host(const std::string& host);
 

@@ -35,6 +35,12 @@ TEST(RequestGuard, TokenAndOriginDecideWhoMayMoveTheRobot) {
   EXPECT_TRUE(is_loopback_host("localhost"));
   EXPECT_FALSE(is_loopback_host("0.0.0.0"));
   EXPECT_FALSE(is_loopback_host("192.168.1.10"));
+  EXPECT_TRUE(loopback_host_header("127.0.0.1:8080"));
+  EXPECT_TRUE(loopback_host_header("localhost:41000"));
+  EXPECT_TRUE(loopback_host_header("[::1]:8080"));
+  EXPECT_FALSE(loopback_host_header("evil.example:8080"));  // a rebound name
+  EXPECT_FALSE(loopback_host_header("127.0.0.1.evil.example"));
+  EXPECT_FALSE(loopback_host_header(""));
 }
 
 TEST(ProgramOverride, RepeatsAndSensorOrderRewriteTheProgram) {

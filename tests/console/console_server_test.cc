@@ -179,6 +179,10 @@ TEST_F(ConsoleServerTest, StartWithoutTokenOrFromAnotherOriginIsRefusedAndNothin
   ASSERT_TRUE(other);
   EXPECT_EQ(other->status, 403);
   EXPECT_NE(other->body.find("cross-origin"), std::string::npos);
+  // A page whose name was rebound to 127.0.0.1 sends its own name as Host: refused, even reads.
+  auto rebound = client_->Get("/api/status", {{"Host", "evil.example:" + std::to_string(port_)}});
+  ASSERT_TRUE(rebound);
+  EXPECT_EQ(rebound->status, 403);
   auto stop = post("/api/stop", "{}", {});
   ASSERT_TRUE(stop);
   EXPECT_EQ(stop->status, 403);
