@@ -92,6 +92,7 @@ struct ConsoleServer::Impl {
   std::optional<ChildExit> last_exit;
   std::deque<std::string> output;  // the run's recent stdout/stderr lines (readiness, errors)
   std::vector<std::string> run_overrides;
+  int run_captures_planned = 0;
   std::thread poller;
 
   json state_json_locked() const {
@@ -112,6 +113,7 @@ struct ConsoleServer::Impl {
              {"scenario", run_scenario},
              {"folder_url", "/runs/" + run_name + "/"},
              {"overrides", run_overrides},
+             {"captures_planned", run_captures_planned},
              {"output", std::vector<std::string>(output.begin(), output.end())}};
       if (last_exit) {
         run["exit_code"] = last_exit->code;
@@ -220,6 +222,7 @@ struct ConsoleServer::Impl {
     run_devices = start.scenario->devices;
     run_dir = dir;
     run_overrides = start.overrides;
+    run_captures_planned = start.captures_planned;
     output.clear();
     last_exit.reset();
     pending_exit.reset();
@@ -237,9 +240,11 @@ struct ConsoleServer::Impl {
     }
     state = "running";
     publish_state_locked();
-    send_json(
-        res, 202,
-        {{"run", name}, {"overrides", start.overrides}, {"folder_url", "/runs/" + name + "/"}});
+    send_json(res, 202,
+              {{"run", name},
+               {"overrides", start.overrides},
+               {"captures_planned", start.captures_planned},
+               {"folder_url", "/runs/" + name + "/"}});
   }
 
   void stop_run(httplib::Response& res) {

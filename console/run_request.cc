@@ -135,6 +135,11 @@ std::variant<StartRequest, RequestError> parse_start_request(
     }
   }
   if (repeats || order) out.overrides.push_back(program_override(info->program, repeats, order));
+  if (info->program) {
+    const std::string o = program_override(info->program, repeats, order);
+    out.captures_planned =
+        captures_planned(YAML::Load(o.substr(o.find('=') + 1)), info->bench.size());
+  }
   // The scenario library has the last word before anything starts, as for `testbed validate`.
   try {
     scenario::validate(scenario::load_scenario(info->file, out.overrides));

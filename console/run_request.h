@@ -15,6 +15,7 @@ namespace testbed::console {
 struct StartRequest {
   const ScenarioInfo* scenario = nullptr;
   std::vector<std::string> overrides;  // --set key=value
+  int captures_planned = 0;            // fingerprint programs: the progress's denominator
 };
 
 struct RequestError {

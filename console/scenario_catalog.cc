@@ -315,6 +315,28 @@ nlohmann::json to_json(const ScenarioInfo& info, const fs::path& scenarios_dir) 
   return j;
 }
 
+int captures_planned(const YAML::Node& steps, std::size_t bench_size) {
+  if (!steps.IsSequence()) return 0;
+  int n = 0;
+  for (const YAML::Node& step : steps) {
+    if (!step.IsMap()) continue;
+    if (const YAML::Node p = step["press"];
+        p && p.IsMap() && p["until"] && p["until"].as<std::string>("") == "capture") {
+      ++n;
+    }
+    if (const YAML::Node r = step["repeat"]; r && r.IsMap()) {
+      n += std::clamp(r["times"].as<int>(1), 0, 100000) * captures_planned(r["steps"], bench_size);
+    }
+    if (const YAML::Node f = step["for_each_sensor"]; f) {
+      const YAML::Node listed = f.IsMap() ? f["sensors"] : YAML::Node();
+      const std::size_t sensors =
+          listed && listed.IsSequence() && listed.size() > 0 ? listed.size() : bench_size;
+      n += static_cast<int>(sensors) * captures_planned(f.IsMap() ? f["steps"] : f, bench_size);
+    }
+  }
+  return n;
+}
+
 std::string program_override(const YAML::Node& program, std::optional<int> repeats,
                              const std::optional<std::vector<std::string>>& order) {
   YAML::Node copy = YAML::Clone(program);

@@ -53,4 +53,8 @@ nlohmann::json to_json(const ScenarioInfo& info, const std::filesystem::path& sc
 std::string program_override(const YAML::Node& program, std::optional<int> repeats,
                              const std::optional<std::vector<std::string>>& order);
 
+// The captures a program will take (press steps `until: capture`, times their repeats and
+// sensors), as the page's progress; `bench_size` for a for_each_sensor without a list.
+int captures_planned(const YAML::Node& program, std::size_t bench_size);
+
 }  // namespace testbed::console

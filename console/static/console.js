@@ -15,6 +15,7 @@ let captures = [];
 let captureIndex = -1;
 let inkPoints = [];        // [stroke, x_mm, y_mm] on the paper
 let inkDirty = false;
+let capturesPlanned = 0;   // the program's captures (its progress)
 const kMaxChartPoints = 20000;
 
 // ---- the scenario list and its parameters --------------------------------------------------
@@ -269,7 +270,8 @@ function showCapture(k) {
     `t = ${fmt(c.t_s, 2)} s; tip [${fmt(p[0] * 1e3, 1)}, ${fmt(p[1] * 1e3, 1)}, ${fmt(p[2] * 1e3, 1)}] mm, ` +
     `rpy [${fmt(p[3], 3)}, ${fmt(p[4], 3)}, ${fmt(p[5], 3)}] rad`;
   [...$('thumbs').children].forEach((t, i) => t.classList.toggle('current', i === k));
-  $('capture-count').textContent = `${k + 1} / ${captures.length}`;
+  $('capture-count').textContent = `${k + 1} / ${captures.length}` +
+    (capturesPlanned ? ` (program: ${captures.length} of ${capturesPlanned} taken)` : '');
   updateCheck();
 }
 
@@ -332,6 +334,7 @@ function showRig(devices) {
 
 function showState(j) {
   runState = j.state;
+  capturesPlanned = j.run ? (j.run.captures_planned || 0) : 0;
   $('run-state').textContent = j.run ? `${j.state}: ${j.run.name}` : j.state;
   if (j.devices && j.devices.length) showRig(j.devices);
   const result = $('run-result');
@@ -373,7 +376,8 @@ function showLive(live) {
 function showProgress(s) {
   const phase = s.phase === null || s.phase === undefined ? '' : `, phase ${s.phase}`;
   $('progress').textContent = s.t_s === null || s.t_s === undefined ? '' :
-    `t = ${Number(s.t_s).toFixed(2)} s${phase}, ${s.rows} log rows`;
+    `t = ${Number(s.t_s).toFixed(2)} s${phase}, ${s.rows} log rows` +
+    (capturesPlanned ? `; captures ${captures.length} / ${capturesPlanned}` : '');
 }
 
 function updateCheck() {

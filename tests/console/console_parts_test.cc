@@ -55,6 +55,10 @@ TEST(ProgramOverride, RepeatsAndSensorOrderRewriteTheProgram) {
   EXPECT_EQ(each["sensors"][1].as<std::string>(), "jig");
   EXPECT_EQ(each["steps"][0]["repeat"]["times"].as<int>(), 2);
   EXPECT_EQ(each["steps"][0]["repeat"]["steps"][1]["press"]["until"].as<std::string>(), "capture");
+  // 2 sensors x 2 repeats x 1 press until capture; the file's own program on the 4-sensor
+  // bench: 4 x 10.
+  EXPECT_EQ(captures_planned(back, 4), 4);
+  EXPECT_EQ(captures_planned(program, 4), 40);
   // The original is untouched (the catalog keeps it for the next run).
   EXPECT_EQ(program[0]["for_each_sensor"][0]["repeat"]["times"].as<int>(), 10);
 }

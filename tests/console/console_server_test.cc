@@ -287,6 +287,8 @@ TEST_F(ConsoleServerTest, AShortFingerprintProgramEndsWithItsCapturesAndItsRepor
   const json overrides = json::parse(start->body)["overrides"];
   ASSERT_EQ(overrides.size(), 2u);
   EXPECT_EQ(overrides[0], "task.fingerprint.force_N=6");
+  // One sensor, one repeat of one press until capture.
+  EXPECT_EQ(json::parse(start->body)["captures_planned"], 1);
   const auto events = read_events(std::chrono::seconds(240), [](const auto& ev) {
     for (const auto& [type, data] : ev) {
       if (type == "state" && data["state"] == "ended") return true;
