@@ -99,6 +99,23 @@ std::vector<std::string> image_choices(const fs::path& scenarios_dir) {
   return out;
 }
 
+// A number an operator sets, in [min, max] (or [min, max) when max_exclusive), through `key`.
+ParamSpec number_param(std::string name, std::string label, std::string unit, double min,
+                       double max, double value, std::string key, std::string note = "",
+                       bool max_exclusive = false) {
+  ParamSpec p;
+  p.name = std::move(name);
+  p.label = std::move(label);
+  p.unit = std::move(unit);
+  p.min = min;
+  p.max = max;
+  p.max_exclusive = max_exclusive;
+  p.default_value = value;
+  p.set_key = std::move(key);
+  p.note = std::move(note);
+  return p;
+}
+
 ScenarioInfo describe(const fs::path& file) {
   ScenarioInfo info;
   info.id = file.stem().string();
@@ -139,19 +156,9 @@ ScenarioInfo describe(const fs::path& file) {
     std::vector<std::string> sensors;
     bool for_each = false;
     walk_program(info.program, info.bench, repeats, sensors, for_each, true);
-    ParamSpec force{"force_N",
-                    "Force",
-                    "number",
-                    "N",
-                    0.01,
-                    s.safety.max_tool_force_N,
-                    true,
-                    s.task.fingerprint.force_N,
-                    {},
-                    true,
-                    "task.fingerprint.force_N",
-                    limit_note};
-    info.params.push_back(force);
+    info.params.push_back(number_param("force_N", "Force", "N", 0.01, s.safety.max_tool_force_N,
+                                       s.task.fingerprint.force_N, "task.fingerprint.force_N",
+                                       limit_note, true));
     ParamSpec order{"sensor_order",
                     "Sensors, in test order",
                     "sensors",
@@ -167,86 +174,36 @@ ScenarioInfo describe(const fs::path& file) {
                              : "this program names its sensors step by step"};
     info.params.push_back(order);
     if (!repeats.empty()) {
-      ParamSpec rep{
-          "repeats", "Presses per sensor (repeat count)",
-          "integer", "",
-          1,         1000,
-          false,     *std::max_element(repeats.begin(), repeats.end()),
-          {},        true,
-          "",        fmt::format("every repeat of the program (now {})", fmt::join(repeats, ", "))};
+      ParamSpec rep = number_param(
+          "repeats", "Presses per sensor (repeat count)", "", 1, 1000,
+          *std::max_element(repeats.begin(), repeats.end()), "",
+          fmt::format("every repeat of the program (now {})", fmt::join(repeats, ", ")));
+      rep.kind = "integer";
       info.params.push_back(rep);
     }
   } else if (s.task.type == "force_control") {
-    info.params.push_back({"force_N",
-                           "Force reference (high level)",
-                           "number",
-                           "N",
-                           0.0,
-                           s.safety.max_tool_force_N,
-                           true,
-                           s.task.force.reference.high_N,
-                           {},
-                           true,
-                           "task.force.reference.high_N",
-                           limit_note});
+    info.params.push_back(number_param("force_N", "Force reference (high level)", "N", 0.0,
+                                       s.safety.max_tool_force_N, s.task.force.reference.high_N,
+                                       "task.force.reference.high_N", limit_note, true));
   } else if (s.task.type == "draw_image") {
     info.params.push_back({"image", "Image", "choice", "", 0, 0, false, s.task.image.path,
                            image_choices(file.parent_path()), true, "task.image.path",
                            "a picture in the scenarios folder's images/"});
-    info.params.push_back({"width_m",
-                           "Width on the paper",
-                           "number",
-                           "m",
-                           0.005,
-                           std::min(0.5, s.paper.size_m[0]),
-                           false,
-                           s.task.image.width_m,
-                           {},
-                           true,
-                           "task.image.width_m",
-                           "the height follows the image's aspect"});
+    info.params.push_back(number_param(
+        "width_m", "Width on the paper", "m", 0.005, std::min(0.5, s.paper.size_m[0]),
+        s.task.image.width_m, "task.image.width_m", "the height follows the image's aspect"));
     info.drawing = {{"image", s.task.image.path},
                     {"width_m", s.task.image.width_m},
                     {"paper_size_m", s.paper.size_m}};
   } else if (s.task.type == "draw_square") {
-    info.params.push_back({"side_m",
-                           "Side of the square",
-                           "number",
-                           "m",
-                           0.001,
-                           0.2,
-                           false,
-                           s.task.square.side_m,
-                           {},
-                           true,
-                           "task.square.side_m",
-                           ""});
+    info.params.push_back(number_param("side_m", "Side of the square", "m", 0.001, 0.2,
+                                       s.task.square.side_m, "task.square.side_m"));
   } else if (s.task.type == "parallel_lines") {
-    info.params.push_back({"length_m",
-                           "Line length",
-                           "number",
-                           "m",
-                           0.001,
-                           0.3,
-                           false,
-                           s.task.lines.length_m,
-                           {},
-                           true,
-                           "task.lines.length_m",
-                           ""});
+    info.params.push_back(number_param("length_m", "Line length", "m", 0.001, 0.3,
+                                       s.task.lines.length_m, "task.lines.length_m"));
   } else if (s.task.type == "hold") {
-    info.params.push_back({"hold_s",
-                           "Hold",
-                           "number",
-                           "s",
-                           0.0,
-                           3600.0,
-                           false,
-                           s.task.hold_s,
-                           {},
-                           true,
-                           "task.hold_s",
-                           ""});
+    info.params.push_back(
+        number_param("hold_s", "Hold", "s", 0.0, 3600.0, s.task.hold_s, "task.hold_s"));
   }
   if (s.cell == "ur5_draw") {
     if (info.drawing.is_null()) info.drawing = {{"paper_size_m", s.paper.size_m}};
