@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/backends_command.h"
+#include "app/console_command.h"
 #include "app/force_study_command.h"
 #include "app/run_command.h"
 #include "app/sweep_command.h"
@@ -174,6 +175,20 @@ int main(int argc, char** argv) {
       "Example: testbed virtual sensor --constant 2.5 & testbed run "
       "scenarios/irb120_force_step.yaml --set devices.plate.backend=serial --set "
       "devices.plate.serial.port=/dev/pts/N");
+  testbed::console::ConsoleOptions console_options;
+  CLI::App* console_cmd = cli.add_subcommand(
+      "console", "The operator's web page: the rig, the scenarios, Start/Stop, live force");
+  console_cmd->add_option("--host", console_options.host, "Address to serve on (127.0.0.1)");
+  console_cmd->add_option("--port", console_options.port, "Port (0: a free one; default 8080)");
+  console_cmd->add_option("--scenarios", console_options.scenarios_dir, "Scenarios folder")
+      ->check(CLI::ExistingDirectory);
+  console_cmd->add_option("--runs", console_options.runs_dir,
+                          "Where runs go (default renders/console)");
+  console_cmd->add_flag("--allow-remote", console_options.allow_remote,
+                        "Allow a --host other than loopback (anyone with the token can move the "
+                        "robot)");
+  console_cmd->footer(
+      "Example: testbed console   (prints the page's URL with its token; open it in a browser)");
 
   CLI::App* backends_cmd = cli.add_subcommand(
       "backends", "List the HAL backends a scenario's devices can use, with their keys");
@@ -210,6 +225,7 @@ int main(int argc, char** argv) {
   if (*compare_cmd) return compare_command(compare_dirs, compare_out);
   if (*study_cmd) return force_study_command(study);
   if (*backends_cmd) return backends_command();
+  if (*console_cmd) return console_command(console_options);
   if (*virtual_ur_cmd) return virtual_ur_command(vur);
   if (*virtual_sensor_cmd) return virtual_sensor_command(vsensor);
   if (*schema_cmd) {

@@ -50,3 +50,13 @@ foreach(target arduino_fuzzer optoforce_fuzzer)
   target_compile_options(${target} PRIVATE ${fuzz_flags})
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()
+# The console's wire input (console/): POST /api/run's body and the run-folder CSV tailer.
+add_executable(console_request_fuzzer console_request_fuzzer.cc
+               ${PROJECT_SOURCE_DIR}/console/run_request.cc
+               ${PROJECT_SOURCE_DIR}/console/scenario_catalog.cc
+               ${PROJECT_SOURCE_DIR}/console/csv_tail.cc
+               ${PROJECT_SOURCE_DIR}/scenario/loader.cc ${PROJECT_SOURCE_DIR}/scenario/yaml_reader.cc)
+target_include_directories(console_request_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(console_request_fuzzer PRIVATE ${fuzz_flags})
+target_link_options(console_request_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(console_request_fuzzer PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
