@@ -10,9 +10,14 @@ RenderObserver::RenderObserver(const sim::World& world, const scenario::RenderCo
                                const std::filesystem::path& out_dir, const tasks::InkRecorder* ink,
                                double pen_width_m)
     : config_(config),
-      renderer_(world.model(), config.width_px, config.height_px),
+      renderer_(world.model(), config.width_px, config.height_px, 20000,
+                render::RenderQuality{config.shadows, config.reflections,
+                                      config.shadow_size_px > 0 ? config.shadow_size_px : -1,
+                                      config.msaa_samples}),
       // PNG stills are written here at their own rate, not by the recorder at the video rate.
       recorder_(out_dir, config.cameras, config.fps, config.width_px, config.height_px, false),
+      writer_(recorder_, [](const std::filesystem::path& file,
+                            const cv::Mat& image) { outputs::write_png(file, image); }),
       ink_(ink),
       pen_width_m_(pen_width_m),
       frames_dir_(out_dir / "frames") {
@@ -56,18 +61,19 @@ void RenderObserver::on_tick(const sim::World& world) {
   // PNG still k is due at k / png_fps seconds; it reuses the video frame rendered now.
   const bool png_due = config_.png_frames && world.time_s() + 1e-9 >= png_frames_ / config_.png_fps;
   for (const auto& camera : config_.cameras) {
-    const cv::Mat frame = renderer_.render(world.data(), camera, segments_W_);
-    recorder_.add_frame(camera, frame);
-    if (png_due) {
-      outputs::write_png(frames_dir_ / camera / fmt::format("frame_{:06d}.png", png_frames_),
-                         frame);
-    }
+    // render() returns a new image each time: the writer owns it from here.
+    writer_.add(camera, renderer_.render(world.data(), camera, segments_W_),
+                png_due ? frames_dir_ / camera / fmt::format("frame_{:06d}.png", png_frames_)
+                        : std::filesystem::path{});
   }
   if (png_due) ++png_frames_;
   ++frames_;
 }
 
-void RenderObserver::close() { recorder_.close(); }
+void RenderObserver::close() {
+  writer_.close();  // every queued frame written (rethrows a failed write)
+  recorder_.close();
+}
 
 std::filesystem::path RenderObserver::video_path(const std::string& camera) const {
   return recorder_.video_path(camera);

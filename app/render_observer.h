@@ -3,11 +3,13 @@
 // scenario, in sim time), renders every camera with the ink drawn so far and hands the frames
 // to the video recorder (MP4 + PNG frames). Sim only: it reads the MuJoCo world. The ink goes
 // into the paper's texture when the model has one (new samples painted once, so a frame costs
-// the same at any ink length), else it is redrawn as decor geoms every frame.
+// the same at any ink length), else it is redrawn as decor geoms every frame. Encoding (H.264,
+// PNG) runs on the frame writer's thread, so the loop only renders and reads back.
 #include <filesystem>
 #include <memory>
 #include <vector>
 
+#include "render/async_frame_writer.h"
 #include "render/offscreen_renderer.h"
 #include "render/video_recorder.h"
 #include "scenario/scenario.h"
@@ -27,6 +29,9 @@ class RenderObserver {
   int png_frames() const { return png_frames_; }
   const std::vector<std::string>& cameras() const { return config_.cameras; }
   std::filesystem::path video_path(const std::string& camera) const;
+  // How often the loop waited for the frame writer (0: encoding kept up), and its deepest queue.
+  std::uint64_t writer_waits() const { return writer_.waits(); }
+  std::size_t writer_max_depth() const { return writer_.max_depth(); }
 
  private:
   void update_ink_segments(const sim::World& world);
@@ -34,6 +39,8 @@ class RenderObserver {
   scenario::RenderConfig config_;
   render::OffscreenRenderer renderer_;
   render::VideoRecorder recorder_;
+  // After the recorder: destroyed first, so its thread has finished with the recorder.
+  render::AsyncFrameWriter writer_;
   const tasks::InkRecorder* ink_;
   double pen_width_m_;
   // All ink so far, for a renderer without an ink texture (drawn as geoms every frame).

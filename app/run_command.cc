@@ -263,14 +263,26 @@ int run_command(const RunRequest& request) {
   }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  if (renderer) renderer->close();
+  std::string render_error;
+  if (renderer) {
+    try {
+      renderer->close();  // the frame writer's queue written out, the videos finalised
+    } catch (const std::exception& e) {
+      render_error = e.what();  // the run's log and metrics are still written below
+      fmt::print(stderr, "error: renderer: {}\n", render_error);
+    }
+  }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (renderer) {
     metrics["render"] = {{"cameras", renderer->cameras()},
                          {"video_frames_per_camera", renderer->frames()},
                          {"png_stills_per_camera", renderer->png_frames()},
-                         {"fps", s.outputs.render.fps}};
+                         {"fps", s.outputs.render.fps},
+                         // 0 waits: encoding kept up with the loop's renders
+                         {"frame_writer_waits", renderer->writer_waits()},
+                         {"frame_writer_max_queue", renderer->writer_max_depth()}};
+    if (!render_error.empty()) metrics["render"]["error"] = render_error;
   }
   write_text(out_dir / "metrics.json", metrics.dump(2) + "\n");
   if (drawing) {

@@ -12,7 +12,12 @@
 #include <string>
 #include <vector>
 
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+
+#include "render/async_frame_writer.h"
 #include "render/offscreen_renderer.h"
+#include "render/video_recorder.h"
 
 namespace {
 
@@ -256,6 +261,83 @@ BENCHMARK(BM_InkFrame)
     ->MinTime(2.0)
     ->Unit(benchmark::kMillisecond)
     ->UseManualTime();
+
+// The UR5 drawing cell's overview camera at 640x480, at each render quality a scenario can pick
+// (outputs.render: shadows, shadow_size_px, msaa_samples): 0 the models' look (shadows with a
+// 4096 px map, 4x MSAA), 1 no shadows, 2 a 1024 px shadow map, 3 no MSAA, 4 neither shadows
+// nor MSAA. Frames per second against variant 0 in the same run is the figure.
+void BM_RenderUr5Cell(benchmark::State& state) {
+  char error[1000] = "";
+  mjModel* m = mj_loadXML((std::string(TESTBED_MODELS_DIR) + "/ur5_draw.xml").c_str(), nullptr,
+                          error, sizeof(error));
+  if (!m) {
+    state.SkipWithError(error);
+    return;
+  }
+  mjData* d = mj_makeData(m);
+  mj_resetDataKeyframe(m, d, mj_name2id(m, mjOBJ_KEY, "home"));
+  mj_forward(m, d);
+  testbed::render::RenderQuality quality;
+  switch (state.range(0)) {
+    case 1:
+      quality.shadows = false;
+      break;
+    case 2:
+      quality.shadow_size_px = 1024;
+      break;
+    case 3:
+      quality.msaa_samples = 0;
+      break;
+    case 4:
+      quality.shadows = false;
+      quality.msaa_samples = 0;
+      break;
+    default:
+      break;
+  }
+  {
+    OffscreenRenderer renderer(m, kWidth, kHeight, 100, quality);
+    for (auto _ : state) {
+      cv::Mat img = renderer.render(d, "overview");
+      benchmark::DoNotOptimize(img.data);
+    }
+  }
+  set_fps(state);
+  mj_deleteData(d);
+  mj_deleteModel(m);
+}
+BENCHMARK(BM_RenderUr5Cell)
+    ->ArgName("quality")
+    ->DenseRange(0, 4)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// What the frame writer's thread does per frame: H.264 (the video's every frame) and a PNG
+// still (the report's, 5 per second of sim by default), on a rendered 640x480 frame.
+cv::Mat Ur5Frame() {
+  Scene scene;
+  OffscreenRenderer renderer(scene.model, kWidth, kHeight);
+  return renderer.render(scene.data, "top");
+}
+void BM_EncodeH264Frame(benchmark::State& state) {
+  const cv::Mat frame = Ur5Frame();
+  const auto dir = std::filesystem::temp_directory_path() / "testbed_bench_encode";
+  {
+    testbed::render::VideoRecorder recorder(dir, {"cam"}, 30.0, kWidth, kHeight, false);
+    for (auto _ : state) recorder.add_frame("cam", frame);
+  }
+  std::filesystem::remove_all(dir);
+  set_fps(state);
+}
+BENCHMARK(BM_EncodeH264Frame)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_WritePngStill(benchmark::State& state) {
+  const cv::Mat frame = Ur5Frame();
+  const auto file = std::filesystem::temp_directory_path() / "testbed_bench_still.png";
+  for (auto _ : state) cv::imwrite(file.string(), frame);
+  std::filesystem::remove(file);
+  set_fps(state);
+}
+BENCHMARK(BM_WritePngStill)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -6,6 +6,7 @@ add_library(testbed_render STATIC
   offscreen_renderer.cc
   paper_ink_texture.cc
   video_recorder.cc
+  async_frame_writer.cc
 )
 target_include_directories(testbed_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_render

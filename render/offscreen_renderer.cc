@@ -14,7 +14,7 @@
 namespace testbed::render {
 
 OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width_px, int height_px,
-                                     int max_extra_geoms)
+                                     int max_extra_geoms, const RenderQuality& quality)
     : model_(model), width_(width_px), height_(height_px) {
   if (model == nullptr) {
     throw std::runtime_error("OffscreenRenderer: model is null");
@@ -22,6 +22,12 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width_px, int hei
   if (width_px <= 0 || height_px <= 0) {
     throw std::runtime_error(
         fmt::format("OffscreenRenderer: size must be positive, got {}x{}", width_px, height_px));
+  }
+  if (quality.shadow_size_px == 0 || quality.shadow_size_px < -1 || quality.msaa_samples < -1) {
+    throw std::runtime_error(fmt::format(
+        "OffscreenRenderer: shadow_size_px must be > 0 (or -1: the model's) and msaa_samples >= 0 "
+        "(or -1), got {} and {}",
+        quality.shadow_size_px, quality.msaa_samples));
   }
   if (max_extra_geoms < 0) {
     throw std::runtime_error(
@@ -46,7 +52,19 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width_px, int hei
   mjv_defaultCamera(&camera_);
   mjr_defaultContext(&context_);
   mjv_makeScene(model_, &scene_, model_->ngeom + max_extra_geoms);
-  mjr_makeContext(model_, &context_, mjFONTSCALE_150);
+  scene_.flags[mjRND_SHADOW] = quality.shadows ? 1 : 0;
+  scene_.flags[mjRND_REFLECTION] = quality.reflections ? 1 : 0;
+  if (quality.shadow_size_px > 0 || quality.msaa_samples >= 0) {
+    // mjr_makeContext sizes the shadow map and the multisampled buffer from the model's
+    // <quality>: give it a copy that says otherwise (it keeps no pointer to the model).
+    mjModel* sized = mj_copyModel(nullptr, model_);
+    if (quality.shadow_size_px > 0) sized->vis.quality.shadowsize = quality.shadow_size_px;
+    if (quality.msaa_samples >= 0) sized->vis.quality.offsamples = quality.msaa_samples;
+    mjr_makeContext(sized, &context_, mjFONTSCALE_150);
+    mj_deleteModel(sized);
+  } else {
+    mjr_makeContext(model_, &context_, mjFONTSCALE_150);
+  }
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   // mjr_setBuffer silently falls back to the window buffer when the offscreen FBO could not be
   // created, which would read back the wrong (tiny OSMesa) buffer.

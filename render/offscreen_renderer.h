@@ -15,6 +15,15 @@
 
 namespace testbed::render {
 
+// What a frame costs against how it looks (llvmpipe renders the shadow map like any other pixel:
+// a 4096 px map is 16.7 M texels per light per frame). The defaults keep the model's look.
+struct RenderQuality {
+  bool shadows = true;
+  bool reflections = true;
+  int shadow_size_px = -1;  // the shadow map's side; -1: the model's <quality shadowsize>
+  int msaa_samples = -1;    // offscreen multisampling; -1: the model's <quality offsamples>
+};
+
 // Renders MuJoCo camera views offscreen into OpenCV images, optionally with pen ink on top.
 //
 // Two ways to show ink. When the model has a geom "paper" with a 2D texture (PaperInkTexture),
@@ -30,7 +39,8 @@ class OffscreenRenderer {
   // width_px x height_px must fit in the model's <visual><global offwidth=.. offheight=..>
   // (MuJoCo's offscreen buffer is allocated at that size). max_extra_geoms is the scene room left
   // for decor and ink beyond the model's own geoms. Throws std::runtime_error on any failure.
-  OffscreenRenderer(const mjModel* model, int width_px, int height_px, int max_extra_geoms = 20000);
+  OffscreenRenderer(const mjModel* model, int width_px, int height_px, int max_extra_geoms = 20000,
+                    const RenderQuality& quality = {});
   ~OffscreenRenderer();
 
   OffscreenRenderer(const OffscreenRenderer&) = delete;

@@ -640,6 +640,12 @@ struct RenderConfig {
   std::vector<std::string> cameras = {"overview", "tool_closeup"};
   bool png_frames = true;
   double png_fps = 5.0;  // PNG stills for reports; the MP4 has every frame
+  // Speed against looks (the defaults are the models' look): llvmpipe draws the shadow map at
+  // shadow_size_px squared per light every frame, and msaa_samples multiplies the pixels.
+  bool shadows = true;
+  bool reflections = true;
+  int shadow_size_px = 0;  // 0: the model's <quality shadowsize> (4096 in both cells)
+  int msaa_samples = 4;    // MuJoCo's default offscreen multisampling
   template <class V>
   void visit(V& v) {
     v.field("enabled", enabled);
@@ -649,6 +655,10 @@ struct RenderConfig {
     v.field("cameras", cameras);
     v.field("png_frames", png_frames);
     v.field("png_fps", png_fps, checks::in_range(0.01, 240.0));
+    v.field("shadows", shadows);
+    v.field("reflections", reflections);
+    v.field("shadow_size_px", shadow_size_px, checks::int_in_range(0, 16384));
+    v.field("msaa_samples", msaa_samples, checks::int_in_range(0, 16));
   }
 };
 

@@ -197,5 +197,35 @@ TEST_F(OffscreenRendererTest, TwoRenderersCoexist) {
   EXPECT_EQ(cv::norm(a, a2, cv::NORM_INF), 0.0);
 }
 
+// outputs.render's speed options do what they say: without shadows the floor under a lifted box
+// is brighter (the shadow is gone), without MSAA only edge pixels change, and a bad value is
+// refused by name.
+TEST_F(OffscreenRendererTest, QualityOptionsChangeTheFrameAsTheySay) {
+  data_->qpos[2] = 0.3;  // the box's free joint: lifted, so its shadow falls on the floor
+  mj_forward(model_.get(), data_.get());
+  OffscreenRenderer looks(model_.get(), kWidth, kHeight);
+  OffscreenRenderer no_shadows(model_.get(), kWidth, kHeight, 100, RenderQuality{false});
+  OffscreenRenderer no_msaa(model_.get(), kWidth, kHeight, 100, RenderQuality{true, true, -1, 0});
+  const cv::Mat a = looks.render(data_.get(), "side");
+  const cv::Mat b = no_shadows.render(data_.get(), "side");
+  const cv::Mat c = no_msaa.render(data_.get(), "side");
+  dump("quality_default", a);
+  dump("quality_no_shadows", b);
+  dump("quality_no_msaa", c);
+  cv::Mat ga, gb;
+  cv::cvtColor(a, ga, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(b, gb, cv::COLOR_BGR2GRAY);
+  // Pixels the shadow darkened: brighter without shadows, none darker.
+  EXPECT_GT(cv::countNonZero(gb > ga + 20), 150);  // the shadow: about 300 px at 320x240
+  EXPECT_EQ(cv::countNonZero(ga > gb + 20), 0);
+  const double edges = changed_fraction(a, c);
+  EXPECT_GT(edges, 0.0) << "4x MSAA and none gave the same frame";
+  EXPECT_LT(edges, 0.05) << "without MSAA more than the edges changed";
+  const std::string error = error_of([&] {
+    OffscreenRenderer bad(model_.get(), kWidth, kHeight, 100, RenderQuality{true, true, 0});
+  });
+  EXPECT_NE(error.find("shadow_size_px"), std::string::npos) << error;
+}
+
 }  // namespace
 }  // namespace testbed::render
