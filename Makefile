@@ -13,6 +13,8 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
 # Seconds per fuzz target in `make check` (CI); run longer locally with `make fuzz FUZZ_SECONDS=600`.
 FUZZ_SECONDS ?= 30
+# Seconds of the ABB EGM loop benchmark in `make bench` (60 for the issue's full minute).
+ABB_BENCH_SECONDS ?= 20
 export FUZZ_SECONDS
 
 .PHONY: all deps deps-test configure configure-test build demo force-study test test-unit check \
@@ -91,6 +93,7 @@ bench: build
 	./$(BUILD)/bench/sysid_bench
 	./$(BUILD)/bench/realtime_loop_bench 10
 	bash bench/ur_loop_bench.sh ./$(BUILD)/testbed 60
+	bash bench/abb_loop_bench.sh ./$(BUILD)/testbed $(ABB_BENCH_SECONDS)
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) build-fuzz

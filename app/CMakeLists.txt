@@ -14,6 +14,9 @@ target_sources(testbed_app PRIVATE sweep_command.cc)
 # `testbed virtual ur` (virtual/ur does the work).
 target_sources(testbed_app PRIVATE virtual_command.cc)
 target_link_libraries(testbed_app PRIVATE testbed_virtual_ur)
+# `testbed virtual abb` (virtual/abb does the work).
+target_sources(testbed_app PRIVATE virtual_abb_command.cc)
+target_link_libraries(testbed_app PRIVATE testbed_virtual_abb)
 
 add_executable(testbed main.cc)
 target_compile_definitions(testbed PRIVATE TESTBED_VERSION="${PROJECT_VERSION}")

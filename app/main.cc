@@ -6,6 +6,7 @@
 #include "app/force_study_command.h"
 #include "app/run_command.h"
 #include "app/sweep_command.h"
+#include "app/virtual_abb_command.h"
 #include "app/virtual_command.h"
 #include "scenario/json_schema.h"
 #include "sweep/sweep_file.h"
@@ -147,6 +148,32 @@ int main(int argc, char** argv) {
       "Example: testbed virtual ur & testbed run scenarios/ur5_lines_ik.yaml --set "
       "devices.arm.backend=ur --set devices.arm.ur.host=127.0.0.1");
 
+  VirtualAbbRequest vabb;
+  CLI::App* virtual_abb_cmd = virtual_cmd->add_subcommand(
+      "abb", "The IRB120 cell as an ABB IRC5: Robot Web Services 1.0 and EGM (joint mode)");
+  virtual_abb_cmd->add_option("--host", vabb.host, "Address to serve on (default 127.0.0.1)");
+  virtual_abb_cmd->add_option("--rws-port", vabb.rws_port, "RWS (HTTP) port (0: a free one)");
+  virtual_abb_cmd->add_option("--egm-port", vabb.pc_port,
+                              "The PC's EGM UDP port: where EgmRobot goes (default 6510)");
+  virtual_abb_cmd->add_option("--pc-host", vabb.pc_host, "The PC's address (default 127.0.0.1)");
+  virtual_abb_cmd->add_option("--robot-egm-port", vabb.egm_port,
+                              "The controller's own UDP port (default 0: a free one)");
+  virtual_abb_cmd->add_option("--sample-rate-ms", vabb.sample_rate_ms,
+                              "EGM sample period until RWS sets egm_sample_ms (default 4)");
+  virtual_abb_cmd->add_option("--out", vabb.out_dir, "Run folder (log.csv, controller_log.txt)");
+  virtual_abb_cmd->add_option("--scenario", vabb.scenario_file, "The cell's scenario file");
+  virtual_abb_cmd->add_option("--set", vabb.overrides, "key.path=value, as for run");
+  virtual_abb_cmd->add_option("--fault", vabb.faults,
+                              "KIND@SECONDS[:ARG] after RAPID starts: drop@2:50, delay@2:0.05, "
+                              "silence@3, motors_off@3, rapid_stop@3, garbage@0");
+  virtual_abb_cmd->add_option("--user", vabb.user, "RWS user (default \"Default User\")");
+  virtual_abb_cmd->add_option("--password", vabb.password, "RWS password (default robotics)");
+  virtual_abb_cmd->add_option("--duration", vabb.duration_s, "Seconds to serve (0: until Ctrl-C)");
+  virtual_abb_cmd->footer(
+      "Example: testbed virtual abb --rws-port 8080 & testbed run scenarios/irb120_force_step.yaml "
+      "--set devices.arm.backend=abb --set devices.arm.abb.host=127.0.0.1 --set "
+      "devices.arm.abb.rws_port=8080 ... (README, The abb backend)");
+
   CLI::App* backends_cmd = cli.add_subcommand(
       "backends", "List the HAL backends a scenario's devices can use, with their keys");
   backends_cmd->footer(
@@ -183,6 +210,7 @@ int main(int argc, char** argv) {
   if (*study_cmd) return force_study_command(study);
   if (*backends_cmd) return backends_command();
   if (*virtual_ur_cmd) return virtual_ur_command(vur);
+  if (*virtual_abb_cmd) return virtual_abb_command(vabb);
   if (*schema_cmd) {
     fmt::print("{}", testbed::scenario::scenario_json_schema());
     return 0;

@@ -40,3 +40,24 @@ target_include_directories(rtde_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(rtde_fuzzer PRIVATE ${fuzz_flags})
 target_link_options(rtde_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(rtde_fuzzer PRIVATE fmt::fmt)
+# ABB: EGM datagrams (the project's egm.proto compiled here too, so the generated parser gets
+# the fuzzer's instrumentation) and Robot Web Services (reply parsers, forms, digest headers,
+# the virtual controller's RWS logic).
+find_package(Protobuf REQUIRED)
+protobuf_generate(LANGUAGE cpp OUT_VAR egm_fuzz_pb
+                  PROTOS ${PROJECT_SOURCE_DIR}/hal/protocols/egm/egm.proto
+                  PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
+add_executable(egm_fuzzer egm_fuzzer.cc ${PROJECT_SOURCE_DIR}/hal/protocols/egm/egm_codec.cc
+                          ${egm_fuzz_pb})
+target_include_directories(egm_fuzzer PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(egm_fuzzer PRIVATE protobuf::libprotobuf-lite fmt::fmt)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+add_executable(rws_fuzzer rws_fuzzer.cc ${PROJECT_SOURCE_DIR}/hal/protocols/rws/rws_codec.cc
+                          ${PROJECT_SOURCE_DIR}/hal/protocols/rws/digest.cc
+                          ${PROJECT_SOURCE_DIR}/virtual/abb/rws_logic.cc)
+target_include_directories(rws_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(rws_fuzzer PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto fmt::fmt)
+foreach(target egm_fuzzer rws_fuzzer)
+  target_compile_options(${target} PRIVATE ${fuzz_flags})
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()

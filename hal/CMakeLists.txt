@@ -19,6 +19,7 @@ target_link_libraries(testbed_hal_sim PUBLIC testbed_hal testbed_sim testbed_sen
 # The backend registry: scenario device names -> backends, one rig from devices of several.
 add_library(testbed_hal_backends STATIC backends/backend_registry.cc)
 target_link_libraries(testbed_hal_backends PUBLIC testbed_hal testbed_hal_sim testbed_hal_mock testbed_hal_ur
+                                                  testbed_hal_abb
                                                   testbed_scenario PRIVATE fmt::fmt testbed_warnings)
 
 # Fingerprint sensors through a vendor's capture tool run as an external program.
@@ -36,3 +37,4 @@ add_subdirectory(protocols/primary)
 add_subdirectory(protocols/egm)
 add_subdirectory(protocols/rws)
 add_subdirectory(ur)
+add_subdirectory(abb)

@@ -91,6 +91,37 @@ struct UrBackendConfig {
   }
 };
 
+// Backend `abb`: an ABB IRC5 (RobotWare 6) with an IRB120 over Robot Web Services 1.0 and EGM
+// in joint mode, running the project's RAPID module (hal/abb/rapid/TestbedEGM.mod); or `testbed virtual
+// abb`. The arm's section; `devices.tool_force.backend: abb` (or wrist) reads the robot's force
+// sensor through EGM's measuredForce (needs the Force Control option).
+struct AbbBackendConfig {
+  std::string host;     // the controller's address (empty: not set; required)
+  int rws_port = 80;    // Robot Web Services (HTTP)
+  int egm_port = 6510;  // this PC's UDP port: the UdpUc device's remote port on the controller
+  std::string user = "Default User";
+  std::string password = "robotics";
+  std::string rapid_task = "T_ROB1";
+  std::string rapid_module = "TestbedEGM";
+  double connect_timeout_s = 5.0;  // each RWS call, and the first EgmRobot after RAPID starts
+  double egm_watchdog_s = 0.5;     // no EgmRobot this long while running: stop (exit 4)
+  // The robot's side (EGMSetupUC \CommTimeout): no EgmSensor this long and RAPID stops.
+  double comm_timeout_s = 1.0;
+  template <class V>
+  void visit(V& v) {
+    v.field("host", host);
+    v.field("rws_port", rws_port, checks::int_in_range(1, 65535));
+    v.field("egm_port", egm_port, checks::int_in_range(1, 65535));
+    v.field("user", user);
+    v.field("password", password);
+    v.field("rapid_task", rapid_task);
+    v.field("rapid_module", rapid_module);
+    v.field("connect_timeout_s", connect_timeout_s, checks::in_range(0.05, 60.0));
+    v.field("egm_watchdog_s", egm_watchdog_s, checks::in_range(0.004, 60.0));
+    v.field("comm_timeout_s", comm_timeout_s, checks::in_range(0.01, 60.0));
+  }
+};
+
 // Backend `command` (fingerprint sensors): a vendor capture tool run as an external program,
 // `program args... --sensor <id> --out <file.png|pgm>`, which exits 0 once it wrote the image.
 struct CommandBackendConfig {
@@ -113,13 +144,15 @@ struct DeviceConfig {
   MockBackendConfig mock;
   MockRtBackendConfig mock_rt;
   UrBackendConfig ur;
+  AbbBackendConfig abb;
   CommandBackendConfig command;
   template <class V>
   void visit(V& v) {
-    v.field("backend", backend, checks::one_of({"sim", "mock", "mock_rt", "ur", "command"}));
+    v.field("backend", backend, checks::one_of({"sim", "mock", "mock_rt", "ur", "abb", "command"}));
     v.field("mock", mock);
     v.field("mock_rt", mock_rt);
     v.field("ur", ur);
+    v.field("abb", abb);
     v.field("command", command);
   }
 };

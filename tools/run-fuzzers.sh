@@ -11,7 +11,7 @@ if [[ ! -f "$build/build.ninja" ]]; then
     -DTESTBED_FUZZ=ON -DTESTBED_BUILD_TESTS=OFF -DTESTBED_BUILD_BENCH=OFF > /dev/null
 fi
 targets=(scenario_fuzzer set_override_fuzzer sweep_file_fuzzer primary_fuzzer dashboard_fuzzer
-         rtde_fuzzer)
+         rtde_fuzzer egm_fuzzer rws_fuzzer)
 cmake --build "$build" --target "${targets[@]}"
 mkdir -p fuzz/regressions
 for t in "${targets[@]}"; do

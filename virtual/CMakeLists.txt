@@ -1,2 +1,3 @@
 # Virtual robot controllers: the simulated cell served on a real robot's own protocols.
 add_subdirectory(ur)
+add_subdirectory(abb)

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "hal/abb/abb_devices.h"
 #include "hal/command/command_fingerprint_sensor.h"
 #include "hal/mock/mock_backend.h"
 #include "hal/mock/streaming_mock.h"
@@ -63,6 +64,12 @@ const std::vector<Backend>& registry() {
        "the control rate, its dashboard and the script port: servoj streamed through the "
        "project's control program, the tool force from the controller's TCP force. UR5 cell.",
        true, true, false, [] { return scenario::to_yaml(scenario::UrBackendConfig{}); }, false},
+      {"abb",
+       "An ABB IRC5 with an IRB120 (RobotWare 6; or `testbed virtual abb`) over Robot Web "
+       "Services 1.0 (digest auth: motors on, the project's RAPID module started) and EGM in "
+       "joint mode (UDP, one EgmSensor per EgmRobot at the control rate); tool_force and wrist "
+       "from EGM's measuredForce (needs the Force Control option). IRB120 cell.",
+       true, true, false, [] { return scenario::to_yaml(scenario::AbbBackendConfig{}); }, false},
       {"command",
        "Fingerprint sensors only: a vendor's capture tool run as an external program, `program "
        "args... --sensor <id> --out <file.pgm>`, exit 0 once it wrote the image (8-bit binary "
@@ -103,6 +110,31 @@ void check_devices(const scenario::DevicesConfig& devices, const CellContext& ce
                                "192.168.1.10, or 127.0.0.1 for testbed virtual ur)");
     }
   }
+  if (arm_backend == "abb") {
+    if (cell.cell != "irb120_fingerprint") {
+      throw BackendConfigError("devices.arm.backend",
+                               fmt::format("the abb backend drives an ABB IRB120 over EGM; the {} "
+                                           "cell's arm is not one (use ur, sim or mock)",
+                                           cell.cell));
+    }
+    if (devices.arm.abb.host.empty()) {
+      throw BackendConfigError("devices.arm.abb.host",
+                               "the abb backend needs the controller's address "
+                               "(devices.arm.abb.host: 192.168.125.1, or 127.0.0.1 for testbed "
+                               "virtual abb)");
+    }
+    // EGM's sample rate is the loop's: a whole multiple of the controller's 4 ms motion cycle.
+    const double sample_ms = cell.control_period_s * 1e3;
+    const long whole_ms = std::lround(sample_ms);
+    if (std::abs(sample_ms - static_cast<double>(whole_ms)) > 1e-6 || whole_ms % 4 != 0 ||
+        whole_ms <= 0) {
+      throw BackendConfigError(
+          "control.rate_hz",
+          fmt::format("{:.6g} Hz: with the arm on abb the loop runs at EGM's sample rate, whose "
+                      "period is a multiple of 4 ms (250, 125, 83.33, 62.5, 50 Hz ...)",
+                      1.0 / cell.control_period_s));
+    }
+  }
   std::vector<std::string> names{"arm"};
   names.insert(names.end(), cell.force_sensors.begin(), cell.force_sensors.end());
   for (const char* optional : {"plate", "wrist"}) {
@@ -135,10 +167,30 @@ void check_devices(const scenario::DevicesConfig& devices, const CellContext& ce
     // A simulated sensor measures the simulated arm's contact: without the sim arm it would
     // measure nothing real.
     if (name != "arm" && c.backend == "sim" && arm_backend != "sim") {
+      // EGM's measuredForce exists only with the Force Control option: no silent follower, the
+      // user chooses.
+      const std::string choices =
+          arm_backend == "abb"
+              ? name == "plate" ? " (serial: a load cell on this PC's serial port; or mock)"
+                                : " (abb: the robot's force sensor through EGM's measuredForce, "
+                                  "which needs the Force Control option on the IRC5 and which "
+                                  "testbed virtual abb reports; serial: a sensor on this PC's "
+                                  "serial port; or mock)"
+              : "";
       throw BackendConfigError(
           key, fmt::format("a simulated {} needs the simulated arm (devices.arm.backend is '{}'): "
-                           "give this device a backend of its own",
-                           name, arm_backend));
+                           "give this device a backend of its own{}",
+                           name, arm_backend, choices));
+    }
+    if (name != "arm" && c.backend == "abb" && arm_backend != "abb") {
+      throw BackendConfigError(key, fmt::format("an abb {} is the ABB robot's force sensor (EGM "
+                                                "measuredForce): it needs devices.arm.backend: "
+                                                "abb (it is '{}')",
+                                                name, arm_backend));
+    }
+    if (name == "plate" && c.backend == "abb") {
+      throw BackendConfigError(key, "an ABB controller has no plate sensor: give the plate a "
+                                    "sensor of its own (serial, mock)");
     }
     if (name != "arm" && c.backend == "ur" && arm_backend != "ur") {
       throw BackendConfigError(key, fmt::format("a ur {} is the UR arm's TCP force: it needs "
@@ -168,6 +220,7 @@ AssembledRig assemble_rig(const scenario::DevicesConfig& devices, const CellCont
   std::shared_ptr<Clock> clock;
   std::shared_ptr<Arm> arm;
   std::shared_ptr<ur::UrConnection> ur_connection;
+  std::shared_ptr<abb::AbbConnection> abb_connection;
   if (arm_config.backend == "sim") {
     out.sim = std::make_shared<sim::SimBackend>(cell.sim_spec);
     clock = out.sim->clock();
@@ -198,6 +251,27 @@ AssembledRig assemble_rig(const scenario::DevicesConfig& devices, const CellCont
     clock = std::make_shared<RealTimeClock>(
         RealTimeClockOptions{cell.control_period_s, cell.watchdog_periods,
                              fmt::format("arm (ur {}:{})", c.host, c.rtde_port), signal});
+  } else if (arm_config.backend == "abb") {
+    const scenario::AbbBackendConfig& c = arm_config.abb;
+    auto signal = std::make_shared<PacketSignal>();
+    abb::AbbOptions options;
+    options.host = c.host;
+    options.rws_port = static_cast<std::uint16_t>(c.rws_port);
+    options.egm_port = static_cast<std::uint16_t>(c.egm_port);
+    options.user = c.user;
+    options.password = c.password;
+    options.rapid_task = c.rapid_task;
+    options.rapid_module = c.rapid_module;
+    options.control_rate_hz = 1.0 / cell.control_period_s;
+    options.connect_timeout_s = c.connect_timeout_s;
+    options.egm_watchdog_s = c.egm_watchdog_s;
+    options.comm_timeout_s = c.comm_timeout_s;
+    options.flange_pose = cell.flange_pose;
+    abb_connection = std::make_shared<abb::AbbConnection>("arm", options, signal);
+    arm = std::make_shared<abb::AbbArm>("arm", cell.arm_info, abb_connection);
+    clock = std::make_shared<RealTimeClock>(RealTimeClockOptions{
+        cell.control_period_s, cell.watchdog_periods,
+        fmt::format("arm (abb {}, EGM on UDP {})", c.host, c.egm_port), signal});
   } else {  // mock_rt
     auto signal = std::make_shared<PacketSignal>();
     arm = std::make_shared<mock::StreamingMockArm>(
@@ -211,6 +285,7 @@ AssembledRig assemble_rig(const scenario::DevicesConfig& devices, const CellCont
     const scenario::DeviceConfig& c = device_config(devices, name);
     if (c.backend == "sim") return out.sim->force_sensor(name);
     if (c.backend == "ur") return std::make_shared<ur::UrToolForce>(name, ur_connection);
+    if (c.backend == "abb") return std::make_shared<abb::AbbForceSensor>(name, abb_connection);
     if (c.backend == "mock") {
       auto s = std::make_shared<mock::MockForceSensor>(name, mock_sensor_info(name), clock);
       s->set_force(vec3(c.mock.force_N));

@@ -34,3 +34,12 @@ endif()
 if(TESTBED_SANITIZE)
   target_compile_definitions(ur_hil_test PRIVATE TESTBED_SANITIZED=1)
 endif()
+
+# The abb backend against `testbed virtual abb` on loopback (both child processes).
+testbed_add_test(NAME abb_hil_test SOURCES abb_backend_test.cc
+                 LIBS nlohmann_json::nlohmann_json testbed_net)
+target_compile_definitions(abb_hil_test PRIVATE TESTBED_BINARY="$<TARGET_FILE:testbed>")
+add_dependencies(abb_hil_test testbed)
+if(TESTBED_SANITIZE)
+  target_compile_definitions(abb_hil_test PRIVATE TESTBED_SANITIZED=1)
+endif()

@@ -4,3 +4,6 @@ testbed_add_test(NAME virtual_ur_dashboard_test SOURCES ur/dashboard_logic_test.
 # The virtual UR controller on loopback: hand-made bytes and the project's RTDE client.
 testbed_add_test(NAME virtual_ur_test SOURCES ur/virtual_ur_test.cc ur/motion_interpreter_test.cc
                  LIBS testbed_virtual_ur testbed_hal_ur testbed_app)
+# The virtual IRC5 on loopback: hand-made HTTP (digest computed by hand) and EGM datagrams.
+testbed_add_test(NAME virtual_abb_test SOURCES abb/virtual_abb_test.cc
+                 LIBS testbed_virtual_abb testbed_app)

@@ -4,7 +4,10 @@
 // the wire format, not against itself. And the datagrams the codec must refuse.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 
 #include "hal/protocols/egm/egm_codec.h"
 
@@ -166,6 +169,41 @@ TEST(EgmCodec, RefusesSensorMessagesWithoutJointTargets) {
   SensorMessage s;
   s.q_rad[2] = std::numeric_limits<double>::infinity();
   EXPECT_THROW(encode(s), EgmError);
+}
+
+// The fuzzer's seed corpus and any crash it found (fuzz/regressions/egm-*): decoded or refused
+// with an EgmError, nothing else; the seeds are real messages and decode.
+TEST(EgmCodec, TheFuzzCorpusDecodesOrIsRefusedCleanly) {
+  namespace fs = std::filesystem;
+  const fs::path root(TESTBED_SOURCE_DIR "/fuzz");
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(root / "corpus" / "egm")) files.push_back(e.path());
+  if (fs::exists(root / "regressions")) {
+    for (const auto& e : fs::directory_iterator(root / "regressions")) {
+      if (e.path().filename().string().starts_with("egm-")) files.push_back(e.path());
+    }
+  }
+  ASSERT_GE(files.size(), 3u);
+  int decoded = 0;
+  for (const fs::path& f : files) {
+    SCOPED_TRACE(f.string());
+    std::ifstream in(f, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    const Bytes b(text.begin(), text.end());
+    try {
+      decode_robot(b);
+      ++decoded;
+    } catch (const EgmError&) {
+    }
+    try {
+      decode_sensor(b);
+      ++decoded;
+    } catch (const EgmError&) {
+    }
+  }
+  EXPECT_GE(decoded, 3);
 }
 
 }  // namespace

@@ -1,0 +1,114 @@
+#include "app/virtual_abb_command.h"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <optional>
+#include <thread>
+
+#include "app/cell.h"
+#include "app/run_command.h"
+#include "hal/net/tcp.h"
+#include "scenario/scenario_error.h"
+#include "virtual/abb/virtual_abb_controller.h"
+
+namespace testbed::app {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void request_stop(int) { g_stop.store(true); }
+
+constexpr char kDefaultCell[] = "name: virtual_abb\ncell: irb120_fingerprint\n";
+
+}  // namespace
+
+int virtual_abb_command(const VirtualAbbRequest& request) {
+  namespace vabb = virtual_peer::abb;
+  vabb::VirtualAbbOptions options;
+  std::optional<scenario::LoadedScenario> loaded;
+  try {
+    loaded.emplace(request.scenario_file.empty()
+                       ? scenario::parse_scenario(kDefaultCell,
+                                                  "(virtual abb: cell irb120_fingerprint)",
+                                                  request.overrides)
+                       : scenario::load_scenario(request.scenario_file, request.overrides));
+    if (loaded->scenario.cell != "irb120_fingerprint") {
+      throw scenario::ScenarioError(loaded->sources.where("cell"), "cell",
+                                    "the virtual ABB controller serves the IRB120 cell "
+                                    "(irb120_fingerprint)");
+    }
+    for (const std::string& f : request.faults) options.faults.push_back(vabb::parse_fault(f));
+  } catch (const scenario::ScenarioError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "error: --fault {}\n", e.what());
+    return kExitBadInput;
+  }
+  const auto port_ok = [](int p, bool zero_ok) { return (zero_ok && p == 0) || (p > 0 && p < 65536); };
+  if (!port_ok(request.rws_port, true) || !port_ok(request.egm_port, true) ||
+      !port_ok(request.pc_port, false)) {
+    fmt::print(stderr, "error: ports are 1..65535 (--rws-port and the controller's UDP port may "
+                       "be 0: a free one)\n");
+    return kExitBadInput;
+  }
+  if (request.sample_rate_ms < 4 || request.sample_rate_ms % 4 != 0 ||
+      request.sample_rate_ms > 1000) {
+    fmt::print(stderr, "error: --sample-rate-ms {}: EGM's sample rate is a multiple of 4 ms\n",
+               request.sample_rate_ms);
+    return kExitBadInput;
+  }
+  if (!hal::net::is_loopback(request.host)) {
+    fmt::print(stderr,
+               "warning: serving on {} (not loopback): anyone on that network can move the "
+               "simulated arm\n",
+               request.host);
+  }
+  const Cell cell = make_cell(*loaded);
+  options.host = request.host;
+  options.rws_port = static_cast<std::uint16_t>(request.rws_port);
+  options.egm_port = static_cast<std::uint16_t>(request.egm_port);
+  options.pc_host = request.pc_host;
+  options.pc_port = static_cast<std::uint16_t>(request.pc_port);
+  options.sample_rate_ms = request.sample_rate_ms;
+  options.user = request.user;
+  options.password = request.password;
+  options.out_dir = request.out_dir;
+
+  std::unique_ptr<vabb::VirtualAbbController> controller;
+  try {
+    controller = std::make_unique<vabb::VirtualAbbController>(options, cell.sim_spec);
+    controller->start();
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: virtual abb: {}\n", e.what());
+    return kExitHardwareFault;
+  }
+  const vabb::VirtualAbbPorts p = controller->ports();
+  // One line a script can read the ports from (ports 0 pick free ones).
+  fmt::print("virtual abb: IRC5 RobotWare 6, IRB120, EGM every {} ms, on {}: rws {} egm-pc {} "
+             "egm-robot {}\n",
+             request.sample_rate_ms, request.host, p.rws, request.pc_port, p.egm);
+  std::fflush(stdout);
+
+  g_stop.store(false);
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  const auto start = std::chrono::steady_clock::now();
+  while (!g_stop.load()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (request.duration_s > 0.0 && elapsed >= request.duration_s) break;
+  }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  controller->stop();
+  fmt::print("virtual abb: stopped; {}; outputs in {}/\n", controller->status_line(),
+             request.out_dir);
+  return kExitOk;
+}
+
+}  // namespace testbed::app
