@@ -44,7 +44,7 @@ target_link_libraries(rtde_fuzzer PRIVATE fmt::fmt)
 # the fuzzer's instrumentation) and Robot Web Services (reply parsers, forms, digest headers,
 # the virtual controller's RWS logic).
 find_package(Protobuf REQUIRED)
-protobuf_generate(LANGUAGE cpp OUT_VAR egm_fuzz_pb
+protobuf_generate(LANGUAGE cpp OUT_VAR egm_fuzz_pb APPEND_PATH
                   PROTOS ${PROJECT_SOURCE_DIR}/hal/protocols/egm/egm.proto
                   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
 add_executable(egm_fuzzer egm_fuzzer.cc ${PROJECT_SOURCE_DIR}/hal/protocols/egm/egm_codec.cc

@@ -43,3 +43,20 @@ add_dependencies(abb_hil_test testbed)
 if(TESTBED_SANITIZE)
   target_compile_definitions(abb_hil_test PRIVATE TESTBED_SANITIZED=1)
 endif()
+
+# On a real IRC5 (opt-in): cmake -DTESTBED_ABB_ROBOT_HOST=192.168.125.1. The IRB120 moves to the
+# model's home pose (30 % of its joint speeds) and holds it for 2 s at 250 Hz through the abb
+# backend (RWS readiness, the RAPID module, EGM, the watchdogs); the force devices on mock, so
+# no Force Control option is needed.
+# README, "Run on a real IRB120", before the first run.
+set(TESTBED_ABB_ROBOT_HOST "" CACHE STRING "A real IRC5's address: adds the real-robot tests")
+if(TESTBED_ABB_ROBOT_HOST)
+  add_test(NAME RealAbb.HoldsItsPoseThroughTheAbbBackend
+           COMMAND $<TARGET_FILE:testbed> run ${PROJECT_SOURCE_DIR}/scenarios/irb120_hold.yaml
+                   --no-render --set task.hold_s=2 --set duration_s=5
+                   --set devices.arm.backend=abb --set devices.arm.abb.host=${TESTBED_ABB_ROBOT_HOST}
+                   --set devices.tool_force.backend=mock --set devices.wrist.backend=mock
+                   --set devices.plate.backend=mock
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/real_abb_hold)
+  set_tests_properties(RealAbb.HoldsItsPoseThroughTheAbbBackend PROPERTIES TIMEOUT 60)
+endif()

@@ -274,7 +274,9 @@ TEST(VirtualAbb, MotorsOffFaultShowsInEgmRobot) {
     const egm::Bytes b = egm::encode(hold);
     f.pc.send_to(robot_address, b.data(), b.size());
     off = m->motor_state == egm::MotorState::off;
-    if (off) EXPECT_EQ(m->rapid_state, egm::RapidState::stopped);
+    if (off) {
+      EXPECT_EQ(m->rapid_state, egm::RapidState::stopped);
+    }
   }
   EXPECT_TRUE(off);
   EXPECT_EQ(hal::protocols::rws::parse_controller_state(
