@@ -48,11 +48,14 @@ int virtual_abb_command(const VirtualAbbRequest& request) {
     fmt::print(stderr, "error: --fault {}\n", e.what());
     return kExitBadInput;
   }
-  const auto port_ok = [](int p, bool zero_ok) { return (zero_ok && p == 0) || (p > 0 && p < 65536); };
+  const auto port_ok = [](int p, bool zero_ok) {
+    return (zero_ok && p == 0) || (p > 0 && p < 65536);
+  };
   if (!port_ok(request.rws_port, true) || !port_ok(request.egm_port, true) ||
       !port_ok(request.pc_port, false)) {
-    fmt::print(stderr, "error: ports are 1..65535 (--rws-port and the controller's UDP port may "
-                       "be 0: a free one)\n");
+    fmt::print(stderr,
+               "error: ports are 1..65535 (--rws-port and the controller's UDP port may "
+               "be 0: a free one)\n");
     return kExitBadInput;
   }
   if (request.sample_rate_ms < 4 || request.sample_rate_ms % 4 != 0 ||
@@ -88,9 +91,10 @@ int virtual_abb_command(const VirtualAbbRequest& request) {
   }
   const vabb::VirtualAbbPorts p = controller->ports();
   // One line a script can read the ports from (ports 0 pick free ones).
-  fmt::print("virtual abb: IRC5 RobotWare 6, IRB120, EGM every {} ms, on {}: rws {} egm-pc {} "
-             "egm-robot {}\n",
-             request.sample_rate_ms, request.host, p.rws, request.pc_port, p.egm);
+  fmt::print(
+      "virtual abb: IRC5 RobotWare 6, IRB120, EGM every {} ms, on {}: rws {} egm-pc {} "
+      "egm-robot {}\n",
+      request.sample_rate_ms, request.host, p.rws, request.pc_port, p.egm);
   std::fflush(stdout);
 
   g_stop.store(false);

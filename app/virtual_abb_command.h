@@ -14,7 +14,7 @@ struct VirtualAbbRequest {
   int rws_port = 80;               // 0: a free one
   int egm_port = 0;                // the controller's own UDP port (0: a free one)
   std::string pc_host = "127.0.0.1";
-  int pc_port = 6510;              // the PC's EGM port (--egm-port)
+  int pc_port = 6510;  // the PC's EGM port (--egm-port)
   int sample_rate_ms = 4;
   std::string out_dir = "renders/virtual_abb";
   std::string scenario_file;  // the cell's scenario (empty: cell irb120_fingerprint, defaults)

@@ -92,9 +92,9 @@ struct UrBackendConfig {
 };
 
 // Backend `abb`: an ABB IRC5 (RobotWare 6) with an IRB120 over Robot Web Services 1.0 and EGM
-// in joint mode, running the project's RAPID module (hal/abb/rapid/TestbedEGM.mod); or `testbed virtual
-// abb`. The arm's section; `devices.tool_force.backend: abb` (or wrist) reads the robot's force
-// sensor through EGM's measuredForce (needs the Force Control option).
+// in joint mode, running the project's RAPID module (hal/abb/rapid/TestbedEGM.mod); or `testbed
+// virtual abb`. The arm's section; `devices.tool_force.backend: abb` (or wrist) reads the robot's
+// force sensor through EGM's measuredForce (needs the Force Control option).
 struct AbbBackendConfig {
   std::string host;     // the controller's address (empty: not set; required)
   int rws_port = 80;    // Robot Web Services (HTTP)

@@ -81,9 +81,10 @@ Result AbbConnection::open() {
       socket_ = net::UdpSocket::bind(net::is_loopback(options_.host) ? "127.0.0.1" : "0.0.0.0",
                                      options_.egm_port);
     } catch (const net::NetError& e) {
-      throw AbbError(fmt::format("EGM's UDP port {} on this PC: {} (is another EGM program "
-                                 "running? devices.arm.abb.egm_port)",
-                                 options_.egm_port, e.what()));
+      throw AbbError(
+          fmt::format("EGM's UDP port {} on this PC: {} (is another EGM program "
+                      "running? devices.arm.abb.egm_port)",
+                      options_.egm_port, e.what()));
     }
     rws_ = std::make_unique<RwsClient>(options_.host, options_.rws_port, options_.user,
                                        options_.password, ms(options_.connect_timeout_s));
@@ -122,12 +123,12 @@ void AbbConnection::check_ready() {
     }
   }
   if (state != rws::ControllerState::motoron) {
-    throw AbbError(fmt::format("motors are not on ({}): {}", rws::to_string(state),
-                               what_to_do(state)));
+    throw AbbError(
+        fmt::format("motors are not on ({}): {}", rws::to_string(state), what_to_do(state)));
   }
   // The module is there when its variable is.
-  const rws::Request probe = rws::get_rapid_variable(options_.rapid_task, options_.rapid_module,
-                                                     egm::kSampleRateVariable);
+  const rws::Request probe =
+      rws::get_rapid_variable(options_.rapid_task, options_.rapid_module, egm::kSampleRateVariable);
   if (const RwsReply r = rws_->call_any(probe); r.status != 200) {
     const std::string said = rws::parse_error_message(r.body);
     throw AbbError(fmt::format(
@@ -166,7 +167,8 @@ void AbbConnection::start_rapid() {
   AbbState s;
   if (state_.load(s) == 0) {
     got = fmt::format("no EgmRobot came to UDP port {}", options_.egm_port);
-    if (foreign_ > 0) got += fmt::format(" ({} datagrams came from other addresses)", foreign_.load());
+    if (foreign_ > 0)
+      got += fmt::format(" ({} datagrams came from other addresses)", foreign_.load());
   } else {
     got = fmt::format("EGM reports {} and {}", egm::to_string(s.rapid_state),
                       egm::to_string(s.mci_state));
@@ -259,9 +261,10 @@ void AbbConnection::receive_loop() {
         socket_.receive(buffer.data(), buffer.size(), got, from, milliseconds(50), &truncated);
     if (status == net::IoStatus::timeout) {
       if (open_ && state_.age_s() > options_.egm_watchdog_s) {
-        set_fault(fmt::format("no EgmRobot from the robot for {:.0f} ms (devices.arm.abb."
-                              "egm_watchdog_s {} s): the controller went quiet",
-                              state_.age_s() * 1e3, options_.egm_watchdog_s));
+        set_fault(
+            fmt::format("no EgmRobot from the robot for {:.0f} ms (devices.arm.abb."
+                        "egm_watchdog_s {} s): the controller went quiet",
+                        state_.age_s() * 1e3, options_.egm_watchdog_s));
       }
       continue;
     }

@@ -36,17 +36,17 @@
 namespace testbed::hal::abb {
 
 struct AbbOptions {
-  std::string host;                  // the controller (RWS, and where EgmRobot comes from)
+  std::string host;  // the controller (RWS, and where EgmRobot comes from)
   std::uint16_t rws_port = 80;
-  std::uint16_t egm_port = 6510;     // this PC's UDP port (the UdpUc device's remote port)
+  std::uint16_t egm_port = 6510;  // this PC's UDP port (the UdpUc device's remote port)
   std::string user = "Default User";
   std::string password = "robotics";
   std::string rapid_task = "T_ROB1";
   std::string rapid_module = "TestbedEGM";
-  double control_rate_hz = 250.0;    // EGM's sample rate: 1000 / rate ms, a multiple of 4
+  double control_rate_hz = 250.0;  // EGM's sample rate: 1000 / rate ms, a multiple of 4
   double connect_timeout_s = 5.0;
-  double egm_watchdog_s = 0.5;       // no EgmRobot this long while running: a fault
-  double comm_timeout_s = 1.0;       // the robot's own: no EgmSensor this long, it stops
+  double egm_watchdog_s = 0.5;  // no EgmRobot this long while running: a fault
+  double comm_timeout_s = 1.0;  // the robot's own: no EgmSensor this long, it stops
   // Flange pose from the joints, when the robot sends no Cartesian feedback.
   std::function<Eigen::Isometry3d(const Eigen::VectorXd&)> flange_pose;
 };
@@ -92,8 +92,8 @@ class AbbConnection {
   long datagrams_refused() const { return refused_.load(); }
 
  private:
-  void check_ready();   // throws AbbError
-  void start_rapid();   // throws AbbError
+  void check_ready();  // throws AbbError
+  void start_rapid();  // throws AbbError
   void receive_loop();
   void on_robot(const protocols::egm::RobotMessage& m, const net::UdpEndpoint& from);
   bool send_locked(const protocols::egm::Joints& q, const protocols::egm::Joints& qd);

@@ -58,9 +58,9 @@ Result AbbArm::write(const ArmCommand& command) {
   const Eigen::VectorXd qd =
       command.qd_rad_s.size() ? command.qd_rad_s : Eigen::VectorXd::Zero(command.q_rad.size());
   if (!connection_->send_target(command.q_rad, qd)) {
-    return enter_fault(Result::error(
-        ErrorKind::connection,
-        fmt::format("{} (abb): the EgmSensor target could not be sent", name())));
+    return enter_fault(
+        Result::error(ErrorKind::connection,
+                      fmt::format("{} (abb): the EgmSensor target could not be sent", name())));
   }
   return Result::ok();
 }

@@ -4,13 +4,16 @@
 #include <httplib.h>
 
 #include <map>
+#include <random>
+
+#include "hal/protocols/rws/digest.h"
 
 namespace testbed::hal::abb {
 
 namespace rws = protocols::rws;
 
-RwsClient::RwsClient(std::string host, std::uint16_t port, std::string user,
-                     std::string password, std::chrono::milliseconds timeout)
+RwsClient::RwsClient(std::string host, std::uint16_t port, std::string user, std::string password,
+                     std::chrono::milliseconds timeout)
     : host_(std::move(host)), port_(port), user_(std::move(user)) {
   http_ = std::make_unique<httplib::Client>(host_, port_);
   const auto sec = static_cast<time_t>(timeout.count() / 1000);
@@ -19,7 +22,7 @@ RwsClient::RwsClient(std::string host, std::uint16_t port, std::string user,
   http_->set_read_timeout(sec, usec);
   http_->set_write_timeout(sec, usec);
   http_->set_keep_alive(true);
-  http_->set_digest_auth(user_.c_str(), password.c_str());
+  password_ = std::move(password);
 }
 
 RwsClient::~RwsClient() = default;
@@ -27,16 +30,43 @@ RwsClient::~RwsClient() = default;
 std::string RwsClient::where() const { return fmt::format("RWS {}:{}", host_, port_); }
 
 RwsReply RwsClient::call_any(const rws::Request& request) {
-  httplib::Headers headers{{"Accept", "application/json"}};
-  if (!cookie_.empty()) headers.emplace("Cookie", cookie_);
-  httplib::Result res =
-      request.method == "POST"
-          ? http_->Post(request.target.c_str(), headers, request.body, rws::kFormContentType)
-          : http_->Get(request.target.c_str(), headers);
-  if (!res) {
-    throw AbbError(fmt::format("{}: {} {}: no answer ({})", where(), request.method,
-                               rws::split_target(request.target).first,
-                               httplib::to_string(res.error())));
+  const auto send = [&](const std::string& authorization) {
+    httplib::Headers headers{{"Accept", "application/json"}};
+    if (!cookie_.empty()) headers.emplace("Cookie", cookie_);
+    if (!authorization.empty()) headers.emplace("Authorization", authorization);
+    httplib::Result res =
+        request.method == "POST"
+            ? http_->Post(request.target.c_str(), headers, request.body, rws::kFormContentType)
+            : http_->Get(request.target.c_str(), headers);
+    if (!res) {
+      throw AbbError(fmt::format("{}: {} {}: no answer ({})", where(), request.method,
+                                 rws::split_target(request.target).first,
+                                 httplib::to_string(res.error())));
+    }
+    return res;
+  };
+  httplib::Result res = send({});
+  if (res->status == 401) {
+    // Digest authentication (RFC 2617, qop=auth), answered once: a refused password is not
+    // tried again (the controller logs every failed login).
+    if (const auto challenge =
+            rws::parse_www_authenticate(res->get_header_value("WWW-Authenticate"))) {
+      rws::DigestCredentials c;
+      c.username = user_;
+      c.realm = challenge->realm;
+      c.nonce = challenge->nonce;
+      c.uri = request.target;
+      c.opaque = challenge->opaque;
+      c.algorithm = "MD5";
+      c.qop = challenge->qop.find("auth") != std::string::npos ? "auth" : "";
+      c.nc = fmt::format("{:08x}", ++nonce_count_);
+      c.cnonce =
+          rws::md5_hex(fmt::format("{}:{}", nonce_count_, std::random_device{}())).substr(0, 16);
+      c.response = rws::digest_response(user_, c.realm, password_, request.method, c.uri, c.nonce,
+                                        c.nc, c.cnonce, c.qop);
+      cookie_.clear();
+      res = send(rws::authorization_header(c));
+    }
   }
   // RWS's session: -http-session- and ABBCX, sent back on every later call.
   std::map<std::string, std::string> cookies;

@@ -1,6 +1,7 @@
 #pragma once
-// The client end of ABB Robot Web Services 1.0: cpp-httplib's HTTP client with its digest
-// authentication (RFC 2617), bounded connect/read/write timeouts, and RWS's session cookies
+// The client end of ABB Robot Web Services 1.0: cpp-httplib's HTTP client, digest
+// authentication (RFC 2617, qop=auth: hal/protocols/rws/digest.h; a refused password is not
+// retried), bounded connect/read/write timeouts, and RWS's session cookies
 // kept between calls (RWS 1.0 opens a session for every request that authenticates without
 // one, and a controller keeps at most 70). The requests and replies are hal/protocols/rws's.
 // Errors are AbbError with the cause in words: refused credentials, no answer, what the
@@ -53,8 +54,9 @@ class RwsClient {
  private:
   std::string host_;
   std::uint16_t port_;
-  std::string user_;
+  std::string user_, password_;
   std::unique_ptr<httplib::Client> http_;
+  unsigned nonce_count_ = 0;
   std::string cookie_;
 };
 

@@ -189,8 +189,9 @@ void check_devices(const scenario::DevicesConfig& devices, const CellContext& ce
                                                 name, arm_backend));
     }
     if (name == "plate" && c.backend == "abb") {
-      throw BackendConfigError(key, "an ABB controller has no plate sensor: give the plate a "
-                                    "sensor of its own (serial, mock)");
+      throw BackendConfigError(key,
+                               "an ABB controller has no plate sensor: give the plate a "
+                               "sensor of its own (serial, mock)");
     }
     if (name != "arm" && c.backend == "ur" && arm_backend != "ur") {
       throw BackendConfigError(key, fmt::format("a ur {} is the UR arm's TCP force: it needs "

@@ -128,8 +128,8 @@ bool UdpSocket::send_to(const UdpEndpoint& to, const void* data, std::size_t n) 
   return false;
 }
 
-IoStatus UdpSocket::receive(void* data, std::size_t capacity, std::size_t& got,
-                            UdpEndpoint& from, Milliseconds timeout, bool* truncated) {
+IoStatus UdpSocket::receive(void* data, std::size_t capacity, std::size_t& got, UdpEndpoint& from,
+                            Milliseconds timeout, bool* truncated) {
   got = 0;
   if (truncated) *truncated = false;
   if (!fd_) return IoStatus::closed;

@@ -60,20 +60,21 @@ TEST(AbbForceStep, MeetsTheStepMetricsOfTheSimWithinTenPercent) {
   const fs::path out = out_dir("abb_force_step");
   VirtualAbbProcess robot(out, {"--scenario", scenario("irb120_force_step.yaml")});
   ASSERT_TRUE(robot.ready()) << robot.output();
-  const RunResult real =
-      run_testbed("run " + force_step_without_world().string() + " --no-render " +
-                  robot.backend_sets() + kWristLoop + kTolerantTiming + " --out " +
-                  (out / "run").string());
+  const RunResult real = run_testbed("run " + force_step_without_world().string() +
+                                     " --no-render " + robot.backend_sets() + kWristLoop +
+                                     kTolerantTiming + " --out " + (out / "run").string());
   const std::string robot_output = robot.stop();
   ASSERT_EQ(real.exit_code, 0) << real.output << "\n" << robot_output;
 
   const nlohmann::json s = read_json(sim_out / "metrics.json")["force_control"]["step_measured"];
-  const nlohmann::json a = read_json(out / "run" / "metrics.json")["force_control"]["step_measured"];
-  std::printf("sim: rise %.4f s overshoot %.3f %% settling %.4f s; abb: rise %.4f s overshoot "
-              "%.3f %% settling %.4f s\n",
-              s["rise_time_10_90_s"].get<double>(), s["overshoot_percent"].get<double>(),
-              s["settling_time_2_s"].get<double>(), a["rise_time_10_90_s"].get<double>(),
-              a["overshoot_percent"].get<double>(), a["settling_time_2_s"].get<double>());
+  const nlohmann::json a =
+      read_json(out / "run" / "metrics.json")["force_control"]["step_measured"];
+  std::printf(
+      "sim: rise %.4f s overshoot %.3f %% settling %.4f s; abb: rise %.4f s overshoot "
+      "%.3f %% settling %.4f s\n",
+      s["rise_time_10_90_s"].get<double>(), s["overshoot_percent"].get<double>(),
+      s["settling_time_2_s"].get<double>(), a["rise_time_10_90_s"].get<double>(),
+      a["overshoot_percent"].get<double>(), a["settling_time_2_s"].get<double>());
   for (const char* key : {"rise_time_10_90_s", "settling_time_2_s"}) {
     const double want = s[key].get<double>();
     EXPECT_NEAR(a[key].get<double>(), want, 0.10 * want) << key;
@@ -81,8 +82,7 @@ TEST(AbbForceStep, MeetsTheStepMetricsOfTheSimWithinTenPercent) {
   // Overshoot in percent of the step: 10 % of the sim's, or half a percentage point where the
   // sim's is near zero (one control period of difference moves it by about that).
   const double overshoot = s["overshoot_percent"].get<double>();
-  EXPECT_NEAR(a["overshoot_percent"].get<double>(), overshoot,
-              std::max(0.10 * overshoot, 0.5));
+  EXPECT_NEAR(a["overshoot_percent"].get<double>(), overshoot, std::max(0.10 * overshoot, 0.5));
 
   // The loop ran on the robot's packets; the controller logged the plate's true force.
   const nlohmann::json m = read_json(out / "run" / "metrics.json");
@@ -109,8 +109,8 @@ TEST_P(AbbFaults, EndInASafeStopWithExit4AndBothLogs) {
   VirtualAbbProcess robot(out, {"--fault", f.spec});
   ASSERT_TRUE(robot.ready()) << robot.output();
   const RunResult r = run_testbed("run " + force_step_without_world().string() + " --no-render " +
-                                  robot.backend_sets() + kWristLoop + kTolerantTiming +
-                                  " --out " + (out / "run").string());
+                                  robot.backend_sets() + kWristLoop + kTolerantTiming + " --out " +
+                                  (out / "run").string());
   robot.stop();
   EXPECT_EQ(r.exit_code, 4) << r.output;
   EXPECT_NE(r.output.find(f.cause), std::string::npos) << r.output;
@@ -122,13 +122,13 @@ TEST_P(AbbFaults, EndInASafeStopWithExit4AndBothLogs) {
   EXPECT_EQ(m["outcome"]["status"], "hardware_fault");
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Injected, AbbFaults,
-    ::testing::Values(Fault{"silence", "silence@1.5", "went quiet"},
-                      Fault{"motors_off", "motors_off@1.5", "motors went off"},
-                      Fault{"rapid_stop", "rapid_stop@1.5", "RAPID program stopped"},
-                      Fault{"dropped", "drop@1.5:1000", "went quiet"}),
-    [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Injected, AbbFaults,
+                         ::testing::Values(Fault{"silence", "silence@1.5", "went quiet"},
+                                           Fault{"motors_off", "motors_off@1.5", "motors went off"},
+                                           Fault{"rapid_stop", "rapid_stop@1.5",
+                                                 "RAPID program stopped"},
+                                           Fault{"dropped", "drop@1.5:1000", "went quiet"}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 TEST(AbbBadInput, TheUr5CellAndSimulatedSensorsAreScenarioErrors) {
   RunResult r = run_testbed("validate " + scenario("ur5_lines_ik.yaml") +
@@ -167,10 +167,9 @@ TEST(AbbBadInput, RefusedCredentialsAreNamedAndNothingMoves) {
   const fs::path out = out_dir("abb_credentials");
   VirtualAbbProcess robot(out, {});
   ASSERT_TRUE(robot.ready()) << robot.output();
-  const RunResult r = run_testbed("run " + force_step_without_world().string() + " --no-render " +
-                                  robot.backend_sets() + kWristLoop +
-                                  " --set devices.arm.abb.password=wrong --out " +
-                                  (out / "run").string());
+  const RunResult r = run_testbed(
+      "run " + force_step_without_world().string() + " --no-render " + robot.backend_sets() +
+      kWristLoop + " --set devices.arm.abb.password=wrong --out " + (out / "run").string());
   const std::string robot_output = robot.stop();
   EXPECT_EQ(r.exit_code, 4) << r.output;
   EXPECT_NE(r.output.find("credentials"), std::string::npos) << r.output;
@@ -178,6 +177,8 @@ TEST(AbbBadInput, RefusedCredentialsAreNamedAndNothingMoves) {
   // The controller: motors still off, RAPID never started, no EGM; the refusal in its log.
   EXPECT_NE(robot_output.find("motors off RAPID stopped"), std::string::npos) << robot_output;
   EXPECT_NE(robot_output.find("EgmSensor received 0"), std::string::npos) << robot_output;
+  // One refused login: a wrong password is not tried again.
+  EXPECT_NE(robot_output.find("logins refused 1;"), std::string::npos) << robot_output;
   EXPECT_NE(read_file(out / "virtual" / "controller_log.txt").find("login refused"),
             std::string::npos);
 }
@@ -186,9 +187,9 @@ TEST(AbbBadInput, AnEgmPeerSendingGarbageIsNamed) {
   const fs::path out = out_dir("abb_garbage");
   VirtualAbbProcess robot(out, {"--fault", "garbage@0"});
   ASSERT_TRUE(robot.ready()) << robot.output();
-  const RunResult r = run_testbed("run " + force_step_without_world().string() + " --no-render " +
-                                  robot.backend_sets() + kWristLoop + " --out " +
-                                  (out / "run").string());
+  const RunResult r =
+      run_testbed("run " + force_step_without_world().string() + " --no-render " +
+                  robot.backend_sets() + kWristLoop + " --out " + (out / "run").string());
   const std::string robot_output = robot.stop();
   EXPECT_EQ(r.exit_code, 4) << r.output;
   EXPECT_NE(r.output.find("not EgmRobot messages"), std::string::npos) << r.output;

@@ -17,11 +17,13 @@ constexpr std::size_t kMaxSessions = 70;
 constexpr char kSessionCookie[] = "-http-session-";
 
 // RWS 1.0's error codes for the refusals served here (the values RobotWare reports).
-constexpr long kNotAllowed = -1073445865;  // "Operation not allowed in current state"
-constexpr long kNotFound = -1073442817;    // "Resource not found"
-constexpr long kBadArgument = -1073445859; // "Invalid argument"
+constexpr long kNotAllowed = -1073445865;   // "Operation not allowed in current state"
+constexpr long kNotFound = -1073442817;     // "Resource not found"
+constexpr long kBadArgument = -1073445859;  // "Invalid argument"
 
-HttpReply json_reply(int status, std::string body) { return {status, std::move(body), "application/json", {}}; }
+HttpReply json_reply(int status, std::string body) {
+  return {status, std::move(body), "application/json", {}};
+}
 HttpReply no_content() { return {204, {}, "text/plain", {}}; }
 HttpReply refused(int status, long code, const std::string& message) {
   return json_reply(status, rws::error_reply(code, message));
@@ -80,14 +82,14 @@ HttpReply RwsLogic::challenge() {
   nonces_.push_back(nonce);
   while (nonces_.size() > kMaxNonces) nonces_.pop_front();
   HttpReply r = json_reply(401, rws::error_reply(401, "Unauthorized"));
-  r.headers.emplace_back("WWW-Authenticate",
-                         rws::www_authenticate_header({rws::kRealm, nonce, new_token(16), "auth",
-                                                       "MD5"}));
+  r.headers.emplace_back(
+      "WWW-Authenticate",
+      rws::www_authenticate_header({rws::kRealm, nonce, new_token(16), "auth", "MD5"}));
   return r;
 }
 
-HttpReply RwsLogic::handle(const HttpRequest& request, RwsControllerState& state,
-                           RwsEvent& event, std::vector<std::string>& log) {
+HttpReply RwsLogic::handle(const HttpRequest& request, RwsControllerState& state, RwsEvent& event,
+                           std::vector<std::string>& log) {
   event = RwsEvent::none;
   // Authentication: a session, or digest credentials that open one.
   if (!session_of(request.cookie)) {
@@ -110,11 +112,13 @@ HttpReply RwsLogic::handle(const HttpRequest& request, RwsControllerState& state
     const std::string id = new_token(24);
     sessions_.push_back(id);
     while (sessions_.size() > kMaxSessions) sessions_.pop_front();
-    HttpReply r = handle({request.method, request.target, {}, std::string(kSessionCookie) + "=" + id,
-                          request.body},
-                         state, event, log);
-    r.headers.emplace_back("Set-Cookie", fmt::format("{}={}; path=/; httponly", kSessionCookie, id));
-    r.headers.emplace_back("Set-Cookie", fmt::format("ABBCX={}; path=/; httponly", sessions_.size()));
+    HttpReply r = handle(
+        {request.method, request.target, {}, std::string(kSessionCookie) + "=" + id, request.body},
+        state, event, log);
+    r.headers.emplace_back("Set-Cookie",
+                           fmt::format("{}={}; path=/; httponly", kSessionCookie, id));
+    r.headers.emplace_back("Set-Cookie",
+                           fmt::format("ABBCX={}; path=/; httponly", sessions_.size()));
     return r;
   }
 
@@ -148,8 +152,9 @@ HttpReply RwsLogic::handle(const HttpRequest& request, RwsControllerState& state
         }
         if (state.ctrl != rws::ControllerState::motoroff &&
             state.ctrl != rws::ControllerState::motoron) {
-          return refused(403, kNotAllowed,
-                         fmt::format("Operation not allowed in state {}", rws::to_string(state.ctrl)));
+          return refused(
+              403, kNotAllowed,
+              fmt::format("Operation not allowed in state {}", rws::to_string(state.ctrl)));
         }
         state.ctrl = rws::ControllerState::motoron;
         event = RwsEvent::motors_on;
@@ -204,8 +209,8 @@ HttpReply RwsLogic::handle(const HttpRequest& request, RwsControllerState& state
       return refused(400, kNotFound, fmt::format("Symbol RAPID/{} not found", rest.substr(0, 80)));
     }
     if (get) {
-      return json_reply(200, rws::rapid_variable_reply(state.task, state.module, it->first,
-                                                       it->second));
+      return json_reply(200,
+                        rws::rapid_variable_reply(state.task, state.module, it->first, it->second));
     }
     if (post && action == "set") {
       const std::string value = rws::form_value(form, "value").value_or("");
@@ -218,7 +223,8 @@ HttpReply RwsLogic::handle(const HttpRequest& request, RwsControllerState& state
       return no_content();
     }
   }
-  return refused(404, kNotFound, fmt::format("{} {} not served", request.method, path.substr(0, 80)));
+  return refused(404, kNotFound,
+                 fmt::format("{} {} not served", request.method, path.substr(0, 80)));
 }
 
 }  // namespace testbed::virtual_peer::abb

@@ -44,7 +44,15 @@ struct HttpReply {
   std::vector<std::pair<std::string, std::string>> headers;
 };
 
-enum class RwsEvent { none, motors_on, motors_off, rapid_started, rapid_stopped, pp_reset, variable_set };
+enum class RwsEvent {
+  none,
+  motors_on,
+  motors_off,
+  rapid_started,
+  rapid_stopped,
+  pp_reset,
+  variable_set
+};
 
 class RwsLogic {
  public:
@@ -63,8 +71,8 @@ class RwsLogic {
 
   std::string user_, password_;
   std::mt19937_64 random_;
-  std::deque<std::string> nonces_;           // issued, newest last (at most 64 kept)
-  std::deque<std::string> sessions_;         // open session ids (at most 70, as RWS 1.0)
+  std::deque<std::string> nonces_;    // issued, newest last (at most 64 kept)
+  std::deque<std::string> sessions_;  // open session ids (at most 70, as RWS 1.0)
   long refused_logins_ = 0;
 };
 

@@ -60,8 +60,8 @@ VirtualAbbController::VirtualAbbController(VirtualAbbOptions options, hal::sim::
                           "egm_active", "convergence_met"}) {
       columns.emplace_back(c);
     }
-    log_ = std::make_unique<outputs::AsyncCsvWriter>(options_.out_dir / "log.csv", columns,
-                                                     1 << 16, outputs::QueueFullPolicy::drop);
+    log_ = std::make_unique<outputs::AsyncCsvWriter>(options_.out_dir / "log.csv", columns, 1 << 16,
+                                                     outputs::QueueFullPolicy::drop);
   }
 }
 
@@ -121,9 +121,10 @@ void VirtualAbbController::start() {
     ports_.rws = static_cast<std::uint16_t>(port);
   } else {
     if (!http_->bind_to_port(options_.host.c_str(), options_.rws_port)) {
-      throw hal::net::NetError(fmt::format("RWS {}:{}: cannot listen (in use, or a port below "
-                                           "1024 without root: --rws-port 0 picks a free one)",
-                                           options_.host, options_.rws_port));
+      throw hal::net::NetError(
+          fmt::format("RWS {}:{}: cannot listen (in use, or a port below "
+                      "1024 without root: --rws-port 0 picks a free one)",
+                      options_.host, options_.rws_port));
     }
     ports_.rws = options_.rws_port;
   }
@@ -161,9 +162,10 @@ void VirtualAbbController::start_egm(double t) {
   const long whole = std::lround(sample_ms);
   if (std::abs(sample_ms - static_cast<double>(whole)) > 1e-9 || whole < egm::kMotionCycleMs ||
       whole % egm::kMotionCycleMs != 0 || whole > 1000) {
-    message(fmt::format("EGMActJoint: \\SampleRate {} ms is not a multiple of {} ms: RAPID "
-                        "stopped",
-                        var(egm::kSampleRateVariable), egm::kMotionCycleMs));
+    message(
+        fmt::format("EGMActJoint: \\SampleRate {} ms is not a multiple of {} ms: RAPID "
+                    "stopped",
+                    var(egm::kSampleRateVariable), egm::kMotionCycleMs));
     rws_state_.exec = rws::ExecutionState::stopped;
     return;
   }
@@ -179,9 +181,10 @@ void VirtualAbbController::start_egm(double t) {
     target_.reset();
     target_at_ = SteadyClock::now();
   }
-  message(fmt::format("RAPID started: EGMSetupUC \\Joint, EGMActJoint \\SampleRate:={} "
-                      "\\CommTimeout:={}, EGMRunJoint",
-                      whole, comm_timeout_s_));
+  message(
+      fmt::format("RAPID started: EGMSetupUC \\Joint, EGMActJoint \\SampleRate:={} "
+                  "\\CommTimeout:={}, EGMRunJoint",
+                  whole, comm_timeout_s_));
 }
 
 void VirtualAbbController::stop_rapid(const std::string& why) {
@@ -315,9 +318,10 @@ void VirtualAbbController::physics_loop() {
           silent_for_s = std::chrono::duration<double>(SteadyClock::now() - target_at_).count();
         }
         if (silent_for_s > comm_timeout_s_) {
-          message(fmt::format("41822 EGM: no data from the UdpUc device UCdevice for {:.3f} s "
-                              "(\\CommTimeout {} s)",
-                              silent_for_s, comm_timeout_s_));
+          message(
+              fmt::format("41822 EGM: no data from the UdpUc device UCdevice for {:.3f} s "
+                          "(\\CommTimeout {} s)",
+                          silent_for_s, comm_timeout_s_));
           stop_rapid("EGM communication timeout");
         }
       }
@@ -404,9 +408,9 @@ void VirtualAbbController::physics_loop() {
       const Eigen::Quaterniond quat(arm.X_base_tool0.rotation());
       m.tcp_position_m = std::array<double, 3>{p.x(), p.y(), p.z()};
       m.tcp_quaternion = std::array<double, 4>{quat.w(), quat.x(), quat.y(), quat.z()};
-      m.feedback_time_s = std::chrono::duration<double>(
-                              std::chrono::system_clock::now().time_since_epoch())
-                              .count();
+      m.feedback_time_s =
+          std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+              .count();
       m.motor_state = motors_on ? egm::MotorState::on : egm::MotorState::off;
       m.mci_state = egm_active ? egm::MciState::running : egm::MciState::stopped;
       m.rapid_state = rapid_running ? egm::RapidState::running : egm::RapidState::stopped;
@@ -430,10 +434,9 @@ void VirtualAbbController::physics_loop() {
       }
       if (!drop && !silent && !bytes.empty()) {
         if (delay_s > 0.0) {
-          delayed.emplace_back(
-              now + std::chrono::duration_cast<SteadyClock::duration>(
-                        std::chrono::duration<double>(delay_s)),
-              std::move(bytes));
+          delayed.emplace_back(now + std::chrono::duration_cast<SteadyClock::duration>(
+                                         std::chrono::duration<double>(delay_s)),
+                               std::move(bytes));
         } else if (egm_socket_.send_to(pc_, bytes.data(), bytes.size())) {
           ++egm_sent_;
         }
@@ -443,9 +446,9 @@ void VirtualAbbController::physics_loop() {
       std::vector<double> row{arm.t_s};
       for (int i = 0; i < 6; ++i) row.push_back(arm.q_rad[i]);
       for (int i = 0; i < 6; ++i) row.push_back(q_set[i]);
-      row.insert(row.end(), {plate_true_N, wrist_reading.force_N.z(), motors_on ? 1.0 : 0.0,
-                             rapid_running ? 1.0 : 0.0, egm_active ? 1.0 : 0.0,
-                             converged ? 1.0 : 0.0});
+      row.insert(row.end(),
+                 {plate_true_N, wrist_reading.force_N.z(), motors_on ? 1.0 : 0.0,
+                  rapid_running ? 1.0 : 0.0, egm_active ? 1.0 : 0.0, converged ? 1.0 : 0.0});
       log_->row(std::move(row));
     }
     // Behind by more than a cycle (a slow machine): catch up without a burst.
@@ -455,11 +458,12 @@ void VirtualAbbController::physics_loop() {
 
 std::string VirtualAbbController::status_line() const {
   std::lock_guard<std::mutex> lock(state_mutex_);
-  return fmt::format("motors {} RAPID {} cycles {} EgmRobot sent {} EgmSensor received {} "
-                     "refused {} logins refused {}",
-                     rws_state_.ctrl == rws::ControllerState::motoron ? "on" : "off",
-                     rws::to_string(rws_state_.exec), cycles_.load(), egm_sent_.load(),
-                     egm_received_.load(), egm_refused_.load(), rws_logic_.refused_logins());
+  return fmt::format(
+      "motors {} RAPID {} cycles {} EgmRobot sent {} EgmSensor received {} "
+      "refused {} logins refused {}",
+      rws_state_.ctrl == rws::ControllerState::motoron ? "on" : "off",
+      rws::to_string(rws_state_.exec), cycles_.load(), egm_sent_.load(), egm_received_.load(),
+      egm_refused_.load(), rws_logic_.refused_logins());
 }
 
 }  // namespace testbed::virtual_peer::abb

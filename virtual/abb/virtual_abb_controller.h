@@ -43,9 +43,9 @@ class AsyncCsvWriter;
 namespace testbed::virtual_peer::abb {
 
 struct VirtualAbbOptions {
-  std::string host = "127.0.0.1";  // RWS is served here; EGM is sent from here
-  std::uint16_t rws_port = 80;     // 0: a free one (ports() tells)
-  std::uint16_t egm_port = 0;      // the controller's own UDP port (0: a free one)
+  std::string host = "127.0.0.1";     // RWS is served here; EGM is sent from here
+  std::uint16_t rws_port = 80;        // 0: a free one (ports() tells)
+  std::uint16_t egm_port = 0;         // the controller's own UDP port (0: a free one)
   std::string pc_host = "127.0.0.1";  // the UdpUc device: remote address ...
   std::uint16_t pc_port = 6510;       // ... and remote port (the PC's EGM server)
   int sample_rate_ms = 4;             // egm_sample_ms before RWS sets it
@@ -87,8 +87,8 @@ class VirtualAbbController {
  private:
   void physics_loop();
   void egm_receive_loop();
-  void on_rws_event(RwsEvent e);         // state_mutex_ held
-  void start_egm(double t);              // state_mutex_ held
+  void on_rws_event(RwsEvent e);            // state_mutex_ held
+  void start_egm(double t);                 // state_mutex_ held
   void stop_rapid(const std::string& why);  // state_mutex_ held
   void apply_fault(const FaultEvent& f);    // state_mutex_ held
   void message(const std::string& line);    // state_mutex_ held
@@ -107,11 +107,11 @@ class VirtualAbbController {
   mutable std::mutex state_mutex_;
   RwsControllerState rws_state_;
   RwsLogic rws_logic_;
-  bool egm_active_ = false;     // the RAPID module's EGM session (from RAPID start)
-  bool egm_restart_ = false;    // a new session: the physics thread restarts its segments
-  bool egm_channel_ = false;    // EgmRobot streaming (from the first start: state keeps coming)
+  bool egm_active_ = false;   // the RAPID module's EGM session (from RAPID start)
+  bool egm_restart_ = false;  // a new session: the physics thread restarts its segments
+  bool egm_channel_ = false;  // EgmRobot streaming (from the first start: state keeps coming)
   double rapid_started_s_ = -1.0;
-  int sample_cycles_ = 1;       // motion cycles per EGM sample
+  int sample_cycles_ = 1;  // motion cycles per EGM sample
   double comm_timeout_s_ = 1.0;
   double convergence_rad_ = 0.0;
   std::vector<FaultEvent> timed_faults_;

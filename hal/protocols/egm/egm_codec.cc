@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -31,8 +32,8 @@ void parse(Message& m, ByteSpan datagram, const char* what) {
                                datagram.size()));
   }
   if (!m.IsInitialized()) {
-    throw EgmError(fmt::format("{}: a required field is missing (a state without its value)",
-                               what));
+    throw EgmError(
+        fmt::format("{}: a required field is missing (a state without its value)", what));
   }
 }
 
@@ -133,12 +134,20 @@ Bytes encode(const RobotMessage& m) {
     q->set_u3((*m.tcp_quaternion)[3]);
   }
   if (m.feedback_time_s) {
-    const double t = std::max(0.0, *m.feedback_time_s);
-    const double sec = std::floor(t);
-    fb->mutable_time()->set_sec(static_cast<std::uint64_t>(sec));
-    fb->mutable_time()->set_usec(static_cast<std::uint64_t>(std::lround((t - sec) * 1e6)));
+    // Seconds since 1970 and microseconds; clamped (a time off the wire can be anything) so
+    // the conversion to integers stays defined.
+    const double t = std::clamp(finite(*m.feedback_time_s, what, "feedBack.time"), 0.0, 1e15);
+    auto sec = static_cast<std::uint64_t>(std::floor(t));
+    auto usec = static_cast<std::uint64_t>(std::llround((t - std::floor(t)) * 1e6));
+    if (usec >= 1000000) {
+      ++sec;
+      usec -= 1000000;
+    }
+    fb->mutable_time()->set_sec(sec);
+    fb->mutable_time()->set_usec(usec);
   }
-  if (m.planned_q_rad) put_joints_deg(r.mutable_planned()->mutable_joints(), *m.planned_q_rad, what);
+  if (m.planned_q_rad)
+    put_joints_deg(r.mutable_planned()->mutable_joints(), *m.planned_q_rad, what);
   r.mutable_motorstate()->set_state(
       static_cast<abb::egm::EgmMotorState::MotorStateType>(m.motor_state));
   r.mutable_mcistate()->set_state(static_cast<abb::egm::EgmMCIState::MCIStateType>(m.mci_state));
@@ -163,8 +172,9 @@ RobotMessage decode_robot(ByteSpan datagram) {
   if (!r.has_header()) throw EgmError("EgmRobot: no header");
   check_header(r.header(), abb::egm::EgmHeader::MSGTYPE_DATA, what);
   if (!r.has_feedback() || !r.feedback().has_joints()) {
-    throw EgmError("EgmRobot: no feedBack joints (is the RAPID program in joint mode, "
-                   "EGMSetupUC \\Joint?)");
+    throw EgmError(
+        "EgmRobot: no feedBack joints (is the RAPID program in joint mode, "
+        "EGMSetupUC \\Joint?)");
   }
   RobotMessage m;
   m.seqno = r.header().seqno();

@@ -31,7 +31,13 @@ class EgmError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class MessageType { undefined = 0, command = 1, data = 2, correction = 3, path_correction = 4 };
+enum class MessageType {
+  undefined = 0,
+  command = 1,
+  data = 2,
+  correction = 3,
+  path_correction = 4
+};
 enum class MotorState { undefined = 0, on = 1, off = 2 };
 enum class MciState { undefined = 0, error = 1, stopped = 2, running = 3 };
 enum class RapidState { undefined = 0, stopped = 1, running = 2 };
@@ -43,9 +49,9 @@ const char* to_string(RapidState s);
 struct RobotMessage {
   std::uint32_t seqno = 0;
   std::uint32_t tm_ms = 0;
-  Joints q_rad{};                              // feedBack.joints (required)
-  std::optional<double> feedback_time_s;       // feedBack.time (s since 1970)
-  std::optional<Joints> planned_q_rad;         // planned.joints
+  Joints q_rad{};                                       // feedBack.joints (required)
+  std::optional<double> feedback_time_s;                // feedBack.time (s since 1970)
+  std::optional<Joints> planned_q_rad;                  // planned.joints
   std::optional<std::array<double, 3>> tcp_position_m;  // feedBack.cartesian.pos
   std::optional<std::array<double, 4>> tcp_quaternion;  // u0 (w), u1, u2, u3
   MotorState motor_state = MotorState::undefined;
@@ -63,8 +69,8 @@ struct RobotMessage {
 struct SensorMessage {
   std::uint32_t seqno = 0;
   std::uint32_t tm_ms = 0;
-  Joints q_rad{};                        // planned.joints
-  std::optional<Joints> qd_rad_s;        // speedRef.joints
+  Joints q_rad{};                  // planned.joints
+  std::optional<Joints> qd_rad_s;  // speedRef.joints
 };
 
 // Throw EgmError on anything the limits above refuse.

@@ -1,7 +1,7 @@
 #pragma once
-// The interface of the project's RAPID module (hal/abb/rapid/TestbedEGM.mod) as the PC and the virtual
-// IRC5 see it: the variables the `abb` backend sets over RWS before it starts RAPID, and what
-// the module does with them. The RAPID file and this header change together.
+// The interface of the project's RAPID module (hal/abb/rapid/TestbedEGM.mod) as the PC and the
+// virtual IRC5 see it: the variables the `abb` backend sets over RWS before it starts RAPID, and
+// what the module does with them. The RAPID file and this header change together.
 //
 //   PERS num egm_sample_ms        EGMActJoint \SampleRate (ms, a multiple of 4; 4 = 250 Hz)
 //   PERS num egm_comm_timeout_s   EGMSetupUC \CommTimeout (s without an EgmSensor before the

@@ -200,8 +200,8 @@ const char* to_string(DigestVerdict v) {
 }
 
 DigestVerdict verify_digest_with(const DigestCredentials& c, std::string_view method,
-                                 std::string_view target, std::string_view realm,
-                                 bool nonce_known, const std::optional<std::string>& password) {
+                                 std::string_view target, std::string_view realm, bool nonce_known,
+                                 const std::optional<std::string>& password) {
   if (c.realm != realm) return DigestVerdict::wrong_realm;
   if (!nonce_known) return DigestVerdict::unknown_nonce;
   if (c.uri != target) return DigestVerdict::wrong_uri;

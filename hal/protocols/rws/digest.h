@@ -64,8 +64,8 @@ DigestVerdict verify_digest(std::string_view header, std::string_view method,
 
 // --- implementation of the template
 DigestVerdict verify_digest_with(const DigestCredentials& c, std::string_view method,
-                                 std::string_view target, std::string_view realm,
-                                 bool nonce_known, const std::optional<std::string>& password);
+                                 std::string_view target, std::string_view realm, bool nonce_known,
+                                 const std::optional<std::string>& password);
 
 template <class NonceKnown, class PasswordOf>
 DigestVerdict verify_digest(std::string_view header, std::string_view method,

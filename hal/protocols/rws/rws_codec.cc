@@ -17,8 +17,8 @@ constexpr int kMaxJsonDepth = 16;
 // The reply as JSON: bounded in size and nesting (the SAX callback sees each level).
 json parse_json(std::string_view body, const char* what) {
   if (body.size() > kMaxReplyBytes) {
-    throw RwsError(fmt::format("{}: reply of {} bytes, more than the {} allowed", what,
-                               body.size(), kMaxReplyBytes));
+    throw RwsError(fmt::format("{}: reply of {} bytes, more than the {} allowed", what, body.size(),
+                               kMaxReplyBytes));
   }
   int depth = 0;
   bool too_deep = false;
@@ -124,8 +124,8 @@ std::string form_encode(const Form& form) {
 
 Form parse_form(std::string_view body) {
   if (body.size() > kMaxFormBytes) {
-    throw RwsError(fmt::format("form: {} bytes, more than the {} allowed", body.size(),
-                               kMaxFormBytes));
+    throw RwsError(
+        fmt::format("form: {} bytes, more than the {} allowed", body.size(), kMaxFormBytes));
   }
   Form form;
   std::size_t start = 0;
@@ -136,7 +136,8 @@ Form parse_form(std::string_view body) {
     if (!pair.empty()) {
       const std::size_t eq = pair.find('=');
       std::string key = url_decode(pair.substr(0, eq));
-      std::string value = eq == std::string_view::npos ? std::string() : url_decode(pair.substr(eq + 1));
+      std::string value =
+          eq == std::string_view::npos ? std::string() : url_decode(pair.substr(eq + 1));
       if (key.empty()) throw RwsError("form: a value without a key");
       if (form_value(form, key)) throw RwsError(fmt::format("form: '{}' given twice", key));
       form.emplace_back(std::move(key), std::move(value));
@@ -216,7 +217,9 @@ const char* to_string(ControllerState s) {
   return "?";
 }
 
-const char* to_string(ExecutionState s) { return s == ExecutionState::running ? "running" : "stopped"; }
+const char* to_string(ExecutionState s) {
+  return s == ExecutionState::running ? "running" : "stopped";
+}
 
 const char* to_string(OperationMode m) {
   switch (m) {
@@ -251,9 +254,9 @@ std::optional<ExecutionState> execution_state_from(std::string_view w) {
 }
 
 std::optional<OperationMode> operation_mode_from(std::string_view w) {
-  for (OperationMode m : {OperationMode::init, OperationMode::automatic,
-                          OperationMode::manual_reduced, OperationMode::manual_full,
-                          OperationMode::auto_change_request}) {
+  for (OperationMode m :
+       {OperationMode::init, OperationMode::automatic, OperationMode::manual_reduced,
+        OperationMode::manual_full, OperationMode::auto_change_request}) {
     if (w == to_string(m)) return m;
   }
   return std::nullopt;
@@ -261,7 +264,8 @@ std::optional<OperationMode> operation_mode_from(std::string_view w) {
 
 ControllerState parse_controller_state(std::string_view body) {
   constexpr const char* what = "controller state";
-  const std::string word = string_field(first_state(parse_json(body, what), what), "ctrlstate", what);
+  const std::string word =
+      string_field(first_state(parse_json(body, what), what), "ctrlstate", what);
   const auto s = controller_state_from(word);
   if (!s) throw RwsError(fmt::format("{}: unknown state '{}'", what, word.substr(0, 40)));
   return *s;
@@ -302,8 +306,9 @@ std::string parse_error_message(std::string_view body) {
 }
 
 std::string controller_state_reply(ControllerState s) {
-  return state_reply("rw/panel/",
-                     {{"_type", "pnl-ctrlstate"}, {"_title", "ctrlstate"}, {"ctrlstate", to_string(s)}});
+  return state_reply(
+      "rw/panel/",
+      {{"_type", "pnl-ctrlstate"}, {"_title", "ctrlstate"}, {"ctrlstate", to_string(s)}});
 }
 
 std::string operation_mode_reply(OperationMode m) {

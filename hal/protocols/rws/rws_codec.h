@@ -37,13 +37,13 @@ struct Request {
 };
 
 // --- The calls (and the status a controller answers a success with).
-Request get_controller_state();  // GET /rw/panel/ctrlstate?json=1 -> 200
-Request get_operation_mode();    // GET /rw/panel/opmode?json=1 -> 200
-Request get_execution_state();   // GET /rw/rapid/execution?json=1 -> 200
-Request set_motors(bool on);     // POST /rw/panel/ctrlstate?action=setctrlstate -> 204
-Request start_rapid();           // POST /rw/rapid/execution?action=start -> 204
-Request stop_rapid();            // POST /rw/rapid/execution?action=stop -> 204
-Request reset_program_pointer(); // POST /rw/rapid/execution?action=resetpp -> 204
+Request get_controller_state();   // GET /rw/panel/ctrlstate?json=1 -> 200
+Request get_operation_mode();     // GET /rw/panel/opmode?json=1 -> 200
+Request get_execution_state();    // GET /rw/rapid/execution?json=1 -> 200
+Request set_motors(bool on);      // POST /rw/panel/ctrlstate?action=setctrlstate -> 204
+Request start_rapid();            // POST /rw/rapid/execution?action=start -> 204
+Request stop_rapid();             // POST /rw/rapid/execution?action=stop -> 204
+Request reset_program_pointer();  // POST /rw/rapid/execution?action=resetpp -> 204
 // RAPID/{task}/{module}/{name}: GET ...?json=1 -> 200, POST ...?action=set value=... -> 204.
 Request get_rapid_variable(std::string_view task, std::string_view module, std::string_view name);
 Request set_rapid_variable(std::string_view task, std::string_view module, std::string_view name,

@@ -46,21 +46,23 @@ Bytes robot_bytes() {
       // header (1, LEN 7): seqno (1) = 7, tm (2) = 1234 = varint D2 09, mtype (3) = DATA (2)
       bytes({0x0A, 0x07, 0x08, 0x07, 0x10, 0xD2, 0x09, 0x18, 0x02}),
       // feedBack (2, LEN 56) { joints (1, LEN 54) {...} }
-      bytes({0x12, 0x38, 0x0A, 0x36}), kJoints6,
+      bytes({0x12, 0x38, 0x0A, 0x36}),
+      kJoints6,
       // planned (3, LEN 56) { joints (1, LEN 54) {...} }
-      bytes({0x1A, 0x38, 0x0A, 0x36}), kJoints6,
+      bytes({0x1A, 0x38, 0x0A, 0x36}),
+      kJoints6,
       // motorState (4) { state = MOTORS_ON }, mciState (5) { state = MCI_RUNNING }
       bytes({0x22, 0x02, 0x08, 0x01, 0x2A, 0x02, 0x08, 0x03}),
       // mciConvergenceMet (6, varint) = true; rapidExecState (8) { state = RAPID_RUNNING }
       bytes({0x30, 0x01, 0x42, 0x02, 0x08, 0x02}),
       // measuredForce (9, LEN 56) { fcActive (1) = true, force (2, fixed64) x 6 }
       bytes({0x4A, 0x38, 0x08, 0x01}),
-      bytes({0x11, 0, 0, 0, 0, 0, 0, 0, 0}),                    // Fx 0
-      bytes({0x11, 0, 0, 0, 0, 0, 0, 0xE0, 0x3F}),              // Fy 0.5
-      bytes({0x11, 0, 0, 0, 0, 0, 0, 0x14, 0x40}),              // Fz 5
-      bytes({0x11, 0, 0, 0, 0, 0, 0, 0, 0}),                    // Tx 0
-      bytes({0x11, 0, 0, 0, 0, 0, 0, 0, 0}),                    // Ty 0
-      bytes({0x11, 0, 0, 0, 0, 0, 0, 0xD0, 0x3F}),              // Tz 0.25
+      bytes({0x11, 0, 0, 0, 0, 0, 0, 0, 0}),        // Fx 0
+      bytes({0x11, 0, 0, 0, 0, 0, 0, 0xE0, 0x3F}),  // Fy 0.5
+      bytes({0x11, 0, 0, 0, 0, 0, 0, 0x14, 0x40}),  // Fz 5
+      bytes({0x11, 0, 0, 0, 0, 0, 0, 0, 0}),        // Tx 0
+      bytes({0x11, 0, 0, 0, 0, 0, 0, 0, 0}),        // Ty 0
+      bytes({0x11, 0, 0, 0, 0, 0, 0, 0xD0, 0x3F}),  // Tz 0.25
       // utilizationRate (10, fixed64) = 12.5
       bytes({0x51, 0, 0, 0, 0, 0, 0, 0x29, 0x40}),
   });
@@ -97,7 +99,8 @@ TEST(EgmCodec, EncodesAnEgmSensorByteForByte) {
       // header (1, LEN 6): seqno 3, tm 40, mtype CORRECTION (3)
       bytes({0x0A, 0x06, 0x08, 0x03, 0x10, 0x28, 0x18, 0x03}),
       // planned (2, LEN 56) { joints (1, LEN 54) }
-      bytes({0x12, 0x38, 0x0A, 0x36}), kJoints6,
+      bytes({0x12, 0x38, 0x0A, 0x36}),
+      kJoints6,
       // speedRef (3, LEN 56) { joints (1, LEN 54) }: 0.5, 0, -90, 45, 0, 0 deg/s
       bytes({0x1A, 0x38, 0x0A, 0x36}),
       bytes({0x09, 0, 0, 0, 0, 0, 0, 0xE0, 0x3F}),
@@ -159,9 +162,9 @@ TEST(EgmCodec, RefusesWhatIsNotAnEgmRobot) {
   // A length that runs past the datagram.
   refused(bytes({0x0A, 0x7F, 0x08, 0x01}), "not a protocol buffers");
   // A required field missing: motorState {} without its state.
-  refused(cat({bytes({0x0A, 0x02, 0x18, 0x02, 0x12, 0x38, 0x0A, 0x36}), kJoints6,
-               bytes({0x22, 0x00})}),
-          "a required field is missing");
+  refused(
+      cat({bytes({0x0A, 0x02, 0x18, 0x02, 0x12, 0x38, 0x0A, 0x36}), kJoints6, bytes({0x22, 0x00})}),
+      "a required field is missing");
 }
 
 TEST(EgmCodec, RefusesSensorMessagesWithoutJointTargets) {

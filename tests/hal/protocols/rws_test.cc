@@ -22,10 +22,10 @@ TEST(Digest, Md5OfTheEmptyStringAndOfAbc) {
 }
 
 TEST(Digest, TheRfc2617WorkedExample) {
-  EXPECT_EQ(digest_response("Mufasa", "testrealm@host.com", "Circle Of Life", "GET",
-                            "/dir/index.html", "dcd98b7102dd2f0e8b11d0f600bfb0c093", "00000001",
-                            "0a4f113b", "auth"),
-            "6629fae49393a05397450978507c4ef1");
+  EXPECT_EQ(
+      digest_response("Mufasa", "testrealm@host.com", "Circle Of Life", "GET", "/dir/index.html",
+                      "dcd98b7102dd2f0e8b11d0f600bfb0c093", "00000001", "0a4f113b", "auth"),
+      "6629fae49393a05397450978507c4ef1");
   const auto c = parse_authorization(kRfcHeader);
   ASSERT_TRUE(c);
   EXPECT_EQ(c->username, "Mufasa");
@@ -45,19 +45,20 @@ TEST(Digest, TheRfc2617WorkedExample) {
   // The same header against a wrong password, another request, another realm, a nonce the
   // server never issued.
   const auto wrong = [](const std::string&) -> std::optional<std::string> { return "Circle"; };
-  EXPECT_EQ(verify_digest(kRfcHeader, "GET", "/dir/index.html", "testrealm@host.com", nonce_known,
-                          wrong),
-            DigestVerdict::bad_credentials);
-  EXPECT_EQ(verify_digest(kRfcHeader, "POST", "/dir/index.html", "testrealm@host.com",
-                          nonce_known, password),
+  EXPECT_EQ(
+      verify_digest(kRfcHeader, "GET", "/dir/index.html", "testrealm@host.com", nonce_known, wrong),
+      DigestVerdict::bad_credentials);
+  EXPECT_EQ(verify_digest(kRfcHeader, "POST", "/dir/index.html", "testrealm@host.com", nonce_known,
+                          password),
             DigestVerdict::bad_credentials);
   EXPECT_EQ(verify_digest(kRfcHeader, "GET", "/dir/other.html", "testrealm@host.com", nonce_known,
                           password),
             DigestVerdict::wrong_uri);
   EXPECT_EQ(verify_digest(kRfcHeader, "GET", "/dir/index.html", kRealm, nonce_known, password),
             DigestVerdict::wrong_realm);
-  EXPECT_EQ(verify_digest(kRfcHeader, "GET", "/dir/index.html", "testrealm@host.com",
-                          [](const std::string&) { return false; }, password),
+  EXPECT_EQ(verify_digest(
+                kRfcHeader, "GET", "/dir/index.html", "testrealm@host.com",
+                [](const std::string&) { return false; }, password),
             DigestVerdict::unknown_nonce);
 }
 
@@ -70,23 +71,28 @@ TEST(Digest, HeadersRoundTripAndMalformedOnesAreRefused) {
   EXPECT_EQ(again->uri, c->uri);
   const DigestChallenge challenge{kRealm, "abc123", "op", "auth", "MD5"};
   const std::string h = www_authenticate_header(challenge);
-  EXPECT_EQ(h, "Digest realm=\"validusers@robapi.abb\", qop=\"auth\", nonce=\"abc123\", "
-               "opaque=\"op\", algorithm=MD5");
+  EXPECT_EQ(h,
+            "Digest realm=\"validusers@robapi.abb\", qop=\"auth\", nonce=\"abc123\", "
+            "opaque=\"op\", algorithm=MD5");
   const auto back = parse_www_authenticate(h);
   ASSERT_TRUE(back);
   EXPECT_EQ(back->nonce, "abc123");
   // Escaped quotes inside a quoted string.
-  const auto q = parse_authorization(
-      R"(Digest username="a\"b", realm="r", nonce="n", uri="/", response="x")");
+  const auto q =
+      parse_authorization(R"(Digest username="a\"b", realm="r", nonce="n", uri="/", response="x")");
   ASSERT_TRUE(q);
   EXPECT_EQ(q->username, "a\"b");
   for (const char* bad : {
-           "", "Basic dXNlcjpwYXNz", "Digest", "Digest username=\"Mufasa\"",
+           "",
+           "Basic dXNlcjpwYXNz",
+           "Digest",
+           "Digest username=\"Mufasa\"",
            "Digest username=\"a, realm=\"r\", nonce=\"n\", uri=\"/\", response=\"x\"",
            "Digest username=\"a\", username=\"b\", realm=\"r\", nonce=\"n\", uri=\"/\", "
            "response=\"x\"",
            "Digest username=\"a\", realm=\"r\", nonce=\"n\", uri=\"/\", response=\"x\", qop=auth",
-           "Digest =x", "Digest username=, realm=r",
+           "Digest =x",
+           "Digest username=, realm=r",
        }) {
     EXPECT_FALSE(parse_authorization(bad)) << bad;
   }

@@ -90,13 +90,13 @@ std::string authorization(const RawReply& challenge, const std::string& method,
   const std::string h = header(challenge, "www-authenticate");
   EXPECT_TRUE(std::regex_search(h, m, nonce_re)) << h;
   const std::string nonce = m[1];
-  const std::string response = hal::protocols::rws::digest_response(
-      "Default User", "validusers@robapi.abb", password, method, target, nonce, "00000001",
-      "c0ffee", "auth");
+  const std::string response =
+      hal::protocols::rws::digest_response("Default User", "validusers@robapi.abb", password,
+                                           method, target, nonce, "00000001", "c0ffee", "auth");
   return "Authorization: Digest username=\"Default User\", realm=\"validusers@robapi.abb\", "
          "nonce=\"" +
-         nonce + "\", uri=\"" + target + "\", qop=auth, nc=00000001, cnonce=\"c0ffee\", response=\"" +
-         response + "\"\r\n";
+         nonce + "\", uri=\"" + target +
+         "\", qop=auth, nc=00000001, cnonce=\"c0ffee\", response=\"" + response + "\"\r\n";
 }
 
 struct Fixture {
@@ -116,8 +116,8 @@ struct Fixture {
   void log_in() {
     const std::string target = "/rw/panel/ctrlstate?json=1";
     const RawReply c = http(robot->ports().rws, "GET", target);
-    const RawReply ok = http(robot->ports().rws, "GET", target,
-                             authorization(c, "GET", target, "robotics"));
+    const RawReply ok =
+        http(robot->ports().rws, "GET", target, authorization(c, "GET", target, "robotics"));
     ASSERT_EQ(ok.status, 200) << ok.body;
     cookie = "Cookie: ";
     for (auto [it, end] = ok.headers.equal_range("set-cookie"); it != end; ++it) {
@@ -125,7 +125,8 @@ struct Fixture {
     }
     cookie += "\r\n";
   }
-  RawReply call(const std::string& method, const std::string& target, const std::string& body = "") {
+  RawReply call(const std::string& method, const std::string& target,
+                const std::string& body = "") {
     return http(robot->ports().rws, method, target, cookie, body);
   }
   std::optional<egm::RobotMessage> receive(hal::net::UdpEndpoint* from = nullptr) {
@@ -155,8 +156,9 @@ TEST(VirtualAbb, RwsAnswersADigestChallengeAndRefusesAWrongPassword) {
   EXPECT_EQ(wrong.status, 401);
   EXPECT_EQ(f.robot->refused_logins(), 1);
   // A digest made for another request does not open this one.
-  const RawReply other = http(f.robot->ports().rws, "GET", target,
-                              authorization(challenge, "GET", "/rw/panel/opmode?json=1", "robotics"));
+  const RawReply other =
+      http(f.robot->ports().rws, "GET", target,
+           authorization(challenge, "GET", "/rw/panel/opmode?json=1", "robotics"));
   EXPECT_EQ(other.status, 401);
   // The right password: 200, the controller state in RWS 1.0's JSON, and a session cookie.
   const RawReply ok = http(f.robot->ports().rws, "GET", target,
@@ -183,18 +185,18 @@ TEST(VirtualAbb, StreamsEgmRobotOnceRapidRunsAndFollowsTheTargets) {
                    "value=8")
                 .status,
             204);
-  EXPECT_EQ(f.call("POST", "/rw/rapid/symbol/data/RAPID/T_ROB1/TestbedEGM/nope?action=set",
-                   "value=8")
-                .status,
-            400);
+  EXPECT_EQ(
+      f.call("POST", "/rw/rapid/symbol/data/RAPID/T_ROB1/TestbedEGM/nope?action=set", "value=8")
+          .status,
+      400);
   ASSERT_EQ(f.call("POST", "/rw/rapid/execution?action=start",
                    "regain=continue&execmode=continue&cycle=forever&condition=none&"
                    "stopatbp=disabled&alltaskbytsp=false")
                 .status,
             204);
-  EXPECT_EQ(hal::protocols::rws::parse_execution_state(
-                f.call("GET", "/rw/rapid/execution?json=1").body),
-            hal::protocols::rws::ExecutionState::running);
+  EXPECT_EQ(
+      hal::protocols::rws::parse_execution_state(f.call("GET", "/rw/rapid/execution?json=1").body),
+      hal::protocols::rws::ExecutionState::running);
 
   // EgmRobot at the PC's port, seqno counting up, 8 ms apart in the controller's time.
   hal::net::UdpEndpoint robot_address;
@@ -250,9 +252,9 @@ TEST(VirtualAbb, StreamsEgmRobotOnceRapidRunsAndFollowsTheTargets) {
     if (line.find("41822") != std::string::npos) logged = true;
   }
   EXPECT_TRUE(logged);
-  EXPECT_EQ(hal::protocols::rws::parse_execution_state(
-                f.call("GET", "/rw/rapid/execution?json=1").body),
-            hal::protocols::rws::ExecutionState::stopped);
+  EXPECT_EQ(
+      hal::protocols::rws::parse_execution_state(f.call("GET", "/rw/rapid/execution?json=1").body),
+      hal::protocols::rws::ExecutionState::stopped);
 }
 
 TEST(VirtualAbb, MotorsOffFaultShowsInEgmRobot) {
@@ -279,9 +281,9 @@ TEST(VirtualAbb, MotorsOffFaultShowsInEgmRobot) {
     }
   }
   EXPECT_TRUE(off);
-  EXPECT_EQ(hal::protocols::rws::parse_controller_state(
-                f.call("GET", "/rw/panel/ctrlstate?json=1").body),
-            hal::protocols::rws::ControllerState::motoroff);
+  EXPECT_EQ(
+      hal::protocols::rws::parse_controller_state(f.call("GET", "/rw/panel/ctrlstate?json=1").body),
+      hal::protocols::rws::ControllerState::motoroff);
 }
 
 TEST(VirtualAbbRws, LogicWithoutSockets) {
@@ -295,11 +297,12 @@ TEST(VirtualAbbRws, LogicWithoutSockets) {
   const auto challenge = hal::protocols::rws::parse_www_authenticate(r.headers.at(0).second);
   ASSERT_TRUE(challenge);
   const std::string uri = "/rw/rapid/symbol/data/RAPID/T_ROB1/TestbedEGM/egm_sample_ms?json=1";
-  const std::string resp = hal::protocols::rws::digest_response(
-      "Default User", challenge->realm, "robotics", "GET", uri, challenge->nonce, "00000001", "ab",
-      "auth");
-  hal::protocols::rws::DigestCredentials c{"Default User", challenge->realm, challenge->nonce,
-                                           uri, resp, "auth", "00000001", "ab", "", "MD5"};
+  const std::string resp =
+      hal::protocols::rws::digest_response("Default User", challenge->realm, "robotics", "GET", uri,
+                                           challenge->nonce, "00000001", "ab", "auth");
+  hal::protocols::rws::DigestCredentials c{
+      "Default User", challenge->realm, challenge->nonce, uri, resp, "auth", "00000001", "ab", "",
+      "MD5"};
   r = logic.handle({"GET", uri, authorization_header(c), "", ""}, state, event, log);
   ASSERT_EQ(r.status, 200) << r.body;
   EXPECT_EQ(hal::protocols::rws::parse_rapid_variable(r.body), "4");
