@@ -170,9 +170,10 @@ int main(int argc, char** argv) {
   virtual_abb_cmd->add_option("--password", vabb.password, "RWS password (default robotics)");
   virtual_abb_cmd->add_option("--duration", vabb.duration_s, "Seconds to serve (0: until Ctrl-C)");
   virtual_abb_cmd->footer(
-      "Example: testbed virtual abb --rws-port 8080 & testbed run scenarios/irb120_force_step.yaml "
-      "--set devices.arm.backend=abb --set devices.arm.abb.host=127.0.0.1 --set "
-      "devices.arm.abb.rws_port=8080 ... (README, The abb backend)");
+      "Example: testbed virtual abb --rws-port 8080 & testbed run scenarios/irb120_hold.yaml --set "
+      "devices.arm.backend=abb --set devices.arm.abb.host=127.0.0.1 --set "
+      "devices.arm.abb.rws_port=8080 --set devices.tool_force.backend=abb --set "
+      "devices.wrist.backend=abb --set devices.plate.backend=mock");
 
   CLI::App* backends_cmd = cli.add_subcommand(
       "backends", "List the HAL backends a scenario's devices can use, with their keys");
