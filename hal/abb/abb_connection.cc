@@ -208,6 +208,15 @@ std::string AbbConnection::describe(const AbbState& s) {
 void AbbConnection::on_robot(const egm::RobotMessage& m, const net::UdpEndpoint& from) {
   AbbState previous;
   const bool had = state_.load(previous) > 0;
+  if (had) {
+    // A datagram overtaken on the way (UDP does not keep order) is older than the state the
+    // loop has: dropped. A big step back is a robot that restarted its count: taken.
+    const auto step = static_cast<std::int32_t>(m.seqno - previous.seqno);
+    if (step <= 0 && step > -1000) {
+      ++stale_;
+      return;
+    }
+  }
   AbbState s;
   s.t_s = m.tm_ms * 1e-3;
   s.seqno = m.seqno;
@@ -349,6 +358,7 @@ void AbbConnection::close() {
       rws_->call(rws::stop_rapid(), 204);
     } catch (const AbbError& e) {
       fmt::print(stderr, "{} (abb): RAPID not stopped through RWS: {}\n", name_, e.what());
+      rws_.reset();  // no second wait on a controller that did not answer
     }
   }
   rapid_started_ = false;
@@ -357,9 +367,11 @@ void AbbConnection::close() {
   socket_.shutdown();
   if (receiver_.joinable()) receiver_.join();
   socket_.close();
-  if (refused_ > 0 || foreign_ > 0) {
-    fmt::print(stderr, "{} (abb): {} EGM datagrams refused, {} from other addresses ignored\n",
-               name_, refused_.load(), foreign_.load());
+  if (refused_ > 0 || foreign_ > 0 || stale_ > 0) {
+    fmt::print(stderr,
+               "{} (abb): EGM datagrams: {} refused, {} from other addresses ignored, {} out of "
+               "order dropped\n",
+               name_, refused_.load(), foreign_.load(), stale_.load());
   }
   rws_.reset();
 }

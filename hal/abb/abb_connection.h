@@ -118,7 +118,7 @@ class AbbConnection {
 
   std::atomic<bool> open_{false}, receiving_{false}, loop_answers_{false};
   std::atomic<bool> running_seen_{false}, mci_running_seen_{false}, rapid_started_{false};
-  std::atomic<long> refused_{0}, foreign_{0}, answered_{0};
+  std::atomic<long> refused_{0}, foreign_{0}, answered_{0}, stale_{0};
   mutable std::mutex fault_mutex_;
   std::string fault_;
   std::string last_refusal_;

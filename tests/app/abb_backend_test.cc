@@ -130,6 +130,20 @@ INSTANTIATE_TEST_SUITE_P(Injected, AbbFaults,
                                            Fault{"dropped", "drop@1.5:1000", "went quiet"}),
                          [](const auto& info) { return std::string(info.param.name); });
 
+// One EgmRobot 100 ms late: it arrives after five newer ones and is dropped; the loop runs on.
+TEST(AbbLatePacket, IsDroppedAndTheRunCompletes) {
+  const fs::path out = out_dir("abb_late_packet");
+  VirtualAbbProcess robot(out, {"--fault", "delay@1.5:0.1"});
+  ASSERT_TRUE(robot.ready()) << robot.output();
+  const RunResult r = run_testbed("run " + force_step_without_world().string() + " --no-render " +
+                                  robot.backend_sets() + kWristLoop + kTolerantTiming + " --out " +
+                                  (out / "run").string());
+  robot.stop();
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("1 out of order dropped"), std::string::npos) << r.output;
+  EXPECT_GE(read_json(out / "run" / "metrics.json")["run"]["missed_cycles"].get<long>(), 1);
+}
+
 TEST(AbbBadInput, TheUr5CellAndSimulatedSensorsAreScenarioErrors) {
   RunResult r = run_testbed("validate " + scenario("ur5_lines_ik.yaml") +
                             " --set devices.arm.backend=abb --set devices.arm.abb.host=127.0.0.1");

@@ -286,6 +286,33 @@ TEST(VirtualAbb, MotorsOffFaultShowsInEgmRobot) {
       hal::protocols::rws::ControllerState::motoroff);
 }
 
+TEST(VirtualAbb, DroppedAndDelayedPacketsShowInTheStream) {
+  Fixture f({parse_fault("drop@0.2:10"), parse_fault("delay@0.5:0.1")});
+  f.log_in();
+  f.call("POST", "/rw/panel/ctrlstate?action=setctrlstate", "ctrl-state=motoron");
+  ASSERT_EQ(f.call("POST", "/rw/rapid/execution?action=start",
+                   "regain=continue&execmode=continue&cycle=forever&condition=none&"
+                   "stopatbp=disabled&alltaskbytsp=false")
+                .status,
+            204);
+  hal::net::UdpEndpoint robot_address;
+  std::uint32_t newest = 0;
+  bool gap_of_ten = false, overtaken = false;
+  for (int i = 0; i < 300; ++i) {
+    const auto m = f.receive(&robot_address);
+    ASSERT_TRUE(m);
+    egm::SensorMessage hold;
+    hold.q_rad = m->q_rad;
+    const egm::Bytes b = egm::encode(hold);
+    f.pc.send_to(robot_address, b.data(), b.size());
+    if (newest > 0 && m->seqno == newest + 11) gap_of_ten = true;
+    if (m->seqno < newest) overtaken = true;  // the late one, after the ones sent on time
+    newest = std::max(newest, m->seqno);
+  }
+  EXPECT_TRUE(gap_of_ten);
+  EXPECT_TRUE(overtaken);
+}
+
 TEST(VirtualAbbRws, LogicWithoutSockets) {
   RwsLogic logic("Default User", "robotics");
   RwsControllerState state;
