@@ -121,7 +121,6 @@ class AbbConnection {
   std::atomic<long> refused_{0}, foreign_{0}, answered_{0}, stale_{0};
   mutable std::mutex fault_mutex_;
   std::string fault_;
-  std::string last_refusal_;
   std::thread receiver_;
 };
 

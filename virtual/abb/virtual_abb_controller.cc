@@ -293,10 +293,11 @@ void VirtualAbbController::physics_loop() {
     std::this_thread::sleep_until(next);
     bool motors_on = false, rapid_running = false, egm_active = false, channel = false;
     bool send_now = false, drop = false, garbage = false, silent = false;
-    double delay_s = 0.0;
+    double delay_s = 0.0, convergence_rad = 0.0;
     {
       std::lock_guard<std::mutex> lock(state_mutex_);
       const double t = now_s();
+      convergence_rad = convergence_rad_;
       while (egm_active_ && !timed_faults_.empty() &&
              t - rapid_started_s_ >= timed_faults_.front().at_s) {
         apply_fault(timed_faults_.front());
@@ -394,7 +395,7 @@ void VirtualAbbController::physics_loop() {
     }
     bool converged = false;
     if (egm_active) {
-      converged = ((arm.q_rad - seg_end).cwiseAbs().array() <= convergence_rad_).all();
+      converged = ((arm.q_rad - seg_end).cwiseAbs().array() <= convergence_rad).all();
     }
     if (send_now) {
       egm::RobotMessage m;
