@@ -13,6 +13,8 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
 # Seconds per fuzz target in `make check` (CI); run longer locally with `make fuzz FUZZ_SECONDS=600`.
 FUZZ_SECONDS ?= 30
+# Seconds of the ABB EGM loop benchmark in `make bench` (60 for the issue's full minute).
+ABB_BENCH_SECONDS ?= 20
 export FUZZ_SECONDS
 
 .PHONY: all deps deps-test configure configure-test build demo force-study test test-unit check \
@@ -98,6 +100,7 @@ bench: build
 	$(call bench_gb,sysid_bench)
 	TESTBED_BENCH_JSON=$(BENCH_OUT)/realtime_loop_bench.json ./$(BUILD)/bench/realtime_loop_bench 10
 	TESTBED_BENCH_JSON=$(BENCH_OUT)/ur_loop_bench.json bash bench/ur_loop_bench.sh ./$(BUILD)/testbed 60
+	TESTBED_BENCH_JSON=$(BENCH_OUT)/abb_loop_bench.json bash bench/abb_loop_bench.sh ./$(BUILD)/testbed $(ABB_BENCH_SECONDS)
 	python3 tools/bench_summary.py $(BENCH_OUT) $(BUILD)/bench/summary.json
 
 clean:

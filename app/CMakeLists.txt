@@ -20,6 +20,9 @@ target_link_libraries(testbed_app PRIVATE testbed_virtual_sensor)
 # `testbed console` (console/ does the work).
 target_sources(testbed_app PRIVATE console_command.cc)
 target_link_libraries(testbed_app PUBLIC testbed_console)
+# `testbed virtual abb` (virtual/abb does the work).
+target_sources(testbed_app PRIVATE virtual_abb_command.cc)
+target_link_libraries(testbed_app PRIVATE testbed_virtual_abb)
 
 add_executable(testbed main.cc)
 target_compile_definitions(testbed PRIVATE TESTBED_VERSION="${PROJECT_VERSION}")

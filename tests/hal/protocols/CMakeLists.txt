@@ -16,3 +16,7 @@ foreach(codec arduino optoforce)
   add_test(NAME FuzzRegression.${codec}CorpusKeepsTheFuzzerInvariants
            COMMAND ${codec}_fuzz_replay ${PROJECT_SOURCE_DIR}/fuzz ${codec})
 endforeach()
+# ABB: EGM datagrams against hand-made protocol-buffers bytes; RWS requests, JSON replies and
+# digest authentication against RFC 2617's example.
+testbed_add_test(NAME protocol_egm_test SOURCES egm_test.cc LIBS testbed_protocol_egm)
+testbed_add_test(NAME protocol_rws_test SOURCES rws_test.cc LIBS testbed_protocol_rws)
