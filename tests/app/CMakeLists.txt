@@ -57,6 +57,8 @@ if(TESTBED_SERIAL_SENSOR_PORT)
                    --set devices.plate.serial.protocol=${TESTBED_SERIAL_SENSOR_PROTOCOL}
                    --set devices.plate.serial.sensitivity_counts_per_N=${TESTBED_SERIAL_SENSOR_SENSITIVITY}
                    --out ${CMAKE_CURRENT_BINARY_DIR}/real_serial_sensor)
+endif()
+
 # The abb backend against `testbed virtual abb` on loopback (both child processes).
 testbed_add_test(NAME abb_hil_test SOURCES abb_backend_test.cc
                  LIBS nlohmann_json::nlohmann_json testbed_net)
