@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include "hal/backends/serial_section.h"
 #include "hal/abb/abb_devices.h"
+#include "hal/backends/serial_section.h"
 #include "hal/command/command_fingerprint_sensor.h"
 #include "hal/mock/mock_backend.h"
 #include "hal/mock/streaming_mock.h"
