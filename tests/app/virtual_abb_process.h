@@ -3,12 +3,6 @@
 // controller (port 0) and read back from its first line, the PC's EGM port picked here (a UDP
 // port free a moment ago: the backend binds it, the controller sends to it), every wait
 // bounded, and the process stopped with SIGINT (then SIGKILL) when the test ends.
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -18,9 +12,9 @@
 #include <thread>
 #include <vector>
 
-#include "hal/net/udp.h"
+#include "tests/app/child_process.h"
 
-extern char** environ;
+#include "hal/net/udp.h"
 
 namespace testbed::app_test {
 
@@ -46,25 +40,11 @@ class VirtualAbbProcess {
                                      "--out",
                                      (out / "virtual").string()};
     argv.insert(argv.end(), args.begin(), args.end());
-    std::vector<char*> c;
-    for (auto& a : argv) c.push_back(a.data());
-    c.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    if (posix_spawn(&pid_, TESTBED_BINARY, &actions, nullptr, c.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&actions);
+    child_.start(argv, log_);
     const std::regex ports(R"(rws (\d+) egm-pc (\d+) egm-robot (\d+))");
-    for (int i = 0; i < 200 && pid_ > 0; ++i) {  // up to 10 s (model load under sanitizers)
-      std::smatch m;
-      const std::string text = output();
-      if (std::regex_search(text, m, ports)) {
-        rws = std::stoi(m[1]);
-        egm_robot = std::stoi(m[3]);
-        return;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (const auto m = child_.wait_for(ports)) {  // up to 10 s (model load under sanitizers)
+      rws = std::stoi((*m)[1]);
+      egm_robot = std::stoi((*m)[3]);
     }
   }
   ~VirtualAbbProcess() { stop(); }
@@ -81,36 +61,13 @@ class VirtualAbbProcess {
   }
 
   // Stops the controller (its run folder is complete afterwards); returns its output.
-  std::string stop() {
-    if (pid_ > 0) {
-      ::kill(pid_, SIGINT);
-      int status = 0;
-      for (int i = 0; i < 200; ++i) {
-        if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-          pid_ = -1;
-          break;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      }
-      if (pid_ > 0) {
-        ::kill(pid_, SIGKILL);
-        ::waitpid(pid_, &status, 0);
-        pid_ = -1;
-      }
-    }
-    return output();
-  }
-  std::string output() const {
-    std::ifstream in(log_);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }
+  std::string stop() { return child_.stop(); }
+  std::string output() const { return child_.output(); }
 
   int rws = 0, egm_pc = 0, egm_robot = 0;
 
  private:
-  pid_t pid_ = -1;
+  ChildProcess child_;
   std::filesystem::path log_;
 };
 
