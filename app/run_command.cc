@@ -284,6 +284,11 @@ int run_command(const RunRequest& request) {
                          {"frame_writer_max_queue", renderer->writer_max_depth()}};
     if (!render_error.empty()) metrics["render"]["error"] = render_error;
   }
+  if (run.sim) {
+    // What the physics ran at (the scenario's physics.timestep_s or the model's own).
+    metrics["physics"] = {{"timestep_s", run.sim->world().timestep_s()},
+                          {"steps_per_cycle", run.sim->substeps_per_tick()}};
+  }
   write_text(out_dir / "metrics.json", metrics.dump(2) + "\n");
   if (drawing) {
     outputs::write_png(out_dir / "paper.png",

@@ -19,7 +19,7 @@
 
 namespace {
 
-constexpr double kControlPeriodS = 0.008;  // 125 Hz: 16 physics steps of 0.5 ms
+constexpr double kControlPeriodS = 0.008;  // 125 Hz: 8 physics steps of the models' 1 ms
 
 std::string model_path(const std::string& name) {
   return std::string(TESTBED_MODELS_DIR) + "/" + name + ".xml";
@@ -129,18 +129,22 @@ BENCHMARK_CAPTURE(BM_ControlLoop, irb120_fingerprint, std::string("irb120_finger
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  const double steps = kControlPeriodS / 0.0005;
+  // Physics steps per control cycle, from the model's own <option timestep> (both models agree).
+  const double steps = [] {
+    testbed::sim::World world(model_path("ur5_draw"));
+    return kControlPeriodS / world.timestep_s();
+  }();
   testbed::bench::RatioReporter reporter({
       {"BM_RawMjStep/ur5_draw", "BM_RawMjStepDynamicCollision/ur5_draw", 1.0,
        "mj_step with the predefined contact pairs / with the dynamic broadphase"},
       {"BM_RawMjStep/irb120_fingerprint", "BM_RawMjStepDynamicCollision/irb120_fingerprint", 1.0,
        "mj_step with the predefined contact pairs / with the dynamic broadphase"},
       {"BM_ControlCycle/ur5_draw", "BM_RawMjStep/ur5_draw", steps,
-       "control cycle / (16 x raw mj_step): HAL + servo + logging overhead"},
+       "control cycle / (8 x raw mj_step): HAL + servo + logging overhead"},
       {"BM_ControlCycle/irb120_fingerprint", "BM_RawMjStep/irb120_fingerprint", steps,
-       "control cycle / (16 x raw mj_step)"},
+       "control cycle / (8 x raw mj_step)"},
       {"BM_ControlLoop/ur5_draw", "BM_RawMjStep/ur5_draw", steps * kLoopCycles,
-       "the one control loop with its writer thread / (16 x raw mj_step), per cycle"},
+       "the one control loop with its writer thread / (8 x raw mj_step), per cycle"},
       {"BM_ControlLoop/irb120_fingerprint", "BM_RawMjStep/irb120_fingerprint", steps * kLoopCycles,
        "the one control loop with its writer thread, per cycle"},
   });

@@ -11,7 +11,7 @@
 -->
 <mujoco model="irb120_fingerprint">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.0005" integrator="Euler" collision="predefined"/>
+  <option timestep="0.001" integrator="Euler" collision="predefined"/>
   <size nconmax="200" njmax="600"/>
   <visual>
     <global offwidth="1280" offheight="720"/>
@@ -57,13 +57,13 @@
     </default>
     <!-- collision bits: 1 = table/floor, 2 = sensor plate, probe tip = 1|2 (the plate never touches the table) -->
     <default class="contact">
-      <geom contype="1" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
+      <geom contype="1" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" solref="0.002 1" solimp="0.95 0.99 0.0005"/>
     </default>
     <default class="plate_contact">
-      <geom contype="2" conaffinity="2" condim="3" friction="0.8 0.005 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
+      <geom contype="2" conaffinity="2" condim="3" friction="0.8 0.005 0.0001" solref="0.002 1" solimp="0.95 0.99 0.0005"/>
     </default>
     <default class="probe">
-      <geom contype="3" conaffinity="3" condim="3" friction="0.8 0.005 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
+      <geom contype="3" conaffinity="3" condim="3" friction="0.8 0.005 0.0001" solref="0.002 1" solimp="0.95 0.99 0.0005"/>
     </default>
   </default>
 
@@ -126,7 +126,7 @@
                     <site name="wrist_ft" pos="0 0 0" size="0.004" rgba="0 1 0 1"/>
                     <body name="probe_tip" pos="0 0 0">
                       <!-- q = indentation (axis from tip toward flange), no preload: F = k_probe*q + d_probe*qdot -->
-                      <joint name="probe_rubber" type="slide" axis="0 0 -1" range="0 0.012" stiffness="2000" springref="0" damping="5" armature="0" solreflimit="0.001 1" solimplimit="0.95 0.99 0.0005"/>
+                      <joint name="probe_rubber" type="slide" axis="0 0 -1" range="0 0.012" stiffness="2000" springref="0" damping="5" armature="0" solreflimit="0.002 1" solimplimit="0.95 0.99 0.0005"/>
                       <inertial pos="0 0 0.065" mass="0.01" diaginertia="2e-6 2e-6 2e-7"/>
                       <geom class="visual" type="cylinder" size="0.006" fromto="0 0 0.03 0 0 0.076" material="rubber"/>
                       <geom name="probe_tip_geom" class="probe" type="sphere" size="0.004" pos="0 0 0.076" material="rubber"/>
@@ -223,17 +223,17 @@
   averaged: equal here). tests/models (Contacts.*) check both against the geoms.
   -->
   <contact>
-    <pair geom1="probe_tip_geom" geom2="plate" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
-    <pair geom1="probe_tip_geom" geom2="fp_pad_0" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
-    <pair geom1="probe_tip_geom" geom2="fp_pad_1" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
-    <pair geom1="probe_tip_geom" geom2="fpc_phone_body" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
-    <pair geom1="probe_tip_geom" geom2="fp_pad_fpc_phone" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
-    <pair geom1="probe_tip_geom" geom2="ome_phone_body" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
-    <pair geom1="probe_tip_geom" geom2="fp_pad_ome_phone" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
-    <pair geom1="probe_tip_geom" geom2="ref_board_body" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
-    <pair geom1="probe_tip_geom" geom2="fp_pad_ref_board" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
-    <pair geom1="probe_tip_geom" geom2="table" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
-    <pair geom1="probe_tip_geom" geom2="floor" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.001 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="plate" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.002 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="fp_pad_0" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.002 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="fp_pad_1" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.002 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="fpc_phone_body" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.002 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="fp_pad_fpc_phone" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.002 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="ome_phone_body" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.002 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="fp_pad_ome_phone" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.002 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="ref_board_body" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.002 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="fp_pad_ref_board" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.002 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="table" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.002 1" solimp="0.95 0.99 0.0005"/>
+    <pair geom1="probe_tip_geom" geom2="floor" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001" solref="0.002 1" solimp="0.95 0.99 0.0005"/>
   </contact>
 
   <keyframe>

@@ -8,7 +8,7 @@
 -->
 <mujoco model="ur5_draw">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.0005" integrator="Euler" collision="predefined"/>
+  <option timestep="0.001" integrator="Euler" collision="predefined"/>
   <size nconmax="200" njmax="600"/>
   <visual>
     <global offwidth="1280" offheight="720"/>
@@ -119,7 +119,7 @@
                     <geom class="visual" type="cylinder" size="0.012" fromto="0 0 0 0 0 0.07" material="holder"/>
                     <body name="pen" pos="0 0 0">
                       <!-- q = compression (axis from tip toward flange); preload k*(0 - springref) = 1 N, 4 N at 6 mm -->
-                      <joint name="pen_slide" type="slide" axis="0 0 -1" range="0 0.006" stiffness="500" springref="-0.002" damping="2" armature="0" solreflimit="0.001 1" solimplimit="0.95 0.99 0.0005"/>
+                      <joint name="pen_slide" type="slide" axis="0 0 -1" range="0 0.006" stiffness="500" springref="-0.002" damping="2" armature="0" solreflimit="0.002 1" solimplimit="0.95 0.99 0.0005"/>
                       <inertial pos="0 0 0.085" mass="0.015" diaginertia="6.2e-6 6.2e-6 2e-7"/>
                       <geom class="visual" type="cylinder" size="0.005" fromto="0 0 0.03 0 0 0.112" material="pen_body"/>
                       <geom class="visual" type="capsule" size="0.0009" fromto="0 0 0.112 0 0 0.1186" material="pen_black"/>

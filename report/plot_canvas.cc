@@ -37,7 +37,12 @@ constexpr int kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
 const std::vector<PlotDevice>& available_plot_devices() {
   static const std::vector<PlotDevice> devices = [] {
     std::vector<PlotDevice> out;
-    if (has_device("pngcairo")) {
+    // memcairo draws exactly what pngcairo draws, into our buffer; the PNG is then encoded by
+    // OpenCV at zlib level 1 (IMWRITE_PNG_COMPRESSION): cairo's own PNG writer, at libpng's
+    // defaults, cost more than the whole simulation of a 27 s drawing run (callgrind).
+    if (has_device("memcairo")) {
+      out.push_back({PlotFormat::kPng, "memcairo", ".png"});
+    } else if (has_device("pngcairo")) {
       out.push_back({PlotFormat::kPng, "pngcairo", ".png"});
     } else if (has_device("mem")) {
       out.push_back({PlotFormat::kPng, "mem", ".png"});
@@ -65,7 +70,8 @@ PlotCanvas::PlotCanvas(const PlotDevice& device, std::filesystem::path file, int
     b[i] = kPalette[i][2];
   }
   pls_->scmap0(r, g, b, kPaletteSize);
-  if (device.driver == "mem") {
+  crude_ = device.driver == "mem";
+  if (device.driver == "mem" || device.driver == "memcairo") {
     // No spage here: the mem driver takes its size from smem, and a page size on top makes it
     // draw outside the buffer.
     mem_.assign(static_cast<size_t>(width) * height * 3, 255);  // white page
@@ -95,7 +101,7 @@ void PlotCanvas::finish() {
     const cv::Mat rgb(height_, width_, CV_8UC3, mem_.data());
     cv::Mat bgr;
     cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-    if (!cv::imwrite(file_.string(), bgr)) {
+    if (!cv::imwrite(file_.string(), bgr, {cv::IMWRITE_PNG_COMPRESSION, 1})) {
       throw std::runtime_error(fmt::format("{}: cannot write PNG", file_.string()));
     }
   }

@@ -4,9 +4,9 @@
 // because plinit() on an unknown device falls back to asking on stdin, which would hang a
 // headless run.
 //
-// PNG comes from "pngcairo" (Debian package plplot-driver-cairo), else from PLplot's built-in
-// "mem" raster driver encoded with OpenCV (cruder lines and Hershey text, but no extra
-// package). SVG comes from "svgcairo", else from the built-in "svg" driver.
+// PNG comes from "memcairo" or "pngcairo" (Debian package plplot-driver-cairo), else from
+// PLplot's built-in "mem" raster driver encoded with OpenCV (cruder lines and Hershey text, but no
+// extra package). SVG comes from "svgcairo", else from the built-in "svg" driver.
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -49,7 +49,7 @@ class PlotCanvas {
   // another page (the mem driver crashes on that).
   plstream& pls() { return *pls_; }
   // True for raster output without anti-aliased fonts (mem driver): callers thin out text.
-  bool crude() const { return !mem_.empty(); }
+  bool crude() const { return crude_; }
   // Ends the page and writes the file; throws std::runtime_error naming it if nothing was
   // written. Called by the destructor too (errors swallowed there).
   void finish();
@@ -58,7 +58,8 @@ class PlotCanvas {
   std::filesystem::path file_;
   int width_;
   int height_;
-  std::vector<unsigned char> mem_;  // RGB buffer for the "mem" driver
+  std::vector<unsigned char> mem_;  // RGB buffer for the "mem" and "memcairo" drivers
+  bool crude_ = false;              // the "mem" driver
   std::unique_ptr<plstream> pls_;
   bool finished_ = false;
 };

@@ -5,7 +5,7 @@
 //
 // A stroke ends when the pen is off the paper for two samples in a row. A single sample off is
 // a contact hop shorter than one control period (the sliding tip vibrates on the stiff paper;
-// at 30 mm/s a hop of one 0.5 ms physics step skips 15 um): the line does not break there, the
+// at 30 mm/s a hop of one 1 ms physics step skips 30 um): the line does not break there, the
 // sample is left out and counted (single_sample_dropouts), so a hop is visible, never hidden.
 #include <Eigen/Geometry>
 #include <filesystem>

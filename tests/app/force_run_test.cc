@@ -295,7 +295,7 @@ TEST(ForceRun, BadInputNamesTheKey) {
                    "world.sensors.plate.moving_average_window: must be >= 1, got -1",
                    "force_bad_window");
   expect_bad_input("world.sensors.plate.sample_rate_hz=5000",
-                   "world.sensors.plate.sample_rate_hz: 5000 Hz is above the physics rate 2000 Hz",
+                   "world.sensors.plate.sample_rate_hz: 5000 Hz is above the physics rate 1000 Hz",
                    "force_bad_rate");
   expect_bad_input("cell=ur5_draw",
                    "task.type: force_control is the IRB120 probing task (cell: irb120_fingerprint)",

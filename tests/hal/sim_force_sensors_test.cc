@@ -218,9 +218,9 @@ TEST(SimForceSensors, SampleRateAFifthOfTheControlRateHoldsFiveCycles) {
 
 TEST(SimForceSensors, SampleRateAboveThePhysicsRateIsRefused) {
   SimCellSpec spec = irb120_spec();
-  spec.plate_sensor.sample_rate_hz = 4000.0;  // physics: 0.5 ms steps, 2000 Hz
+  spec.plate_sensor.sample_rate_hz = 2000.0;  // physics: 1 ms steps, 1000 Hz
   EXPECT_THROW(SimBackend{spec}, testbed::sim::SimError);
-  spec.plate_sensor.sample_rate_hz = 2000.0;
+  spec.plate_sensor.sample_rate_hz = 1000.0;
   EXPECT_NO_THROW(SimBackend{spec});
 }
 
