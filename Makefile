@@ -86,7 +86,8 @@ tidy: build
 	  '$(CURDIR)/(app|controllers|hal|kinematics|outputs|render|scenario|sim|sysid|tasks)/.*\.cc$$'
 
 # Each program prints its figures and ratios; all of them also land in
-# $(BUILD)/bench/summary.json ({"name": value}, units in the names: tools/bench_summary.py).
+# $(BUILD)/bench/summary.json ({"name": value}, units in the names: tools/bench_summary.py), and
+# the README's benchmark table is rewritten from it (tools/bench_readme.py).
 BENCH_OUT = $(BUILD)/bench/results
 bench_gb = TESTBED_BENCH_JSON=$(BENCH_OUT)/$(1).figures.json ./$(BUILD)/bench/$(1) \
 	--benchmark_out=$(BENCH_OUT)/$(1).json --benchmark_out_format=json
@@ -101,7 +102,9 @@ bench: build
 	TESTBED_BENCH_JSON=$(BENCH_OUT)/realtime_loop_bench.json ./$(BUILD)/bench/realtime_loop_bench 10
 	TESTBED_BENCH_JSON=$(BENCH_OUT)/ur_loop_bench.json bash bench/ur_loop_bench.sh ./$(BUILD)/testbed 60
 	TESTBED_BENCH_JSON=$(BENCH_OUT)/abb_loop_bench.json bash bench/abb_loop_bench.sh ./$(BUILD)/testbed $(ABB_BENCH_SECONDS)
+	TESTBED_BENCH_JSON=$(BENCH_OUT)/scenario_runs_bench.json python3 bench/scenario_runs_bench.py ./$(BUILD)/testbed 3
 	python3 tools/bench_summary.py $(BENCH_OUT) $(BUILD)/bench/summary.json
+	python3 tools/bench_readme.py $(BUILD)/bench/summary.json README.md
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) build-fuzz

@@ -31,7 +31,7 @@ kill -INT "$vpid"; wait "$vpid" || true; vpid=""
 echo "| rate | period mean ms | p99 ms | max ms | p99 deviation ms | max deviation ms | missed | late | compute p99 ms | EGM (virtual) |"
 echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 python3 - "$work/run/metrics.json" "$work/virtual.txt" << 'PY'
-import json, re, sys
+import json, os, re, sys
 m = json.load(open(sys.argv[1]))
 r = m["run"]
 p = r["cycle_period_s"]
@@ -42,4 +42,12 @@ egm = f"{s.group(1)} EgmRobot sent, {s.group(2)} EgmSensor back" if s else "?"
 print(f"| 250 Hz | {p['mean']*1e3:.4f} | {p['p99']*1e3:.3f} | {p['max']*1e3:.3f} | "
       f"{(p['p99']-nominal)*1e3:.3f} | {(p['max']-nominal)*1e3:.3f} | {r['missed_cycles']} of {r['cycles']} | "
       f"{r['late_cycles']} | {r['cycle_compute_s']['p99']*1e3:.3f} | {egm} |")
+out = os.environ.get("TESTBED_BENCH_JSON")
+if out:  # make bench: the figures as {"name": value} for build/bench/summary.json
+    json.dump({"250hz_period_p99_ms": p["p99"] * 1e3,
+               "250hz_deviation_p99_ms": (p["p99"] - nominal) * 1e3,
+               "250hz_deviation_max_ms": (p["max"] - nominal) * 1e3,
+               "250hz_missed_cycles": r["missed_cycles"], "250hz_cycles": r["cycles"],
+               "250hz_compute_p99_ms": r["cycle_compute_s"]["p99"] * 1e3},
+              open(out, "w"), indent=2)
 PY

@@ -10,11 +10,13 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
+#include "bench/ratio_reporter.h"
 #include "render/async_frame_writer.h"
 #include "render/offscreen_renderer.h"
 #include "render/video_recorder.h"
@@ -262,53 +264,103 @@ BENCHMARK(BM_InkFrame)
     ->Unit(benchmark::kMillisecond)
     ->UseManualTime();
 
-// The UR5 drawing cell's overview camera at 640x480, at each render quality a scenario can pick
-// (outputs.render: shadows, shadow_size_px, msaa_samples): 0 the models' look (shadows with a
-// 4096 px map, 4x MSAA), 1 no shadows, 2 a 1024 px shadow map, 3 no MSAA, 4 neither shadows
-// nor MSAA. Frames per second against variant 0 in the same run is the figure.
-void BM_RenderUr5Cell(benchmark::State& state) {
-  char error[1000] = "";
-  mjModel* m = mj_loadXML((std::string(TESTBED_MODELS_DIR) + "/ur5_draw.xml").c_str(), nullptr,
-                          error, sizeof(error));
-  if (!m) {
-    state.SkipWithError(error);
-    return;
-  }
-  mjData* d = mj_makeData(m);
-  mj_resetDataKeyframe(m, d, mj_name2id(m, mjOBJ_KEY, "home"));
-  mj_forward(m, d);
+// The UR5 drawing cell's cameras at 640x480, at each render quality a scenario can pick
+// (outputs.render: shadows, reflections, shadow_size_px, msaa_samples). Frames per second against
+// variant 0 (the models' look) in the same run is the figure.
+struct QualityVariant {
+  const char* name;
   testbed::render::RenderQuality quality;
-  switch (state.range(0)) {
-    case 1:
-      quality.shadows = false;
-      break;
-    case 2:
-      quality.shadow_size_px = 1024;
-      break;
-    case 3:
-      quality.msaa_samples = 0;
-      break;
-    case 4:
-      quality.shadows = false;
-      quality.msaa_samples = 0;
-      break;
-    default:
-      break;
+};
+const std::vector<QualityVariant>& quality_variants() {
+  using testbed::render::RenderQuality;
+  static const std::vector<QualityVariant> variants = {
+      {"models_look", RenderQuality{}},  // shadows (4096 px map), reflections, 4x MSAA
+      {"no_shadows", RenderQuality{false, true, -1, -1}},
+      {"shadow_1024", RenderQuality{true, true, 1024, -1}},
+      {"no_msaa", RenderQuality{true, true, -1, 0}},
+      {"no_shadows_no_msaa", RenderQuality{false, true, -1, 0}},
+      {"no_reflections", RenderQuality{true, false, -1, -1}},
+      {"shadow_1024_no_msaa", RenderQuality{true, true, 1024, 0}},
+      {"fast", RenderQuality{false, false, -1, 0}},  // none of the three
+  };
+  return variants;
+}
+
+struct Ur5Cell {
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+  Ur5Cell() {
+    char error[1000] = "";
+    m = mj_loadXML((std::string(TESTBED_MODELS_DIR) + "/ur5_draw.xml").c_str(), nullptr, error,
+                   sizeof(error));
+    if (!m) throw std::runtime_error(error);
+    d = mj_makeData(m);
+    mj_resetDataKeyframe(m, d, mj_name2id(m, mjOBJ_KEY, "home"));
+    mj_forward(m, d);
   }
+  ~Ur5Cell() {
+    mj_deleteData(d);
+    mj_deleteModel(m);
+  }
+};
+
+void BM_RenderUr5Cell(benchmark::State& state) {
+  const QualityVariant& v = quality_variants().at(static_cast<std::size_t>(state.range(0)));
+  state.SetLabel(v.name);
+  Ur5Cell cell;
   {
-    OffscreenRenderer renderer(m, kWidth, kHeight, 100, quality);
+    OffscreenRenderer renderer(cell.m, kWidth, kHeight, 100, v.quality);
     for (auto _ : state) {
-      cv::Mat img = renderer.render(d, "overview");
+      cv::Mat img = renderer.render(cell.d, "overview");
       benchmark::DoNotOptimize(img.data);
     }
   }
   set_fps(state);
-  mj_deleteData(d);
-  mj_deleteModel(m);
 }
 BENCHMARK(BM_RenderUr5Cell)
     ->ArgName("quality")
-    ->DenseRange(0, 4)
+    ->DenseRange(0, 7)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The demo's two cameras (overview, tool_closeup) per frame: one after the other on one thread
+// (what RenderObserver does), against one thread and one GL context per camera rendering at the
+// same time. llvmpipe already rasterises each frame on LP_NUM_THREADS threads (default: the
+// cores), so this measures what parallel cameras add on top. "camera_fps" counts both cameras.
+void TwoCameras(benchmark::State& state, bool parallel) {
+  const QualityVariant& v = quality_variants().at(static_cast<std::size_t>(state.range(0)));
+  state.SetLabel(v.name);
+  Ur5Cell cell;
+  OffscreenRenderer overview(cell.m, kWidth, kHeight, 100, v.quality);
+  OffscreenRenderer closeup(cell.m, kWidth, kHeight, 100, v.quality);
+  for (auto _ : state) {
+    if (parallel) {
+      // One frame's pair; the thread's start and join are part of the cost, as they would be
+      // for a per-frame handoff.
+      std::thread other(
+          [&] { benchmark::DoNotOptimize(closeup.render(cell.d, "tool_closeup").data); });
+      benchmark::DoNotOptimize(overview.render(cell.d, "overview").data);
+      other.join();
+    } else {
+      benchmark::DoNotOptimize(overview.render(cell.d, "overview").data);
+      benchmark::DoNotOptimize(closeup.render(cell.d, "tool_closeup").data);
+    }
+  }
+  state.counters["camera_fps"] = benchmark::Counter(2.0 * static_cast<double>(state.iterations()),
+                                                    benchmark::Counter::kIsRate);
+}
+void BM_TwoCamerasInTurn(benchmark::State& state) { TwoCameras(state, false); }
+void BM_TwoCamerasInParallel(benchmark::State& state) { TwoCameras(state, true); }
+BENCHMARK(BM_TwoCamerasInTurn)
+    ->ArgName("quality")
+    ->Arg(0)
+    ->Arg(7)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_TwoCamerasInParallel)
+    ->ArgName("quality")
+    ->Arg(0)
+    ->Arg(7)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -341,4 +393,21 @@ BENCHMARK(BM_WritePngStill)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  std::vector<testbed::bench::RatioReporter::Pair> pairs;
+  const std::string base = "BM_RenderUr5Cell/quality:0/real_time";
+  for (std::size_t i = 1; i < quality_variants().size(); ++i) {
+    pairs.push_back({"BM_RenderUr5Cell/quality:" + std::to_string(i) + "/real_time", base, 1.0,
+                     std::string("frame time, ") + quality_variants()[i].name + " / models' look"});
+  }
+  for (const char* q : {"0", "7"}) {
+    pairs.push_back({std::string("BM_TwoCamerasInParallel/quality:") + q + "/real_time",
+                     std::string("BM_TwoCamerasInTurn/quality:") + q + "/real_time", 1.0,
+                     "two cameras per frame, a thread each / one after the other"});
+  }
+  testbed::bench::RatioReporter reporter(std::move(pairs));
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}

@@ -54,3 +54,9 @@ outputs:
     height_px: 480
     cameras: [overview, tool_closeup]
     png_frames: true
+    # The quick look, for a first run in about half a minute on two cores: no shadows, no floor
+    # reflection, no multisampling. Delete these three lines for the models' full look (every
+    # other scenario's default), about 5x the render time (README, Benchmarks).
+    shadows: false
+    reflections: false
+    msaa_samples: 0

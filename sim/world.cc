@@ -1,7 +1,13 @@
 #include "sim/world.h"
 
 #include <fmt/format.h>
+
 #include <array>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <mutex>
+#include <string>
 
 namespace testbed::sim {
 namespace {
@@ -46,9 +52,34 @@ ModelPtr load_model(const std::filesystem::path& mjcf_path) {
   if (!std::filesystem::exists(mjcf_path)) {
     throw SimError(fmt::format("{}: model file not found", mjcf_path.string()));
   }
+  // A run compiles its cell twice (the scenario's checks, then the backend), ~20 ms each for our
+  // models, so compiled models are kept per file content and handed out as mj_copyModel copies
+  // (a memcpy: the same model, bit for bit). A file with <include> is compiled every time: its
+  // content is not all in this file. At most a few entries, so tests that write many models stay
+  // small.
+  std::string content;
+  {
+    std::ifstream in(mjcf_path, std::ios::binary);
+    content.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const bool cacheable = content.find("<include") == std::string::npos;
+  const std::string key = mjcf_path.string() + '\n' + content;
+  static std::mutex cache_mutex;
+  static std::map<std::string, ModelPtr> cache;
+  constexpr std::size_t kMaxCachedModels = 4;
+  std::lock_guard<std::mutex> lock(cache_mutex);
+  if (cacheable) {
+    if (const auto it = cache.find(key); it != cache.end()) {
+      return ModelPtr(mj_copyModel(nullptr, it->second.get()));
+    }
+  }
   std::array<char, 1024> error{};
   ModelPtr model(mj_loadXML(mjcf_path.c_str(), nullptr, error.data(), error.size()));
   if (!model) throw SimError(fmt::format("{}: {}", mjcf_path.string(), error.data()));
+  if (cacheable) {
+    if (cache.size() >= kMaxCachedModels) cache.clear();
+    cache.emplace(key, ModelPtr(mj_copyModel(nullptr, model.get())));
+  }
   return model;
 }
 

@@ -1,0 +1,77 @@
+#!/usr/bin/env python3
+"""Timed CLI runs of shipped scenarios, as a user runs them (`make bench`).
+
+- Headless real-time factor: `testbed run <scenario> --no-render`, sim seconds over the run's
+  wall seconds (metrics.json run.realtime_factor: set-up, the control loop and the log, not
+  the report written after it), the median of RUNS runs, for ur5_lines_ik and irb120_force_step.
+  The same-run baseline is sim_bench's raw mj_step (summary.json: its physics_steps_per_s times
+  the model's step), so the ratio says what the HAL, controllers and logging cost on top.
+- `make demo`'s run: the wall time of `testbed run scenarios/demo.yaml` with its renders (two
+  cameras at 30 fps, H.264 and PNG stills), against the same run with --no-render in the same
+  bench, and the render figures of its metrics.json.
+
+Prints a table; with TESTBED_BENCH_JSON set, writes the figures there as {"name": value}.
+Timing only: nothing is asserted. Usage: scenario_runs_bench.py TESTBED [RUNS]
+"""
+import json
+import os
+import pathlib
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = pathlib.Path(__file__).resolve().parent.parent
+
+
+def run(testbed, scenario, out, *extra):
+    t0 = time.monotonic()
+    subprocess.run([testbed, "run", str(HERE / "scenarios" / scenario), "--out", str(out), *extra],
+                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=900)
+    wall = time.monotonic() - t0
+    return json.loads((out / "metrics.json").read_text()), wall
+
+
+def main(argv):
+    if len(argv) < 2:
+        print(__doc__, file=sys.stderr)
+        return 2
+    testbed, runs = argv[1], int(argv[2]) if len(argv) > 2 else 3
+    figures = {}
+    with tempfile.TemporaryDirectory(prefix="testbed_scenario_bench_") as tmp:
+        work = pathlib.Path(tmp)
+        print("| scenario | headless real-time factor (median) | spread | physics step |")
+        print("| --- | --- | --- | --- |")
+        for name in ("ur5_lines_ik", "irb120_force_step"):
+            factors = []
+            for k in range(runs):
+                m, _ = run(testbed, f"{name}.yaml", work / f"{name}_{k}", "--no-render")
+                factors.append(m["run"]["realtime_factor"])
+            step = m["physics"]["timestep_s"]
+            median = statistics.median(factors)
+            print(f"| {name} | {median:.1f}x | {min(factors):.1f}-{max(factors):.1f}x | "
+                  f"{step * 1e3:g} ms |")
+            figures[f"{name}.realtime_factor"] = median
+            figures[f"{name}.realtime_factor_min"] = min(factors)
+            figures[f"{name}.physics_timestep_s"] = step
+        m_plain, wall_plain = run(testbed, "demo.yaml", work / "demo_no_render", "--no-render")
+        m_demo, wall_demo = run(testbed, "demo.yaml", work / "demo")
+        render = m_demo["render"]
+        frames = render["video_frames_per_camera"] * len(render["cameras"])
+        print(f"\n`make demo`'s run: {wall_demo:.1f} s wall ({m_demo['run']['sim_time_s']:.1f} s of "
+              f"sim, {frames} frames over {len(render['cameras'])} cameras: "
+              f"{frames / wall_demo:.1f} frames/s); without renders {wall_plain:.2f} s; "
+              f"frame writer waits {render['frame_writer_waits']}")
+        figures.update({"demo.wall_s": wall_demo, "demo.no_render_wall_s": wall_plain,
+                        "demo.frames": frames, "demo.frames_per_s": frames / wall_demo,
+                        "demo.frame_writer_waits": render["frame_writer_waits"],
+                        "demo.sim_time_s": m_demo["run"]["sim_time_s"]})
+    out = os.environ.get("TESTBED_BENCH_JSON")
+    if out:
+        pathlib.Path(out).write_text(json.dumps(figures, indent=2, sort_keys=True) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
