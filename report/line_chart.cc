@@ -33,9 +33,12 @@ void draw_line(plstream& pls, const Series& s) {
   flush();
 }
 
-// The bullet glyph needs a Unicode font; the crude mem driver has only Hershey fonts, so it
-// gets PLplot's own dot marker instead.
-void draw_points(plstream& pls, const Series& s, bool crude) {
+// Points are small filled octagons, 2 px in radius (the size the legend's bullet glyph draws):
+// a bullet glyph per point went through the font layout each time, 0.4 M instructions a point,
+// which made a drawing's ink (thousands of samples) the most expensive part of its report. The
+// crude mem driver gets PLplot's own dot marker.
+void draw_points(plstream& pls, const Series& s, bool crude, int page_width_px,
+                 int page_height_px) {
   std::vector<PLFLT> x, y;
   const size_t n = std::min(s.x.size(), s.y.size());
   for (size_t i = 0; i < n; ++i) {
@@ -47,8 +50,24 @@ void draw_points(plstream& pls, const Series& s, bool crude) {
   if (x.empty()) return;
   if (crude) {
     pls.poin(static_cast<PLINT>(x.size()), x.data(), y.data(), 1);
-  } else {
-    pls.string(static_cast<PLINT>(x.size()), x.data(), y.data(), kDotGlyph);
+    return;
+  }
+  // World units per pixel, from the viewport (page fractions) and the window (world units).
+  PLFLT vx0, vx1, vy0, vy1, wx0, wx1, wy0, wy1;
+  pls.gvpd(vx0, vx1, vy0, vy1);
+  pls.gvpw(wx0, wx1, wy0, wy1);
+  constexpr double kRadiusPx = 2.0;
+  const double rx = kRadiusPx * (wx1 - wx0) / ((vx1 - vx0) * page_width_px);
+  const double ry = kRadiusPx * (wy1 - wy0) / ((vy1 - vy0) * page_height_px);
+  constexpr int kSides = 8;
+  PLFLT px[kSides], py[kSides];
+  for (size_t i = 0; i < x.size(); ++i) {
+    for (int k = 0; k < kSides; ++k) {
+      const double a = 2.0 * M_PI * (k + 0.5) / kSides;
+      px[k] = x[i] + rx * std::cos(a);
+      py[k] = y[i] + ry * std::sin(a);
+    }
+    pls.fill(kSides, px, py);
   }
 }
 
@@ -98,7 +117,7 @@ void draw(PlotCanvas& canvas, const LineChart& chart, Range xr, Range yr) {
       pls.lsty(1);
     } else {
       pls.schr(0, 0.5);
-      draw_points(pls, s, canvas.crude());
+      draw_points(pls, s, canvas.crude(), chart.width, chart.height);
       pls.schr(0, 0.9);
     }
     legend.push_back(

@@ -37,9 +37,11 @@ constexpr int kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
 const std::vector<PlotDevice>& available_plot_devices() {
   static const std::vector<PlotDevice> devices = [] {
     std::vector<PlotDevice> out;
-    // memcairo draws exactly what pngcairo draws, into our buffer; the PNG is then encoded by
-    // OpenCV at zlib level 1 (IMWRITE_PNG_COMPRESSION): cairo's own PNG writer, at libpng's
-    // defaults, cost more than the whole simulation of a 27 s drawing run (callgrind).
+    // memcairo draws exactly what pngcairo draws, into our buffer; OpenCV then encodes the PNG
+    // with its defaults (zlib level 1, RLE, one fixed row filter): 9 ms for a 1000 x 620 plot,
+    // a third of an explicit IMWRITE_PNG_COMPRESSION 1 (libpng's adaptive filters) and far less
+    // than cairo's own PNG writer, which cost more than the whole simulation of a 27 s drawing
+    // run (callgrind). The files are about 2.5x larger (~140 kB).
     if (has_device("memcairo")) {
       out.push_back({PlotFormat::kPng, "memcairo", ".png"});
     } else if (has_device("pngcairo")) {
@@ -101,7 +103,7 @@ void PlotCanvas::finish() {
     const cv::Mat rgb(height_, width_, CV_8UC3, mem_.data());
     cv::Mat bgr;
     cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-    if (!cv::imwrite(file_.string(), bgr, {cv::IMWRITE_PNG_COMPRESSION, 1})) {
+    if (!cv::imwrite(file_.string(), bgr)) {
       throw std::runtime_error(fmt::format("{}: cannot write PNG", file_.string()));
     }
   }
