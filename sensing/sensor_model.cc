@@ -124,7 +124,7 @@ double SensorModel::sample(double true_force_n) {
 
 double SensorModel::step(double true_force_n) {
   state_.sampled_last_step = false;
-  if (state_.sample_phase >= 1.0 - 1e-9) {
+  if (samples_on_next_step()) {
     state_.sample_phase -= 1.0;
     state_.output_n = sample(true_force_n);
     state_.sampled_last_step = true;

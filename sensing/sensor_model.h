@@ -97,6 +97,9 @@ class SensorModel {
 
   // One caller update: the true force now, the measured force the caller sees now.
   double step(double true_force_n);
+  // Whether the next step() takes a sample (and so reads its true force): the phase is known
+  // ahead, so a simulator can skip computing the truth for steps that only hold.
+  bool samples_on_next_step() const { return state_.sample_phase >= 1.0 - 1e-9; }
   // step() over a series, continuing from the current state.
   std::vector<double> apply(const std::vector<double>& true_force_n);
   // Back to the state after construction (same seed, empty filter and delay line).

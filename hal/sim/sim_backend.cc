@@ -91,7 +91,11 @@ SimBackend::SimBackend(const SimCellSpec& spec)
     clock_->add_physics_step_listener([s = fingerprint_.get()] { s->on_physics_step(); });
   }
   if (plate_) clock_->add_physics_step_listener([s = plate_.get()] { s->on_physics_step(); });
-  if (wrist_) clock_->add_physics_step_listener([s = wrist_.get()] { s->on_physics_step(); });
+  if (wrist_) {
+    clock_->add_physics_step_listener([s = wrist_.get()] { s->on_physics_step(); });
+    // The wrist reads MuJoCo's <force>/<torque> sensors; the plate reads its joint (no sensor).
+    clock_->add_sensor_reader([s = wrist_.get()] { return s->samples_on_next_step(); });
+  }
 }
 
 double SimBackend::true_plate_force_N() const { return plate_ ? plate_->true_force_N().z() : 0.0; }

@@ -62,6 +62,13 @@ class SimClock : public Clock {
   void add_physics_step_listener(std::function<void()> l) {
     step_listeners_.push_back(std::move(l));
   }
+  // A listener that reads MuJoCo's sensors (mjData.sensordata) says, before each step, whether
+  // it will read them after it. MuJoCo computes its sensors only for steps someone reads
+  // (mjDSBL_SENSOR otherwise): they are outputs, nothing in the dynamics reads them, so the
+  // trajectory is the same bit for bit. The end of the period always has them (forward()).
+  void add_sensor_reader(std::function<bool()> reads_after_next_step) {
+    sensor_readers_.push_back(std::move(reads_after_next_step));
+  }
 
  private:
   std::shared_ptr<testbed::sim::World> world_;
@@ -70,6 +77,7 @@ class SimClock : public Clock {
   SimArm* arm_ = nullptr;
   std::vector<std::function<void(const testbed::sim::World&)>> observers_;
   std::vector<std::function<void()>> step_listeners_;
+  std::vector<std::function<bool()>> sensor_readers_;
 };
 
 }  // namespace testbed::hal::sim

@@ -1,5 +1,7 @@
 #include "hal/sim/sim_force_sensors.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 namespace testbed::hal::sim {
@@ -19,6 +21,14 @@ SimModelledForceSensor::SimModelledForceSensor(std::string name, ForceSensorInfo
     chains_.emplace_back(params, seed + static_cast<std::uint32_t>(a));
   }
   on_physics_step();
+}
+
+bool SimModelledForceSensor::samples_on_next_step() const {
+  // Every chain has the sensor's rate and phase; the torque's are built from the same params.
+  return std::any_of(chains_.begin(), chains_.end(),
+                     [](const sensing::SensorModel& c) { return c.samples_on_next_step(); }) ||
+         std::any_of(torque_chains_.begin(), torque_chains_.end(),
+                     [](const sensing::SensorModel& c) { return c.samples_on_next_step(); });
 }
 
 void SimModelledForceSensor::on_physics_step() {

@@ -30,6 +30,8 @@ class SimModelledForceSensor : public ForceSensor {
   // Physics side: one more physics step has happened (the clock calls this after every step,
   // and once at construction for t = 0, so samples fall on the ends of control periods).
   void on_physics_step();
+  // Whether the next on_physics_step() samples (and so reads its true force).
+  bool samples_on_next_step() const;
   // Ground truth of the last physics step (sim only).
   const Eigen::Vector3d& true_force_N() const { return true_force_N_; }
 

@@ -61,6 +61,13 @@ struct Irb120 {
     EXPECT_TRUE(plate->read(f));
     return f.force_N.z();
   }
+  // The wrist's true force (its MuJoCo <force> sensor) at the end of the last tick.
+  Eigen::Vector3d wrist_sensor_true_N() const {
+    const auto& w = backend.world();
+    const int id = w.id(mjOBJ_SENSOR, "wrist_force");
+    const mjtNum* v = w.data()->sensordata + w.model()->sensor_adr[id];
+    return Eigen::Vector3d(v[0], v[1], v[2]);
+  }
   Eigen::Vector3d wrist_N() {
     ForceReading f;
     EXPECT_TRUE(wrist->read(f));
@@ -214,6 +221,37 @@ TEST(SimForceSensors, SampleRateAFifthOfTheControlRateHoldsFiveCycles) {
     }
   }
   EXPECT_GT(changes, 5);
+}
+
+// MuJoCo's sensors are computed only for physics steps whose wrist sample reads them (the
+// clock sets mjDSBL_SENSOR on the others). Against a wrist sampled on every physics step, which
+// needs them on every step, a press must give the same trajectory and the same true wrist force
+// at every period's end, bit for bit: sensors are outputs only.
+TEST(SimForceSensors, SensorsComputedOnlyWhenSampledLeaveThePhysicsUnchanged) {
+  SimCellSpec every_step = irb120_spec();
+  every_step.wrist_sensor.sample_rate_hz =
+      1.0 / testbed::sim::load_model(every_step.model_path)->opt.timestep;
+  Irb120 skipping(irb120_spec());  // one wrist sample per control period
+  Irb120 reference(every_step);
+  std::vector<double> q_skipping, q_reference;
+  std::vector<Eigen::Vector3d> f_skipping, f_reference;
+  auto record = [](Irb120& c, std::vector<double>& q, std::vector<Eigen::Vector3d>& f) {
+    return [&c, &q, &f](int) {
+      const mjData* d = c.backend.world().data();
+      q.insert(q.end(), d->qpos, d->qpos + c.backend.world().model()->nq);
+      f.push_back(c.wrist_sensor_true_N());
+    };
+  };
+  const double depth_m = skipping.tip_to_pad_m() + kIndentationM;
+  press(skipping, depth_m, 1.0, 0.3, record(skipping, q_skipping, f_skipping));
+  press(reference, depth_m, 1.0, 0.3, record(reference, q_reference, f_reference));
+  ASSERT_EQ(q_skipping.size(), q_reference.size());
+  EXPECT_EQ(q_skipping, q_reference);
+  ASSERT_EQ(f_skipping.size(), f_reference.size());
+  for (size_t k = 0; k < f_skipping.size(); ++k) {
+    ASSERT_EQ(f_skipping[k], f_reference[k]) << "tick " << k + 1;
+  }
+  EXPECT_GT(f_reference.back().z(), 2.0);  // the probe pressed: the wrist saw the contact
 }
 
 TEST(SimForceSensors, SampleRateAboveThePhysicsRateIsRefused) {
