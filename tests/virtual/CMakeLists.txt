@@ -7,3 +7,6 @@ testbed_add_test(NAME virtual_ur_test SOURCES ur/virtual_ur_test.cc ur/motion_in
 # The virtual IRC5 on loopback: hand-made HTTP (digest computed by hand) and EGM datagrams.
 testbed_add_test(NAME virtual_abb_test SOURCES abb/virtual_abb_test.cc
                  LIBS testbed_virtual_abb testbed_app)
+# The fault text every virtual peer takes (KIND@SECONDS[:ARG]), without a peer.
+testbed_add_test(NAME virtual_fault_spec_test SOURCES fault_spec_test.cc
+                 LIBS testbed_virtual_fault_spec)

@@ -13,4 +13,5 @@ target_include_directories(testbed_virtual_abb PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_virtual_abb PUBLIC testbed_virtual_abb_rws testbed_net
                                                  testbed_protocol_egm testbed_hal_sim
                                                  testbed_outputs
-                                          PRIVATE PkgConfig::HTTPLIB fmt::fmt testbed_warnings)
+                                          PRIVATE testbed_virtual_fault_spec PkgConfig::HTTPLIB
+                                                  fmt::fmt testbed_warnings)

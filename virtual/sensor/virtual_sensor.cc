@@ -1,16 +1,15 @@
 #include "virtual/sensor/virtual_sensor.h"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <optional>
-#include <stdexcept>
 #include <thread>
 
 #include "hal/protocols/arduino/force_line.h"
+#include "virtual/fault_spec.h"
 
 namespace testbed::virtual_sensor {
 
@@ -20,41 +19,21 @@ using hal::net::IoStatus;
 using hal::net::Milliseconds;
 using SteadyClock = std::chrono::steady_clock;
 
+namespace {
+
+// In SensorFault::Kind's order: parse_fault_spec's kind index is the enum's value.
+constexpr virtual_peer::FaultKindName kFaultKinds[] = {
+    {"garbage", false}, {"silent", false}, {"unplug", false}};
+static_assert(std::size(kFaultKinds) == static_cast<std::size_t>(SensorFault::Kind::unplug) + 1);
+
+constexpr virtual_peer::FaultGrammar kFaultGrammar{
+    kFaultKinds, "KIND@SECONDS[:DURATION] (e.g. silent@1.5:0.5)", "seconds"};
+
+}  // namespace
+
 SensorFault parse_fault(const std::string& text) {
-  const auto at = text.find('@');
-  if (at == std::string::npos) {
-    throw std::invalid_argument(fmt::format("--fault {}: expected KIND@SECONDS[:DURATION]", text));
-  }
-  const std::string kind = text.substr(0, at);
-  SensorFault f;
-  if (kind == "garbage") {
-    f.kind = SensorFault::Kind::garbage;
-  } else if (kind == "silent") {
-    f.kind = SensorFault::Kind::silent;
-  } else if (kind == "unplug") {
-    f.kind = SensorFault::Kind::unplug;
-  } else {
-    throw std::invalid_argument(
-        fmt::format("--fault {}: no fault '{}' (garbage, silent, unplug)", text, kind));
-  }
-  std::string rest = text.substr(at + 1);
-  const auto colon = rest.find(':');
-  try {
-    std::size_t used = 0;
-    f.at_s = std::stod(rest.substr(0, colon), &used);
-    if (used != rest.substr(0, colon).size()) throw std::invalid_argument("trailing");
-    if (colon != std::string::npos) {
-      f.for_s = std::stod(rest.substr(colon + 1), &used);
-      if (used != rest.size() - colon - 1) throw std::invalid_argument("trailing");
-    }
-  } catch (const std::exception&) {
-    throw std::invalid_argument(
-        fmt::format("--fault {}: '{}' is not SECONDS[:DURATION]", text, rest));
-  }
-  if (!(f.at_s >= 0.0) || !(f.for_s >= 0.0)) {
-    throw std::invalid_argument(fmt::format("--fault {}: times must be >= 0", text));
-  }
-  return f;
+  const virtual_peer::FaultSpec spec = virtual_peer::parse_fault_spec(text, kFaultGrammar);
+  return SensorFault{static_cast<SensorFault::Kind>(spec.kind), spec.at_s, spec.argument};
 }
 
 VirtualSensor::VirtualSensor(VirtualSensorOptions options)

@@ -27,7 +27,7 @@ struct SensorFault {
   double for_s = 0.0;  // 0: until the end
 };
 // KIND@SECONDS[:DURATION]: garbage@2, silent@1.5:0.5, unplug@3. Throws std::invalid_argument
-// naming the text at fault.
+// naming the text at fault (virtual/fault_spec.h, as the other virtual peers' faults).
 SensorFault parse_fault(const std::string& text);
 
 struct VirtualSensorOptions {

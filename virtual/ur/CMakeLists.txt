@@ -15,4 +15,5 @@ target_link_libraries(testbed_virtual_ur PUBLIC testbed_virtual_ur_dashboard tes
                                                 testbed_protocol_rtde testbed_protocol_urscript
                                                 testbed_protocol_primary testbed_hal_sim
                                                 testbed_tasks testbed_outputs
-                                         PRIVATE fmt::fmt testbed_warnings)
+                                         PRIVATE testbed_virtual_fault_spec fmt::fmt
+                                                 testbed_warnings)
