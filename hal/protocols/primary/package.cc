@@ -1,6 +1,6 @@
 #include "hal/protocols/primary/package.h"
 
-#include "hal/protocols/primary/big_endian.h"
+#include "hal/protocols/wire/byte_io.h"
 
 namespace testbed::hal::protocols::primary {
 
@@ -9,9 +9,10 @@ Decoded<Package> decode_package(std::span<const std::uint8_t> bytes) {
     return Decoded<Package>::fail("package header needs 5 bytes, got " +
                                   std::to_string(bytes.size()));
   }
-  BigEndianReader reader(bytes);
-  const std::int32_t size = reader.i32();
-  const std::uint8_t type = reader.u8();
+  // The 5 bytes are there (checked above): the reader cannot throw.
+  wire::ByteReader reader(bytes);
+  const auto size = reader.get<std::int32_t>();
+  const auto type = reader.get<std::uint8_t>();
   if (size < static_cast<std::int32_t>(kPackageHeaderSize)) {
     return Decoded<Package>::fail("package size " + std::to_string(size) +
                                   " is below the 5-byte header");
@@ -26,10 +27,10 @@ Decoded<Package> decode_package(std::span<const std::uint8_t> bytes) {
 }
 
 std::vector<std::uint8_t> encode_package(PackageType type, std::span<const std::uint8_t> payload) {
-  BigEndianWriter writer;
-  writer.i32(static_cast<std::int32_t>(kPackageHeaderSize + payload.size()));
-  writer.u8(static_cast<std::uint8_t>(type));
-  std::vector<std::uint8_t> bytes = writer.take();
+  std::vector<std::uint8_t> bytes;
+  wire::ByteWriter writer(bytes);
+  writer.put(static_cast<std::int32_t>(kPackageHeaderSize + payload.size()));
+  writer.put(static_cast<std::uint8_t>(type));
   bytes.insert(bytes.end(), payload.begin(), payload.end());
   return bytes;
 }

@@ -2,10 +2,13 @@
 
 #include <string>
 
-#include "hal/protocols/primary/big_endian.h"
+#include "hal/protocols/wire/byte_io.h"
 
 namespace testbed::hal::protocols::primary {
 namespace {
+
+using wire::ByteReader;
+using wire::ByteWriter;
 
 // Data bytes after the sub-package header (see robot_state.h for the layouts).
 constexpr std::size_t kRobotModeDataSize = 8 + 7 + 2 + 3 * 8 + 1;
@@ -14,85 +17,88 @@ constexpr std::size_t kCartesianInfoSize = 12 * 8;
 
 // Writes size + type, then `write_data`, then fills the size in.
 template <typename WriteData>
-void sub_package(BigEndianWriter& writer, RobotStateSubType type, WriteData write_data) {
+void sub_package(ByteWriter& writer, RobotStateSubType type, WriteData write_data) {
   const std::size_t start = writer.size();
-  writer.i32(0);
-  writer.u8(static_cast<std::uint8_t>(type));
+  writer.put(std::int32_t{0});
+  writer.put(static_cast<std::uint8_t>(type));
   write_data();
-  writer.patch_i32(start, static_cast<std::int32_t>(writer.size() - start));
+  writer.patch(start, static_cast<std::int32_t>(writer.size() - start));
 }
 
-void write_robot_mode_data(BigEndianWriter& w, const RobotModeData& d) {
-  w.u64(d.timestamp);
+void write_robot_mode_data(ByteWriter& w, const RobotModeData& d) {
+  w.put<std::uint64_t>(d.timestamp);
   for (const bool flag : {d.is_real_robot_connected, d.is_real_robot_enabled, d.is_robot_power_on,
                           d.is_emergency_stopped, d.is_protective_stopped, d.is_program_running,
                           d.is_program_paused}) {
-    w.boolean(flag);
+    w.put<std::uint8_t>(flag ? 1 : 0);
   }
-  w.u8(d.robot_mode);
-  w.u8(d.control_mode);
-  w.f64(d.target_speed_fraction);
-  w.f64(d.speed_scaling);
-  w.f64(d.target_speed_fraction_limit);
-  w.u8(d.reserved);
+  w.put<std::uint8_t>(d.robot_mode);
+  w.put<std::uint8_t>(d.control_mode);
+  w.put<double>(d.target_speed_fraction);
+  w.put<double>(d.speed_scaling);
+  w.put<double>(d.target_speed_fraction_limit);
+  w.put<std::uint8_t>(d.reserved);
 }
 
-RobotModeData read_robot_mode_data(BigEndianReader& r) {
+// A flag byte: any value but 0 is true (a byte read as bool would be undefined past 0 and 1).
+bool boolean(ByteReader& r) { return r.get<std::uint8_t>() != 0; }
+
+RobotModeData read_robot_mode_data(ByteReader& r) {
   RobotModeData d;
-  d.timestamp = r.u64();
-  d.is_real_robot_connected = r.boolean();
-  d.is_real_robot_enabled = r.boolean();
-  d.is_robot_power_on = r.boolean();
-  d.is_emergency_stopped = r.boolean();
-  d.is_protective_stopped = r.boolean();
-  d.is_program_running = r.boolean();
-  d.is_program_paused = r.boolean();
-  d.robot_mode = r.u8();
-  d.control_mode = r.u8();
-  d.target_speed_fraction = r.f64();
-  d.speed_scaling = r.f64();
-  d.target_speed_fraction_limit = r.f64();
-  d.reserved = r.u8();
+  d.timestamp = r.get<std::uint64_t>();
+  d.is_real_robot_connected = boolean(r);
+  d.is_real_robot_enabled = boolean(r);
+  d.is_robot_power_on = boolean(r);
+  d.is_emergency_stopped = boolean(r);
+  d.is_protective_stopped = boolean(r);
+  d.is_program_running = boolean(r);
+  d.is_program_paused = boolean(r);
+  d.robot_mode = r.get<std::uint8_t>();
+  d.control_mode = r.get<std::uint8_t>();
+  d.target_speed_fraction = r.get<double>();
+  d.speed_scaling = r.get<double>();
+  d.target_speed_fraction_limit = r.get<double>();
+  d.reserved = r.get<std::uint8_t>();
   return d;
 }
 
-void write_joint_data(BigEndianWriter& w, const JointData& d) {
+void write_joint_data(ByteWriter& w, const JointData& d) {
   for (const JointState& j : d.joints) {
-    w.f64(j.q_actual);
-    w.f64(j.q_target);
-    w.f64(j.qd_actual);
-    w.f32(j.current_actual);
-    w.f32(j.voltage_actual);
-    w.f32(j.motor_temperature);
-    w.f32(j.micro_temperature);
-    w.u8(j.joint_mode);
+    w.put<double>(j.q_actual);
+    w.put<double>(j.q_target);
+    w.put<double>(j.qd_actual);
+    w.put<float>(j.current_actual);
+    w.put<float>(j.voltage_actual);
+    w.put<float>(j.motor_temperature);
+    w.put<float>(j.micro_temperature);
+    w.put<std::uint8_t>(j.joint_mode);
   }
 }
 
-JointData read_joint_data(BigEndianReader& r) {
+JointData read_joint_data(ByteReader& r) {
   JointData d;
   for (JointState& j : d.joints) {
-    j.q_actual = r.f64();
-    j.q_target = r.f64();
-    j.qd_actual = r.f64();
-    j.current_actual = r.f32();
-    j.voltage_actual = r.f32();
-    j.motor_temperature = r.f32();
-    j.micro_temperature = r.f32();
-    j.joint_mode = r.u8();
+    j.q_actual = r.get<double>();
+    j.q_target = r.get<double>();
+    j.qd_actual = r.get<double>();
+    j.current_actual = r.get<float>();
+    j.voltage_actual = r.get<float>();
+    j.motor_temperature = r.get<float>();
+    j.micro_temperature = r.get<float>();
+    j.joint_mode = r.get<std::uint8_t>();
   }
   return d;
 }
 
-void write_cartesian_info(BigEndianWriter& w, const CartesianInfo& d) {
-  for (const double v : d.flange_pose) w.f64(v);
-  for (const double v : d.tcp_offset) w.f64(v);
+void write_cartesian_info(ByteWriter& w, const CartesianInfo& d) {
+  for (const double v : d.flange_pose) w.put<double>(v);
+  for (const double v : d.tcp_offset) w.put<double>(v);
 }
 
-CartesianInfo read_cartesian_info(BigEndianReader& r) {
+CartesianInfo read_cartesian_info(ByteReader& r) {
   CartesianInfo d;
-  for (double& v : d.flange_pose) v = r.f64();
-  for (double& v : d.tcp_offset) v = r.f64();
+  for (double& v : d.flange_pose) v = r.get<double>();
+  for (double& v : d.tcp_offset) v = r.get<double>();
   return d;
 }
 
@@ -104,7 +110,8 @@ std::string too_short(const char* what, std::size_t got, std::size_t needed) {
 }  // namespace
 
 std::vector<std::uint8_t> encode_robot_state(const RobotState& state) {
-  BigEndianWriter writer;
+  std::vector<std::uint8_t> payload;
+  ByteWriter writer(payload);
   if (state.robot_mode) {
     sub_package(writer, RobotStateSubType::robot_mode_data,
                 [&] { write_robot_mode_data(writer, *state.robot_mode); });
@@ -117,7 +124,6 @@ std::vector<std::uint8_t> encode_robot_state(const RobotState& state) {
     sub_package(writer, RobotStateSubType::cartesian_info,
                 [&] { write_cartesian_info(writer, *state.cartesian_info); });
   }
-  const std::vector<std::uint8_t> payload = writer.take();
   return encode_package(PackageType::robot_state, payload);
 }
 
@@ -129,7 +135,9 @@ Decoded<RobotState> decode_robot_state(std::span<const std::uint8_t> payload) {
     // A sub-package has the same size + type header as a package.
     const Decoded<Package> sub = decode_package(rest);
     if (!sub) return Result::fail("robot state sub-package: " + sub.error);
-    BigEndianReader reader(sub.value->payload);
+    // Each layout's size is checked before it is read: the reader (which throws past its end)
+    // never throws here.
+    ByteReader reader(sub.value->payload);
     const std::size_t data_size = sub.value->payload.size();
     switch (static_cast<RobotStateSubType>(sub.value->type)) {
       case RobotStateSubType::robot_mode_data:

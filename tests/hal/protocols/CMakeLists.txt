@@ -6,9 +6,10 @@ testbed_add_test(NAME protocol_dashboard_test SOURCES dashboard_test.cc
 testbed_add_test(NAME protocol_primary_test SOURCES primary_test.cc LIBS testbed_protocol_primary)
 testbed_add_test(NAME protocol_serial_sensors_test SOURCES arduino_test.cc optoforce_test.cc
                  LIBS testbed_protocol_arduino testbed_protocol_optoforce)
-# The serial codecs' fuzzers replayed on their seed corpora and regressions in the ordinary
-# build (the fuzzer's own checks, driven by a plain main).
-foreach(codec arduino optoforce)
+# The codecs' fuzzers replayed on their seed corpora and regressions in the ordinary build (the
+# fuzzer's own checks, driven by a plain main): the serial ones, and the two on the big-endian
+# helpers of hal/protocols/wire (primary, RTDE).
+foreach(codec arduino optoforce primary rtde)
   add_executable(${codec}_fuzz_replay fuzz_replay_main.cc
                                       ${PROJECT_SOURCE_DIR}/fuzz/${codec}_fuzzer.cc)
   target_include_directories(${codec}_fuzz_replay PRIVATE ${PROJECT_SOURCE_DIR})
