@@ -11,6 +11,8 @@ target_link_libraries(testbed_app PUBLIC testbed_tasks testbed_hal_backends
                                   PRIVATE fmt::fmt testbed_warnings)
 # `testbed sweep` (sweep/ does the work; this is its command-line wiring and validation).
 target_sources(testbed_app PRIVATE sweep_command.cc)
+# How the three `testbed virtual ...` commands run until a signal or their duration.
+target_sources(testbed_app PRIVATE peer_run_loop.cc)
 # `testbed virtual ur` (virtual/ur does the work).
 target_sources(testbed_app PRIVATE virtual_command.cc)
 target_link_libraries(testbed_app PRIVATE testbed_virtual_ur)

@@ -2,13 +2,10 @@
 
 #include <fmt/format.h>
 
-#include <atomic>
-#include <chrono>
-#include <csignal>
 #include <optional>
-#include <thread>
 
 #include "app/cell.h"
+#include "app/peer_run_loop.h"
 #include "app/run_command.h"
 #include "hal/net/tcp.h"
 #include "scenario/scenario_error.h"
@@ -17,9 +14,6 @@
 namespace testbed::app {
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-void request_stop(int) { g_stop.store(true); }
 
 constexpr char kDefaultCell[] = "name: virtual_abb\ncell: irb120_fingerprint\n";
 
@@ -97,18 +91,7 @@ int virtual_abb_command(const VirtualAbbRequest& request) {
       request.sample_rate_ms, request.host, p.rws, request.pc_port, p.egm);
   std::fflush(stdout);
 
-  g_stop.store(false);
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
-  const auto start = std::chrono::steady_clock::now();
-  while (!g_stop.load()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (request.duration_s > 0.0 && elapsed >= request.duration_s) break;
-  }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  run_until_stopped(request.duration_s);
   controller->stop();
   fmt::print("virtual abb: stopped; {}; outputs in {}/\n", controller->status_line(),
              request.out_dir);

@@ -2,13 +2,10 @@
 
 #include <fmt/format.h>
 
-#include <atomic>
-#include <chrono>
-#include <csignal>
 #include <optional>
-#include <thread>
 
 #include "app/cell.h"
+#include "app/peer_run_loop.h"
 #include "app/render_observer.h"
 #include "app/run_command.h"
 #include "hal/net/tcp.h"
@@ -18,9 +15,6 @@
 namespace testbed::app {
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-void request_stop(int) { g_stop.store(true); }
 
 constexpr char kDefaultCell[] = "name: virtual_ur\ncell: ur5_draw\n";
 
@@ -96,18 +90,7 @@ int virtual_ur_command(const VirtualUrRequest& request) {
              p.secondary);
   std::fflush(stdout);
 
-  g_stop.store(false);
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
-  const auto start = std::chrono::steady_clock::now();
-  while (!g_stop.load()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (request.duration_s > 0.0 && elapsed >= request.duration_s) break;
-  }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  run_until_stopped(request.duration_s);
   controller->stop();
   if (renderer) renderer->close();
   fmt::print("virtual ur: stopped; {}; scripts run {} ignored {}; ink strokes {}; outputs in {}/\n",

@@ -2,22 +2,14 @@
 
 #include <fmt/format.h>
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 
+#include "app/peer_run_loop.h"
 #include "app/run_command.h"
 #include "hal/net/serial_port.h"
 #include "virtual/sensor/virtual_sensor.h"
 
 namespace testbed::app {
-
-namespace {
-
-std::atomic<bool> g_stop{false};
-extern "C" void request_sensor_stop(int) { g_stop = true; }
-
-}  // namespace
 
 int virtual_sensor_command(const VirtualSensorRequest& request) {
   virtual_sensor::VirtualSensorOptions o;
@@ -61,12 +53,11 @@ int virtual_sensor_command(const VirtualSensorRequest& request) {
     // The first line is the port, for scripts and tests to read.
     fmt::print("serial {}\n", sensor.port());
     std::fflush(stdout);
-    g_stop = false;
-    std::signal(SIGINT, request_sensor_stop);
-    std::signal(SIGTERM, request_sensor_stop);
-    const int code = sensor.serve(g_stop);
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
+    int code = 0;
+    {
+      const StopOnSignal signals;
+      code = sensor.serve(signals.stop());  // the sensor keeps its own --duration
+    }
     fmt::print("answered {} requests/frames\n", sensor.answers());
     return code;
   } catch (const std::exception& e) {
