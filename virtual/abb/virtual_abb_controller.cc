@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 #include <httplib.h>
-#include <pthread.h>
 
 #include <algorithm>
 #include <charconv>
@@ -13,6 +12,7 @@
 
 #include "hal/protocols/egm/testbed_rapid.h"
 #include "outputs/async_csv_writer.h"
+#include "virtual/cycle_pacer.h"
 
 namespace testbed::virtual_peer::abb {
 
@@ -20,14 +20,6 @@ namespace egm = hal::protocols::egm;
 using SteadyClock = std::chrono::steady_clock;
 
 namespace {
-
-// The controller's motion cycle runs as a robot controller's does: SCHED_FIFO above the PC-side
-// loop (which asks for 50), best effort (root or CAP_SYS_NICE; refused, a normal thread).
-void request_realtime_priority(int priority) {
-  sched_param p{};
-  p.sched_priority = priority;
-  pthread_setschedparam(pthread_self(), SCHED_FIFO, &p);
-}
 
 double number_or(const std::string& text, double fallback) {
   double v = 0.0;
@@ -274,9 +266,7 @@ void VirtualAbbController::egm_receive_loop() {
 
 void VirtualAbbController::physics_loop() {
   request_realtime_priority(60);
-  const auto period = std::chrono::duration_cast<SteadyClock::duration>(
-      std::chrono::duration<double>(kMotionCycle_s));
-  auto next = SteadyClock::now();
+  CyclePacer pacer(kMotionCycle_s);
   hal::ArmState arm;
   rig_->arm().read(arm);
   const Eigen::VectorXd max_step = rig_->arm().info().max_joint_speed_rad_s * kMotionCycle_s;
@@ -289,8 +279,7 @@ void VirtualAbbController::physics_loop() {
   hal::ForceSensor* wrist = rig_->force_sensor("wrist");
 
   for (long k = 1; running_; ++k) {
-    next += period;
-    std::this_thread::sleep_until(next);
+    pacer.wait();
     bool motors_on = false, rapid_running = false, egm_active = false, channel = false;
     bool send_now = false, drop = false, garbage = false, silent = false;
     double delay_s = 0.0, convergence_rad = 0.0;
@@ -452,8 +441,7 @@ void VirtualAbbController::physics_loop() {
                   rapid_running ? 1.0 : 0.0, egm_active ? 1.0 : 0.0, converged ? 1.0 : 0.0});
       log_->row(std::move(row));
     }
-    // Behind by more than a cycle (a slow machine): catch up without a burst.
-    if (SteadyClock::now() > next + period) next = SteadyClock::now();
+    pacer.skip_if_behind();
   }
 }
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
+#include "virtual/cycle_pacer.h"
 #include "virtual/ur/output_fields.h"
-#include "virtual/ur/realtime_priority.h"
 
 namespace testbed::virtual_peer::ur {
 

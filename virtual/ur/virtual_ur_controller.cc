@@ -9,8 +9,8 @@
 #include "outputs/async_csv_writer.h"
 #include "outputs/paper_image.h"
 #include "tasks/ink_recorder.h"
+#include "virtual/cycle_pacer.h"
 #include "virtual/ur/output_fields.h"
-#include "virtual/ur/realtime_priority.h"
 
 namespace testbed::virtual_peer::ur {
 
@@ -226,16 +226,12 @@ void VirtualUrController::poll_control_file() {
 
 void VirtualUrController::physics_loop() {
   request_realtime_priority(60);
-  using SteadyClock = std::chrono::steady_clock;
-  const auto period =
-      std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(cycle_s_));
-  auto next = SteadyClock::now();
+  CyclePacer pacer(cycle_s_);
   const long control_file_every = std::max(1L, std::lround(0.1 / cycle_s_));
   hal::ArmState arm;
   rig_->arm().read(arm);
   for (long k = 1; running_; ++k) {
-    next += period;
-    std::this_thread::sleep_until(next);
+    pacer.wait();
     if (k % control_file_every == 0) poll_control_file();
 
     hal::ArmCommand command;
@@ -351,8 +347,7 @@ void VirtualUrController::physics_loop() {
     snapshot_cv_.notify_all();
     cycles_ = k;
     record(arm, tool_force_N);
-    // Behind by more than a cycle (a slow machine): catch up without a burst.
-    if (SteadyClock::now() > next + period) next = SteadyClock::now();
+    pacer.skip_if_behind();
   }
   snapshot_cv_.notify_all();
 }
