@@ -21,7 +21,8 @@ struct Phase {
   Eigen::VectorXd q_goal_rad;                        // joint_move
   std::vector<controllers::PathWaypoint> waypoints;  // tool_path (waypoints[0] = start)
   double hold_s = 0.0;                               // hold
-  controllers::PathLimits path_limits;               // tool_path: how its moves are timed
+  // tool_path: how its moves are timed; `{}` so a phase written as a brace list may leave it out.
+  controllers::PathLimits path_limits{};
 };
 
 // What the lines task aimed for, to measure the ink against (paper frame, m).
