@@ -396,6 +396,8 @@ class FingerprintTask::Plan : public CyclePlan {
         break;
       case ProgramPhase::Kind::release:
         break;
+      case ProgramPhase::Kind::calibrate:
+        break;  // its sums start empty and are emptied as each pose's sample is taken
     }
   }
 
