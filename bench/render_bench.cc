@@ -317,9 +317,12 @@ void BM_RenderUr5Cell(benchmark::State& state) {
   }
   set_fps(state);
 }
+// Frames of 15-200 ms: at least a few seconds each, or a ratio rests on a handful of frames
+// on this shared machine.
 BENCHMARK(BM_RenderUr5Cell)
     ->ArgName("quality")
     ->DenseRange(0, 7)
+    ->MinTime(2.0)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -355,12 +358,14 @@ BENCHMARK(BM_TwoCamerasInTurn)
     ->ArgName("quality")
     ->Arg(0)
     ->Arg(7)
+    ->MinTime(6.0)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_TwoCamerasInParallel)
     ->ArgName("quality")
     ->Arg(0)
     ->Arg(7)
+    ->MinTime(6.0)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -396,15 +401,17 @@ BENCHMARK(BM_WritePngStill)->Unit(benchmark::kMillisecond)->UseRealTime();
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   std::vector<testbed::bench::RatioReporter::Pair> pairs;
-  const std::string base = "BM_RenderUr5Cell/quality:0/real_time";
+  const std::string base = "BM_RenderUr5Cell/quality:0/min_time:2.000/real_time";
   for (std::size_t i = 1; i < quality_variants().size(); ++i) {
-    pairs.push_back({"BM_RenderUr5Cell/quality:" + std::to_string(i) + "/real_time", base, 1.0,
+    pairs.push_back({"BM_RenderUr5Cell/quality:" + std::to_string(i) + "/min_time:2.000/real_time",
+                     base, 1.0,
                      std::string("frame time, ") + quality_variants()[i].name + " / models' look"});
   }
   for (const char* q : {"0", "7"}) {
-    pairs.push_back({std::string("BM_TwoCamerasInParallel/quality:") + q + "/real_time",
-                     std::string("BM_TwoCamerasInTurn/quality:") + q + "/real_time", 1.0,
-                     "two cameras per frame, a thread each / one after the other"});
+    pairs.push_back(
+        {std::string("BM_TwoCamerasInParallel/quality:") + q + "/min_time:6.000/real_time",
+         std::string("BM_TwoCamerasInTurn/quality:") + q + "/min_time:6.000/real_time", 1.0,
+         "two cameras per frame, a thread each / one after the other"});
   }
   testbed::bench::RatioReporter reporter(std::move(pairs));
   benchmark::RunSpecifiedBenchmarks(&reporter);

@@ -1,5 +1,7 @@
 #include "sim/world.h"
 
+#include "sim/compiled_model_cache.h"
+
 #include <fmt/format.h>
 
 #include <array>
@@ -52,11 +54,11 @@ ModelPtr load_model(const std::filesystem::path& mjcf_path) {
   if (!std::filesystem::exists(mjcf_path)) {
     throw SimError(fmt::format("{}: model file not found", mjcf_path.string()));
   }
-  // A run compiles its cell twice (the scenario's checks, then the backend), ~20 ms each for our
-  // models, so compiled models are kept per file content and handed out as mj_copyModel copies
-  // (a memcpy: the same model, bit for bit). A file with <include> is compiled every time: its
-  // content is not all in this file. At most a few entries, so tests that write many models stay
-  // small.
+  // A run loads its cell twice (the scenario's checks, then the backend) and compiling costs
+  // ~20 ms for our models, so compiled models are kept per file content, in the process (handed
+  // out as mj_copyModel copies, a memcpy) and on disk (sim/compiled_model_cache.h): the same
+  // model, bit for bit. A file with <include> is compiled every time: its content is not all in
+  // this file. At most a few entries in the process, so tests that write many models stay small.
   std::string content;
   {
     std::ifstream in(mjcf_path, std::ios::binary);
@@ -73,9 +75,14 @@ ModelPtr load_model(const std::filesystem::path& mjcf_path) {
       return ModelPtr(mj_copyModel(nullptr, it->second.get()));
     }
   }
-  std::array<char, 1024> error{};
-  ModelPtr model(mj_loadXML(mjcf_path.c_str(), nullptr, error.data(), error.size()));
-  if (!model) throw SimError(fmt::format("{}: {}", mjcf_path.string(), error.data()));
+  static const CompiledModelCache disk_cache = CompiledModelCache::from_environment();
+  ModelPtr model = cacheable ? disk_cache.load(content) : nullptr;
+  if (!model) {
+    std::array<char, 1024> error{};
+    model.reset(mj_loadXML(mjcf_path.c_str(), nullptr, error.data(), error.size()));
+    if (!model) throw SimError(fmt::format("{}: {}", mjcf_path.string(), error.data()));
+    if (cacheable) disk_cache.store(content, *model);
+  }
   if (cacheable) {
     if (cache.size() >= kMaxCachedModels) cache.clear();
     cache.emplace(key, ModelPtr(mj_copyModel(nullptr, model.get())));

@@ -84,11 +84,11 @@ def table_rows(s):
 
     # Rendering.
     def render_quality():
-        base = ms("render_bench", "BM_RenderUr5Cell/quality:0/real_time")
+        base = ms("render_bench", "BM_RenderUr5Cell/quality:0/min_time:2.000/real_time")
         parts = [f"models' look {base:.0f} ms ({1e3 / base:.0f} fps)"]
         for i, label in ((1, "no shadows"), (3, "no MSAA"), (5, "no reflections"),
                          (6, "1024 px shadows, no MSAA"), (7, "none of them")):
-            t = ms("render_bench", f"BM_RenderUr5Cell/quality:{i}/real_time")
+            t = ms("render_bench", f"BM_RenderUr5Cell/quality:{i}/min_time:2.000/real_time")
             parts.append(f"{label} {t:.0f} ms ({base / t:.1f}x)")
         return "; ".join(parts)
     row("one 640x480 camera, the UR5 cell (`render_bench` `BM_RenderUr5Cell`)", render_quality)
@@ -96,8 +96,8 @@ def table_rows(s):
     def two_cameras():
         out = []
         for q, label in ((0, "models' look"), (7, "quick look")):
-            turn = get(f"render_bench.BM_TwoCamerasInTurn/quality:{q}/real_time.camera_fps")
-            par = get(f"render_bench.BM_TwoCamerasInParallel/quality:{q}/real_time.camera_fps")
+            turn = get(f"render_bench.BM_TwoCamerasInTurn/quality:{q}/min_time:6.000/real_time.camera_fps")
+            par = get(f"render_bench.BM_TwoCamerasInParallel/quality:{q}/min_time:6.000/real_time.camera_fps")
             out.append(f"{label}: {turn:.0f} camera-frames/s in turn, {par:.0f} with a thread "
                        f"each ({par / turn:.2f}x)")
         return "; ".join(out)
