@@ -53,8 +53,10 @@ force-study: configure
 # After a change: the unit and end-to-end tests, and formatting.
 test: test-unit format-check
 
+# The tests' compiled models (sim/compiled_model_cache.h) go to the build tree, not ~/.cache.
 test-unit: build
-	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+	TESTBED_MODEL_CACHE=$(CURDIR)/$(BUILD)/model_cache \
+	  ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # What CI adds: the same tests under AddressSanitizer + UndefinedBehaviorSanitizer, and a
 # bounded run of every fuzz target.
@@ -69,6 +71,7 @@ $(ASAN_BUILD)/build.ninja: | deps-test
 test-asan: deps-test $(ASAN_BUILD)/build.ninja
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan.supp UBSAN_OPTIONS=print_stacktrace=1 \
+	  TESTBED_MODEL_CACHE=$(CURDIR)/$(ASAN_BUILD)/model_cache \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)
 
 fuzz: deps-test

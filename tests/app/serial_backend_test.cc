@@ -293,19 +293,27 @@ TEST_P(SerialFaults, EndInExit4WithTheCauseNamedAndTheLogKept) {
                   "devices.plate.serial.timeout_s=1 --set devices.plate.serial.protocol=" +
                   c.protocol + " --set devices.plate.serial.sensitivity_counts_per_N=[50,50,50]");
   EXPECT_EQ(run.exit_code, 4) << run.output;
-  EXPECT_NE(run.output.find("plate (serial " + device.port + "): " + c.cause), std::string::npos)
-      << run.output;
+  const std::string prefix = "plate (serial " + device.port + "): ";
+  const std::size_t at = run.output.find(prefix);
+  ASSERT_NE(at, std::string::npos) << run.output;
+  const std::string message = run.output.substr(at + prefix.size());
+  EXPECT_NE(message.find(c.cause), std::string::npos) << run.output;
+  if (std::string(c.cause) == " bad frames in a row") {
+    EXPECT_GE(std::stoi(message), 10) << run.output;  // max_bad_frames_in_row's default
+  }
   EXPECT_TRUE(fs::exists(out / "run" / "log.csv"));
   EXPECT_GT(column(out / "run" / "log.csv", "plate_force_N").size(), 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Serial, SerialFaults,
-    ::testing::Values(FaultCase{"garbage", "arduino", "garbage@1", "10 bad frames in a row"},
+    // The reader counts a whole read's bad frames at once, so the count in the message is the
+    // limit (10) or more, depending on how much garbage one read brought.
+    ::testing::Values(FaultCase{"garbage", "arduino", "garbage@1", " bad frames in a row"},
                       FaultCase{"silent", "arduino", "silent@1", "no good frame for"},
                       FaultCase{"unplug", "arduino", "unplug@1", "the port hung up"},
                       FaultCase{"optoforce_garbage", "optoforce", "garbage@1",
-                                "10 bad frames in a row"},
+                                " bad frames in a row"},
                       FaultCase{"optoforce_silent", "optoforce", "silent@1", "no good frame for"},
                       FaultCase{"optoforce_unplug", "optoforce", "unplug@1", "the port hung up"}));
 
