@@ -354,20 +354,12 @@ void TwoCameras(benchmark::State& state, bool parallel) {
 }
 void BM_TwoCamerasInTurn(benchmark::State& state) { TwoCameras(state, false); }
 void BM_TwoCamerasInParallel(benchmark::State& state) { TwoCameras(state, true); }
-BENCHMARK(BM_TwoCamerasInTurn)
-    ->ArgName("quality")
-    ->Arg(0)
-    ->Arg(7)
-    ->MinTime(6.0)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK(BM_TwoCamerasInParallel)
-    ->ArgName("quality")
-    ->Arg(0)
-    ->Arg(7)
-    ->MinTime(6.0)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+// Both at the models' look (0) and the quick look (7), on the same settings, so they compare.
+void TwoCameraRuns(benchmark::internal::Benchmark* b) {
+  b->ArgName("quality")->Arg(0)->Arg(7)->MinTime(6.0)->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+BENCHMARK(BM_TwoCamerasInTurn)->Apply(TwoCameraRuns);
+BENCHMARK(BM_TwoCamerasInParallel)->Apply(TwoCameraRuns);
 
 // What the frame writer's thread does per frame: H.264 (the video's every frame) and a PNG
 // still (the report's, 5 per second of sim by default), on a rendered 640x480 frame.

@@ -2,8 +2,6 @@
 // velocity feed-forward, the pen's contact force against the spring law, command checks.
 #include <gtest/gtest.h>
 
-#include <mujoco/mujoco.h>
-
 #include <cmath>
 #include <iostream>
 
@@ -37,14 +35,10 @@ struct Ur5 {
 
 TEST(SimBackend, ATickIsOneControlPeriodOfPhysics) {
   Ur5 u;
-  // 8 ms over the model's own <option timestep>, read here with MuJoCo's parser.
-  char error[500] = "";
-  mjModel* m = mj_loadXML((std::string(TESTBED_MODELS_DIR) + "/ur5_draw.xml").c_str(), nullptr,
-                          error, sizeof(error));
-  ASSERT_NE(m, nullptr) << error;
+  // 8 ms over the model's own <option timestep>.
+  const auto m = testbed::sim::load_model(std::string(TESTBED_MODELS_DIR) + "/ur5_draw.xml");
   EXPECT_EQ(u.backend.substeps_per_tick(), std::lround(0.008 / m->opt.timestep));
   EXPECT_EQ(u.backend.substeps_per_tick(), 8);  // 8 ms / 1 ms
-  mj_deleteModel(m);
   for (int i = 1; i <= 10; ++i) {
     ASSERT_TRUE(u.rig->clock().wait_for_tick());
     EXPECT_NEAR(u.rig->clock().time_s(), 0.008 * i, 1e-12);
