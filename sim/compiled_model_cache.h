@@ -5,11 +5,12 @@
 // the compiled model's buffer and mj_loadModel reads it back, so a cached model is the compiled
 // one bit for bit (tests/sim checks the buffers).
 //
-// The key is a hash of the MJCF text and MuJoCo's version; a file with <include> is not cached
-// (its content is not all in the file). The folder is $TESTBED_MODEL_CACHE, else
-// $XDG_CACHE_HOME/testbed/models, else ~/.cache/testbed/models; TESTBED_MODEL_CACHE=off turns
-// it off. Writes go to a temporary file renamed into place, so parallel processes never read a
-// partial file; a folder that cannot be written just means no cache.
+// The key is a hash of the MJCF text and MuJoCo's version; sim::load_model does not cache a file
+// with <include> or file="..." assets (its model depends on more than its text). The folder is
+// $TESTBED_MODEL_CACHE, else $XDG_CACHE_HOME/testbed/models, else ~/.cache/testbed/models;
+// TESTBED_MODEL_CACHE=off turns it off. Writes go to a temporary file renamed into place, so
+// parallel processes never read a partial file; a folder that cannot be written just means no
+// cache.
 #include <filesystem>
 #include <optional>
 #include <string>

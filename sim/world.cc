@@ -57,14 +57,17 @@ ModelPtr load_model(const std::filesystem::path& mjcf_path) {
   // A run loads its cell twice (the scenario's checks, then the backend) and compiling costs
   // ~20 ms for our models, so compiled models are kept per file content, in the process (handed
   // out as mj_copyModel copies, a memcpy) and on disk (sim/compiled_model_cache.h): the same
-  // model, bit for bit. A file with <include> is compiled every time: its content is not all in
-  // this file. At most a few entries in the process, so tests that write many models stay small.
+  // model, bit for bit. A file with <include> or with assets read from files (file="...") is
+  // compiled every time: its model depends on more than this file's text, and an edited mesh or
+  // texture would otherwise come back stale. At most a few entries in the process, so tests that
+  // write many models stay small.
   std::string content;
   {
     std::ifstream in(mjcf_path, std::ios::binary);
     content.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
-  const bool cacheable = content.find("<include") == std::string::npos;
+  const bool cacheable =
+      content.find("<include") == std::string::npos && content.find("file=") == std::string::npos;
   const std::string key = mjcf_path.string() + '\n' + content;
   static std::mutex cache_mutex;
   static std::map<std::string, ModelPtr> cache;

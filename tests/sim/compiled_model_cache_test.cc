@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -83,6 +84,41 @@ TEST(CompiledModelCache, OffOrAnUnwritableFolderIsNoCache) {
   const std::string text = read_text(mjcf);
   unwritable.store(text, *compile(mjcf));  // no throw
   EXPECT_EQ(unwritable.load(text), nullptr);
+}
+
+}  // namespace
+}  // namespace testbed::sim
+
+namespace testbed::sim {
+namespace {
+
+// A model whose assets come from files is compiled on every load: its text alone does not say
+// what it is, so a cached copy would keep an edited asset's old content.
+TEST(LoadModel, AModelWithFileAssetsSeesAnEditedAsset) {
+  const fs::path dir = fresh_dir("file_assets");
+  fs::create_directories(dir);
+  const auto write_hfield = [&](float a, float b) {
+    // MuJoCo's binary height field: int32 rows, int32 columns, then float32 heights row by row.
+    std::ofstream out(dir / "h.bin", std::ios::binary | std::ios::trunc);
+    const std::int32_t rows = 1, cols = 2;
+    const float h[2] = {a, b};
+    out.write(reinterpret_cast<const char*>(&rows), sizeof rows);
+    out.write(reinterpret_cast<const char*>(&cols), sizeof cols);
+    out.write(reinterpret_cast<const char*>(h), sizeof h);
+  };
+  {
+    std::ofstream xml(dir / "m.xml");
+    xml << R"(<mujoco><asset><hfield name="h" file="h.bin" size="1 1 0.1 0.01"/></asset>
+      <worldbody><geom type="hfield" hfield="h"/></worldbody></mujoco>)";
+  }
+  write_hfield(0.0f, 1.0f);
+  const ModelPtr first = load_model(dir / "m.xml");
+  write_hfield(1.0f, 0.0f);
+  const ModelPtr second = load_model(dir / "m.xml");
+  // MuJoCo scales the heights to [0, 1]: the edit swaps them.
+  EXPECT_FLOAT_EQ(first->hfield_data[0], 0.0f);
+  EXPECT_FLOAT_EQ(second->hfield_data[0], 1.0f);
+  fs::remove_all(dir);
 }
 
 }  // namespace
