@@ -6,7 +6,8 @@ project(testbed VERSION 0.1.0 LANGUAGES C CXX)
 #   sim         <- render, hal_sim
 #   hal         <- hal_mock, hal_sim
 #   scenario    (YAML schema; no robot code)
-#   outputs     (CSV logs, paper image; no robot code)
+#   media_io    (image and video files, thinning: OpenCV's codecs in a plugin loaded on use)
+#   outputs     (CSV logs, paper image; no robot code) <- media_io
 #   tasks       <- controllers, hal, scenario, outputs (joins controllers to the HAL)
 #   sweep       <- scenario, report (many runs of one scenario, as child processes)
 #   console     <- scenario (the operator's web page; runs are child processes)
@@ -60,6 +61,7 @@ add_subdirectory(analysis)
 add_subdirectory(sensing)
 add_subdirectory(sysid)
 add_subdirectory(sim)
+add_subdirectory(media_io)
 add_subdirectory(render)
 add_subdirectory(hal)
 add_subdirectory(virtual)

@@ -1,7 +1,5 @@
 #include "app/drawing_outputs.h"
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "drawing/chamfer.h"
 #include "drawing/stroke_svg.h"
 #include "outputs/paper_image.h"

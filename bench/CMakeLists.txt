@@ -11,7 +11,7 @@ testbed_add_bench(sim_bench sim_bench.cc)
 target_link_libraries(sim_bench PRIVATE testbed_hal_sim testbed_outputs testbed_kinematics testbed_tasks)
 
 testbed_add_bench(render_bench render_bench.cc)
-target_link_libraries(render_bench PRIVATE testbed_render)
+target_link_libraries(render_bench PRIVATE testbed_render testbed_media_io)
 
 testbed_add_bench(sysid_bench sysid_bench.cc)
 target_link_libraries(sysid_bench PRIVATE testbed_sysid)

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
+#include "media_io/image_file.h"
 
 #include "bench/ratio_reporter.h"
 #include "render/async_frame_writer.h"
@@ -382,7 +382,7 @@ BENCHMARK(BM_EncodeH264Frame)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_WritePngStill(benchmark::State& state) {
   const cv::Mat frame = Ur5Frame();
   const auto file = std::filesystem::temp_directory_path() / "testbed_bench_still.png";
-  for (auto _ : state) cv::imwrite(file.string(), frame);
+  for (auto _ : state) testbed::media_io::write_image(file.string(), frame);
   std::filesystem::remove(file);
   set_fps(state);
 }

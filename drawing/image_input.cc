@@ -4,10 +4,11 @@
 
 #include <algorithm>
 #include <cctype>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
+
+#include "media_io/image_file.h"
 
 namespace testbed::drawing {
 
@@ -22,7 +23,7 @@ cv::Mat load_grey_image(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file)) {
     throw std::invalid_argument(fmt::format("image {}: no such file", file.string()));
   }
-  cv::Mat grey = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
+  cv::Mat grey = media_io::read_image(file, media_io::ImageColor::kGrey);
   if (grey.empty()) {
     throw std::invalid_argument(
         fmt::format("image {}: not a readable {} image", file.string(), ext.substr(1)));

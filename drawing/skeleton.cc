@@ -3,8 +3,9 @@
 #include <fmt/format.h>
 
 #include <array>
-#include <opencv2/ximgproc.hpp>
 #include <stdexcept>
+
+#include "media_io/thinning.h"
 
 namespace testbed::drawing {
 
@@ -71,10 +72,9 @@ int skeleton_neighbours(const cv::Mat& skeleton, int row, int col) {
 }
 
 cv::Mat skeletonize(const cv::Mat& mask, Thinning method) {
-  cv::Mat skeleton;
-  cv::ximgproc::thinning(mask, skeleton,
-                         method == Thinning::kZhangSuen ? cv::ximgproc::THINNING_ZHANGSUEN
-                                                        : cv::ximgproc::THINNING_GUOHALL);
+  cv::Mat skeleton =
+      media_io::thin(mask, method == Thinning::kZhangSuen ? media_io::ThinningMethod::kZhangSuen
+                                                          : media_io::ThinningMethod::kGuoHall);
   // One raster pass, removing in place, so each decision sees the removals before it; every
   // removal keeps the neighbours connected, so the skeleton's connectivity never changes.
   for (int r = 0; r < skeleton.rows; ++r) {

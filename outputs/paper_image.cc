@@ -2,9 +2,10 @@
 
 #include <fmt/format.h>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+
+#include "media_io/image_file.h"
 
 namespace testbed::outputs {
 
@@ -66,7 +67,7 @@ cv::Mat draw_paper(const PaperGeometry& paper, const std::vector<Stroke>& stroke
 }
 
 void write_png(const std::filesystem::path& file, const cv::Mat& image) {
-  if (!cv::imwrite(file.string(), image)) {
+  if (!media_io::write_image(file, image)) {
     throw std::runtime_error(fmt::format("{}: cannot write PNG", file.string()));
   }
 }

@@ -10,7 +10,7 @@ add_library(testbed_render STATIC
 )
 target_include_directories(testbed_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_render
-  PUBLIC mujoco::mujoco Eigen3::Eigen ${OpenCV_LIBS}
+  PUBLIC mujoco::mujoco Eigen3::Eigen opencv_core opencv_imgproc testbed_media_io
   # OSMesa stays private: only gl_context.cc includes its header. The final executable still
   # links libOSMesa (static-library link dependencies propagate), which MuJoCo's GL loader needs
   # to find OSMesaGetProcAddress in the process.

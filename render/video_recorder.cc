@@ -3,9 +3,10 @@
 #include <fmt/format.h>
 #include <fmt/std.h>
 
-#include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 #include <utility>
+
+#include "media_io/image_file.h"
 
 namespace testbed::render {
 namespace {
@@ -42,7 +43,6 @@ VideoRecorder::VideoRecorder(std::filesystem::path out_dir,
         "VideoRecorder: frame size must be positive and even for H.264, got {}x{}", width, height));
   }
   std::filesystem::create_directories(out_dir_);
-  const int fourcc = cv::VideoWriter::fourcc(kFourcc[0], kFourcc[1], kFourcc[2], kFourcc[3]);
   for (const std::string& camera : camera_names) {
     check_camera_name(camera);
     if (streams_.contains(camera)) {
@@ -53,9 +53,9 @@ VideoRecorder::VideoRecorder(std::filesystem::path out_dir,
     }
     Stream& s = streams_[camera];
     const std::filesystem::path path = video_path(camera);
-    // Ask for FFmpeg explicitly: it is the backend whose avc1/MP4 output was verified, and the
-    // default order could pick GStreamer with a different codec mapping.
-    if (!s.writer.open(path.string(), cv::CAP_FFMPEG, fourcc, fps, cv::Size(width, height))) {
+    // FFmpeg (media_io asks for it explicitly) is the backend whose avc1/MP4 output was verified;
+    // the default order could pick GStreamer with a different codec mapping.
+    if (!s.writer.open(path, std::string_view(kFourcc, 4), fps, cv::Size(width, height))) {
       streams_.clear();
       throw std::runtime_error(
           fmt::format("VideoRecorder: cv::VideoWriter could not open {} (backend FFmpeg, fourcc "
@@ -108,7 +108,7 @@ void VideoRecorder::add_frame(const std::string& camera, const cv::Mat& bgr) {
   if (write_png_frames_) {
     const std::filesystem::path png =
         frames_dir(camera) / fmt::format("frame_{:06d}.png", s.frames);
-    if (!cv::imwrite(png.string(), bgr)) {
+    if (!media_io::write_image(png, bgr)) {
       throw std::runtime_error(fmt::format("VideoRecorder: could not write {}", png));
     }
   }

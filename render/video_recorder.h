@@ -3,9 +3,10 @@
 #include <filesystem>
 #include <map>
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 #include <string>
 #include <vector>
+
+#include "media_io/video_file.h"
 
 namespace testbed::render {
 
@@ -44,7 +45,7 @@ class VideoRecorder {
 
  private:
   struct Stream {
-    cv::VideoWriter writer;
+    media_io::VideoFileWriter writer;
     int frames = 0;
   };
   [[noreturn]] void throw_unknown_camera(const std::string& camera) const;

@@ -4,9 +4,10 @@
 
 #include <fmt/format.h>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+
+#include "media_io/image_file.h"
 
 namespace testbed::report {
 namespace {
@@ -103,7 +104,7 @@ void PlotCanvas::finish() {
     const cv::Mat rgb(height_, width_, CV_8UC3, mem_.data());
     cv::Mat bgr;
     cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-    if (!cv::imwrite(file_.string(), bgr)) {
+    if (!media_io::write_image(file_, bgr)) {
       throw std::runtime_error(fmt::format("{}: cannot write PNG", file_.string()));
     }
   }

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -102,6 +103,14 @@ World::World(ModelPtr model) : model_(std::move(model)), source_("<model>") {
   data_.reset(mj_makeData(model_.get()));
   if (!data_) throw SimError("World: mj_makeData failed");
   warning_count_seen_.assign(mjNWARNING, 0);
+  // mj_step1 normalises free and ball joints' quaternions in qpos; a second normalisation of
+  // forward()'s normalised quaternion can change its last bits, so reusing forward() would not
+  // be the same computation bit for bit. Hinges and slides only, then (both arms are).
+  for (int j = 0; j < model_->njnt; ++j) {
+    if (model_->jnt_type[j] == mjJNT_FREE || model_->jnt_type[j] == mjJNT_BALL) {
+      quaternion_joints_ = true;
+    }
+  }
   forward();
 }
 
@@ -119,17 +128,67 @@ void World::reset_to_keyframe(const std::string& key_name) {
 }
 
 void World::step() {
+  forward_current_ = false;
   mj_step(model_.get(), data_.get());
   check_warnings();
 }
-void World::step1() { mj_step1(model_.get(), data_.get()); }
+
+void World::step1() {
+  if (reuse_forward_ && !quaternion_joints_ && forward_current_ && forward_inputs_unchanged()) {
+    // What mj_step1 does besides the stages: the state checks (which reset a bad state and
+    // warn). A reset state is not forward()'s, so compute it in full then.
+    const int warnings =
+        data_->warning[mjWARN_BADQPOS].number + data_->warning[mjWARN_BADQVEL].number;
+    mj_checkPos(model_.get(), data_.get());
+    mj_checkVel(model_.get(), data_.get());
+    if (data_->warning[mjWARN_BADQPOS].number + data_->warning[mjWARN_BADQVEL].number == warnings) {
+      ++step1_reused_;
+      return;
+    }
+  }
+  mj_step1(model_.get(), data_.get());
+}
+
 void World::step2() {
+  forward_current_ = false;
   mj_step2(model_.get(), data_.get());
   check_warnings();
 }
+
 void World::forward() {
   mj_forward(model_.get(), data_.get());
+  remember_forward_inputs();
   check_warnings();
+}
+
+void World::remember_forward_inputs() {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  forward_inputs_.clear();
+  forward_inputs_.push_back(d->time);
+  forward_inputs_.insert(forward_inputs_.end(), d->qpos, d->qpos + m->nq);
+  forward_inputs_.insert(forward_inputs_.end(), d->qvel, d->qvel + m->nv);
+  forward_inputs_.insert(forward_inputs_.end(), d->act, d->act + m->na);
+  forward_inputs_.insert(forward_inputs_.end(), d->mocap_pos, d->mocap_pos + 3 * m->nmocap);
+  forward_inputs_.insert(forward_inputs_.end(), d->mocap_quat, d->mocap_quat + 4 * m->nmocap);
+  model_edits_at_forward_ = model_edits_;
+  forward_current_ = true;
+}
+
+bool World::forward_inputs_unchanged() const {
+  if (model_edits_ != model_edits_at_forward_) return false;
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  // Bitwise (memcmp), not ==: a NaN written over a NaN is an edit too, and -0.0 is not 0.0.
+  const mjtNum* saved = forward_inputs_.data();
+  const auto same = [&saved](const mjtNum* now, int n) {
+    const bool equal =
+        n == 0 || std::memcmp(saved, now, sizeof(mjtNum) * static_cast<size_t>(n)) == 0;
+    saved += n;
+    return equal;
+  };
+  return same(&d->time, 1) && same(d->qpos, m->nq) && same(d->qvel, m->nv) && same(d->act, m->na) &&
+         same(d->mocap_pos, 3 * m->nmocap) && same(d->mocap_quat, 4 * m->nmocap);
 }
 
 void World::check_warnings() {

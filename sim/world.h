@@ -39,7 +39,14 @@ class World {
   explicit World(ModelPtr model);
 
   const mjModel* model() const { return model_.get(); }
-  mjModel* mutable_model() { return model_.get(); }
+  // For edits of the model's parameters; step1() then recomputes what forward() computed.
+  mjModel* mutable_model() {
+    ++model_edits_;
+    return model_.get();
+  }
+  // mjOption.disableflags alone (e.g. mjDSBL_SENSOR on steps whose sensors nobody reads): they
+  // change which stages run, not the model, so forward()'s results stay reusable.
+  void set_disable_flags(int flags) { model_->opt.disableflags = flags; }
   const mjData* data() const { return data_.get(); }
   mjData* mutable_data() { return data_.get(); }
 
@@ -49,10 +56,20 @@ class World {
 
   // One physics step. step1/step2 split it so forces that depend on the current state
   // (gravity compensation from qfrc_bias) can be applied in between (Euler integrator).
+  //
+  // step1() right after forward(), with the state (time, qpos, qvel, act, mocap) and the model
+  // unedited since, would compute forward()'s position and velocity stages over again from the
+  // same inputs: it checks the state (mj_checkPos, mj_checkVel) and keeps them instead. That is
+  // the first step of every control period; the trajectory is the same bit for bit (tests/sim),
+  // and the IRB120's physics 3-4 % cheaper at its 20 steps per period.
   void step();
   void step1();
   void step2();
   void forward();
+  // Off: every step1() runs mj_step1 in full (the reference the reuse is tested against). A
+  // model with a free or ball joint is never reused (world.cc says why).
+  void set_reuse_forward(bool reuse) { reuse_forward_ = reuse; }
+  long step1_reused() const { return step1_reused_; }
 
   double time_s() const { return data_->time; }
   double timestep_s() const { return model_->opt.timestep; }
@@ -78,11 +95,21 @@ class World {
 
  private:
   void check_warnings();
+  // The inputs of mj_step1's stages, as forward() last saw them.
+  void remember_forward_inputs();
+  bool forward_inputs_unchanged() const;
 
   ModelPtr model_;
   DataPtr data_;
   std::string source_;
   std::vector<int> warning_count_seen_;
+  bool reuse_forward_ = true;
+  bool quaternion_joints_ = false;  // free or ball joints: never reused
+  bool forward_current_ = false;    // data_'s derived quantities are forward()'s, step2 not run
+  long model_edits_ = 0;
+  long model_edits_at_forward_ = -1;
+  std::vector<mjtNum> forward_inputs_;
+  long step1_reused_ = 0;
 };
 
 }  // namespace testbed::sim

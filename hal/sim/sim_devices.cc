@@ -141,8 +141,7 @@ SimClock::SimClock(std::shared_ptr<testbed::sim::World> world, double period_s, 
     : world_(std::move(world)), period_s_(period_s), substeps_(substeps) {}
 
 Result SimClock::wait_for_tick() {
-  mjModel* m = world_->mutable_model();
-  const int disable_flags = m->opt.disableflags;
+  const int disable_flags = world_->model()->opt.disableflags;
   try {
     for (int i = 0; i < substeps_; ++i) {
       // Sensors only where a listener reads them after this step (the last step's listeners
@@ -150,11 +149,11 @@ Result SimClock::wait_for_tick() {
       const bool sensors_read =
           i + 1 < substeps_ && std::any_of(sensor_readers_.begin(), sensor_readers_.end(),
                                            [](const auto& r) { return r(); });
-      m->opt.disableflags = sensors_read ? disable_flags : (disable_flags | mjDSBL_SENSOR);
+      world_->set_disable_flags(sensors_read ? disable_flags : (disable_flags | mjDSBL_SENSOR));
       world_->step1();
       if (arm_) arm_->apply_servo(static_cast<double>(i + 1) / substeps_);
       world_->step2();
-      m->opt.disableflags = disable_flags;
+      world_->set_disable_flags(disable_flags);
       // The last step's listeners run after the refresh below, so the sample at the end of
       // the period sees the same instant as the arm state. (In between, a sensor that reads
       // accelerations sees them from the start of its step: half a physics step off.)
@@ -167,7 +166,7 @@ Result SimClock::wait_for_tick() {
     world_->forward();
     for (auto& l : step_listeners_) l();
   } catch (const SimError& e) {
-    m->opt.disableflags = disable_flags;
+    world_->set_disable_flags(disable_flags);
     return Result::error(ErrorKind::fault, e.what());
   }
   if (arm_) arm_->end_of_tick();

@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <regex>
+#include "media_io/image_file.h"
 
 #include "tests/app/run_helpers.h"
 
@@ -53,7 +53,7 @@ TEST(DrawImage, AnyImageFromTheCommandLineLandsWhereTheImageSaysOnThePaper) {
   const fs::path png = fs::temp_directory_path() / "testbed_app_test_circle.png";
   cv::Mat img(300, 400, CV_8U, cv::Scalar(255));
   cv::circle(img, {200, 150}, 100, cv::Scalar(0), 6);
-  ASSERT_TRUE(cv::imwrite(png.string(), img));
+  ASSERT_TRUE(media_io::write_image(png.string(), img));
   const double width_m = 0.08, m_per_px = width_m / 400;
   const RunResult r = run_testbed("run " + scenario("ur5_draw_image.yaml") +
                                   " --no-render --set task.image.path=" + png.string() +
@@ -93,7 +93,7 @@ TEST(DrawImage, SameScenarioSameLogBitForBit) {
   cv::line(img, {20, 20}, {180, 60}, cv::Scalar(0), 5);
   cv::line(img, {20, 180}, {180, 120}, cv::Scalar(0), 5);
   cv::circle(img, {100, 100}, 20, cv::Scalar(0), 5);
-  ASSERT_TRUE(cv::imwrite(png.string(), img));
+  ASSERT_TRUE(media_io::write_image(png.string(), img));
   std::string logs[2];
   for (int i = 0; i < 2; ++i) {
     const fs::path dir = out_dir("draw_image_det" + std::to_string(i));
@@ -128,7 +128,7 @@ TEST(DrawImage, BadImagesAreRefusedBeforeAnythingMoves) {
   expect_bad_image("--set task.image.path=" + yaml, "is not a PNG, JPEG or BMP file name",
                    "bad_image_yaml");
   const fs::path white = fs::temp_directory_path() / "testbed_app_test_white.png";
-  ASSERT_TRUE(cv::imwrite(white.string(), cv::Mat(50, 50, CV_8U, cv::Scalar(255))));
+  ASSERT_TRUE(media_io::write_image(white.string(), cv::Mat(50, 50, CV_8U, cv::Scalar(255))));
   expect_bad_image("--set task.image.path=" + white.string(),
                    "task.image.path: the image is one grey level (255: all white)",
                    "bad_image_white");

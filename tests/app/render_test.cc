@@ -2,9 +2,9 @@
 // blank, frames that change as the robot moves, for both cells.
 #include <gtest/gtest.h>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
+#include "media_io/image_file.h"
+#include "media_io/video_file.h"
 
 #include "tests/app/run_helpers.h"
 
@@ -14,7 +14,7 @@ namespace {
 namespace fs = std::filesystem;
 
 int decoded_frames(const fs::path& mp4) {
-  cv::VideoCapture cap(mp4.string(), cv::CAP_FFMPEG);
+  media_io::VideoFileReader cap(mp4.string());
   int n = 0;
   for (cv::Mat f; cap.read(f);) ++n;
   return n;
@@ -32,7 +32,8 @@ TEST(Render, Irb120CellRendersBothCamerasToMp4AndPng) {
   for (const char* cam : {"overview", "probe_closeup"}) {
     SCOPED_TRACE(cam);
     EXPECT_EQ(decoded_frames(dir / (std::string(cam) + ".mp4")), frames);
-    const cv::Mat still = cv::imread((dir / "frames" / cam / "frame_000000.png").string());
+    const cv::Mat still =
+        media_io::read_image((dir / "frames" / cam / "frame_000000.png").string());
     ASSERT_FALSE(still.empty());
     EXPECT_EQ(still.cols, 640);
     EXPECT_EQ(still.rows, 480);
@@ -60,7 +61,7 @@ TEST(Render, DrawingFramesChangeAsThePenMovesAndShowTheInk) {
   const auto still = [&](int k) {
     char name[64];
     std::snprintf(name, sizeof name, "frames/tool_closeup/frame_%06d.png", k);
-    return cv::imread((dir / name).string());
+    return media_io::read_image((dir / name).string());
   };
   const auto changed_pixels = [](const cv::Mat& a, const cv::Mat& b) {
     cv::Mat diff, gray;

@@ -3,8 +3,8 @@
 
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include "media_io/image_file.h"
 
 #include "drawing/image_input.h"
 
@@ -37,7 +37,7 @@ TEST(LoadGreyImage, ReadsPngJpegAndBmpAsGrey) {
   cv::line(colour, {2, 10}, {27, 10}, cv::Scalar(0, 0, 0), 3);
   for (const char* ext : {".png", ".jpg", ".JPEG", ".bmp"}) {
     const fs::path f = dir / (std::string("img") + ext);
-    ASSERT_TRUE(cv::imwrite(f.string(), colour)) << f;
+    ASSERT_TRUE(media_io::write_image(f.string(), colour)) << f;
     const cv::Mat g = load_grey_image(f);
     EXPECT_EQ(g.type(), CV_8U);
     EXPECT_EQ(g.size(), cv::Size(30, 20));

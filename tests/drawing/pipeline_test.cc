@@ -2,8 +2,8 @@
 // image's skeleton, the tour beats greedy, and images with nothing to draw are refused.
 #include <gtest/gtest.h>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include "media_io/image_file.h"
 
 #include "drawing/chamfer.h"
 #include "drawing/drawing_plan.h"
@@ -15,8 +15,8 @@ namespace {
 const Eigen::Vector2d kA4(0.297, 0.210);
 
 TEST(TestDrawing, TheBundledImageIsTheGeneratedOne) {
-  const cv::Mat bundled =
-      cv::imread(TESTBED_SOURCE_DIR "/scenarios/images/line_drawing.png", cv::IMREAD_GRAYSCALE);
+  const cv::Mat bundled = media_io::read_image(
+      TESTBED_SOURCE_DIR "/scenarios/images/line_drawing.png", media_io::ImageColor::kGrey);
   ASSERT_FALSE(bundled.empty());
   const cv::Mat made = make_test_drawing();
   ASSERT_EQ(bundled.size(), made.size());

@@ -9,13 +9,13 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
+#include "media_io/image_file.h"
+#include "media_io/video_file.h"
 
 namespace testbed::render {
 namespace {
@@ -53,7 +53,7 @@ TEST(AsyncFrameWriter, WritesEveryFrameInOrderWhenTheLoopOutrunsIt) {
         [&png_order](const fs::path& file, const cv::Mat& img) {
           std::this_thread::sleep_for(std::chrono::milliseconds(2));
           png_order.push_back(img.at<cv::Vec3b>(0, 0)[0]);
-          cv::imwrite(file.string(), img);
+          media_io::write_image(file.string(), img);
         },
         4);
     for (int i = 0; i < kFrames; ++i) {
@@ -67,11 +67,11 @@ TEST(AsyncFrameWriter, WritesEveryFrameInOrderWhenTheLoopOutrunsIt) {
   }
   ASSERT_EQ(png_order.size(), static_cast<size_t>(kFrames));
   for (int i = 0; i < kFrames; ++i) EXPECT_EQ(png_order[static_cast<size_t>(i)], i);
-  const cv::Mat still = cv::imread((dir / "still_17.png").string());
+  const cv::Mat still = media_io::read_image((dir / "still_17.png").string());
   ASSERT_FALSE(still.empty());
   EXPECT_EQ(cv::norm(still, frame(17), cv::NORM_INF), 0.0);  // PNG is lossless
-  cv::VideoCapture cap((dir / "cam.mp4").string(), cv::CAP_FFMPEG);
-  ASSERT_TRUE(cap.isOpened());
+  media_io::VideoFileReader cap((dir / "cam.mp4").string());
+  ASSERT_TRUE(cap.is_open());
   int decoded = 0;
   cv::Mat f;
   while (cap.read(f) && decoded < 1000) ++decoded;

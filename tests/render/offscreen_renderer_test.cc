@@ -5,11 +5,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "media_io/image_file.h"
 
 #include "tests/render/test_scene.h"
 
@@ -57,7 +57,7 @@ double changed_fraction(const cv::Mat& a, const cv::Mat& b) {
 // Set TESTBED_RENDER_DUMP_DIR to look at what the tests rendered.
 void dump(const std::string& name, const cv::Mat& img) {
   if (const char* dir = std::getenv("TESTBED_RENDER_DUMP_DIR")) {
-    cv::imwrite(std::string(dir) + "/" + name + ".png", img);
+    media_io::write_image(std::string(dir) + "/" + name + ".png", img);
   }
 }
 

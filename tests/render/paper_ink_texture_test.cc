@@ -7,11 +7,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "media_io/image_file.h"
 
 #include "render/offscreen_renderer.h"
 #include "tests/render/test_scene.h"
@@ -97,7 +97,7 @@ cv::Point to_cv(const Eigen::Vector2d& continuous_px) {
 
 void dump(const std::string& name, const cv::Mat& img) {
   if (const char* dir = std::getenv("TESTBED_RENDER_DUMP_DIR")) {
-    cv::imwrite(std::string(dir) + "/" + name + ".png", img);
+    media_io::write_image(std::string(dir) + "/" + name + ".png", img);
   }
 }
 

@@ -5,12 +5,12 @@
 #include <cstdlib>
 #include <fstream>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "media_io/image_file.h"
 
 #include "render/offscreen_renderer.h"
 #include "render/paper_ink_texture.h"
@@ -114,8 +114,8 @@ TEST_F(Ur5DrawInkTest, SquarePaintedIntoTheSheetMatchesTheGeomInkAndTheCamera) {
   texture.paint_ink(data_.get(), square);
   const cv::Mat by_texture = texture.render(data_.get(), "ink_top");
   if (const char* dir = std::getenv("TESTBED_RENDER_DUMP_DIR")) {
-    cv::imwrite(std::string(dir) + "/ur5_square_geoms.png", by_geoms);
-    cv::imwrite(std::string(dir) + "/ur5_square_texture.png", by_texture);
+    media_io::write_image(std::string(dir) + "/ur5_square_geoms.png", by_geoms);
+    media_io::write_image(std::string(dir) + "/ur5_square_texture.png", by_texture);
   }
 
   const cv::Mat a = dark_mask(by_geoms), b = dark_mask(by_texture);

@@ -4,11 +4,11 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 #include <stdexcept>
 #include <string>
+#include "media_io/image_file.h"
+#include "media_io/video_file.h"
 
 namespace testbed::render {
 namespace {
@@ -39,8 +39,8 @@ cv::Mat test_frame(int i) {
 }
 
 int decoded_frames(const fs::path& mp4, cv::Size* size) {
-  cv::VideoCapture cap(mp4.string(), cv::CAP_FFMPEG);
-  if (!cap.isOpened()) {
+  media_io::VideoFileReader cap(mp4.string());
+  if (!cap.is_open()) {
     return -1;
   }
   int n = 0;
@@ -83,7 +83,7 @@ TEST_F(VideoRecorderTest, WritesDecodableMp4AndPngFramesPerCamera) {
   EXPECT_EQ(count_files(dir_ / "frames" / "side"), kFrames / 2);
   EXPECT_TRUE(fs::exists(dir_ / "frames" / "top" / "frame_000000.png"));
   EXPECT_TRUE(fs::exists(dir_ / "frames" / "top" / "frame_000029.png"));
-  const cv::Mat png = cv::imread((dir_ / "frames" / "top" / "frame_000007.png").string());
+  const cv::Mat png = media_io::read_image((dir_ / "frames" / "top" / "frame_000007.png").string());
   EXPECT_EQ(cv::norm(png, test_frame(7), cv::NORM_INF), 0.0) << "PNG must be lossless";
 }
 

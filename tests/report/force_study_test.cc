@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <regex>
 #include <sstream>
+#include "media_io/image_file.h"
 
 #include "report/metrics.h"
 #include "report/run_report.h"
@@ -65,8 +65,8 @@ class ForceStudyTest : public ::testing::Test {
     write_file(ident() / "summary.md", "# Identification\nK = 1818 N/m <fit>\n");
     write_file(ident() / "summary.json", "{}");
     write_file(ident() / "identification.json", "{}");
-    cv::imwrite((ident() / "stiffness_fit.png").string(),
-                cv::Mat(60, 80, CV_8UC3, cv::Scalar(200, 180, 160)));
+    media_io::write_image((ident() / "stiffness_fit.png").string(),
+                          cv::Mat(60, 80, CV_8UC3, cv::Scalar(200, 180, 160)));
 
     ForceStudyInput input;
     input.title = "Force study";

@@ -4,8 +4,8 @@
 
 #include <filesystem>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <string>
+#include "media_io/image_file.h"
 
 #include "tests/report/synthetic_run.h"
 
@@ -14,7 +14,7 @@ namespace testbed::report::testing {
 inline void expect_valid_png(const std::filesystem::path& file) {
   SCOPED_TRACE(file.string());
   ASSERT_TRUE(std::filesystem::exists(file));
-  const cv::Mat image = cv::imread(file.string(), cv::IMREAD_COLOR);
+  const cv::Mat image = media_io::read_image(file.string());
   ASSERT_FALSE(image.empty());
   EXPECT_GE(image.cols, 400);
   EXPECT_GE(image.rows, 300);

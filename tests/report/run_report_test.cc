@@ -4,9 +4,9 @@
 
 #include <cmath>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <regex>
 #include <set>
+#include "media_io/image_file.h"
 
 #include "report/metrics.h"
 #include "report/text_escape.h"
@@ -162,12 +162,12 @@ TEST(RunReport, ShowsPaperVideosAndStills) {
   const fs::path run = tmp.path() / "run1";
   write_synthetic_run(run);
   const cv::Mat image(60, 80, CV_8UC3, cv::Scalar(200, 180, 160));
-  cv::imwrite((run / "paper.png").string(), image);
+  media_io::write_image((run / "paper.png").string(), image);
   write_file(run / "overview.mp4", "not really a video");
   write_file(run / "tool closeup.mp4", "not really a video");
   for (int i = 0; i < 5; ++i) {
     fs::create_directories(run / "frames" / "overview");
-    cv::imwrite(
+    media_io::write_image(
         (run / "frames" / "overview" / ("frame_00000" + std::to_string(i) + ".png")).string(),
         image);
   }
