@@ -6,6 +6,9 @@
   the report written after it), the median of RUNS runs, for ur5_lines_ik and irb120_force_step.
   The same-run baseline is sim_bench's raw mj_step (summary.json: its physics_steps_per_s times
   the model's step), so the ratio says what the HAL, controllers and logging cost on top.
+- Process start-up: `testbed --version`, the median of 15 starts, against `/bin/true` (the
+  floor of starting any process here) in the same bench. OpenCV's codecs load only with the
+  first video or image read (media_io/), so this is what every run, test and console start pays.
 - `make demo`'s run: the wall time of `testbed run scenarios/demo.yaml` with its renders (two
   cameras at 30 fps, H.264 and PNG stills), against the same run with --no-render in the same
   bench, and the render figures of its metrics.json.
@@ -33,12 +36,26 @@ def run(testbed, scenario, out, *extra):
     return json.loads((out / "metrics.json").read_text()), wall
 
 
+def median_start_s(command, starts=15):
+    walls = []
+    for _ in range(starts):
+        t0 = time.monotonic()
+        subprocess.run(command, check=True, stdout=subprocess.DEVNULL, timeout=60)
+        walls.append(time.monotonic() - t0)
+    return statistics.median(walls)
+
+
 def main(argv):
     if len(argv) < 2:
         print(__doc__, file=sys.stderr)
         return 2
     testbed, runs = argv[1], int(argv[2]) if len(argv) > 2 else 3
     figures = {}
+    start_s = median_start_s([testbed, "--version"])
+    true_s = median_start_s(["/bin/true"])
+    print(f"process start-up: testbed --version {start_s * 1e3:.0f} ms, /bin/true "
+          f"{true_s * 1e3:.1f} ms ({start_s / true_s:.1f}x)\n")
+    figures.update({"startup.testbed_version_s": start_s, "startup.true_s": true_s})
     with tempfile.TemporaryDirectory(prefix="testbed_scenario_bench_") as tmp:
         work = pathlib.Path(tmp)
         print("| scenario | headless real-time factor (median) | spread | physics step |")

@@ -105,6 +105,10 @@ def table_rows(s):
     row("the frame writer's work per frame (`BM_EncodeH264Frame`, `BM_WritePngStill`)",
         lambda: f"H.264 {ms('render_bench', 'BM_EncodeH264Frame/real_time'):.1f} ms, PNG still "
                 f"{ms('render_bench', 'BM_WritePngStill/real_time'):.1f} ms (on its own thread)")
+    row("process start-up, `testbed --version` (`bench/scenario_runs_bench.py`)",
+        lambda: f"{get('scenario_runs_bench.startup.testbed_version_s') * 1e3:.0f} ms "
+                f"(`/bin/true` {get('scenario_runs_bench.startup.true_s') * 1e3:.1f} ms; "
+                f"0.37 s before `media_io/`)")
     row("`make demo`'s run (25 s of sim, two cameras at 30 fps, the quick look)",
         lambda: f"{get('scenario_runs_bench.demo.wall_s'):.1f} s wall "
                 f"({get('scenario_runs_bench.demo.frames_per_s'):.0f} frames/s; "
