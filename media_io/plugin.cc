@@ -50,10 +50,9 @@ void thinning(const cv::Mat& mask, cv::Mat& skeleton, int method) {
       method == 0 ? cv::ximgproc::THINNING_ZHANGSUEN : cv::ximgproc::THINNING_GUOHALL);
 }
 
-constexpr Api kApi{kAbiVersion,        sizeof(Api),       read_image,
-                   write_image,        open_video_writer, write_video_frame,
-                   close_video_writer, open_video_reader, read_video_frame,
-                   close_video_reader, thinning};
+constexpr Api kApi{kAbiVersion,       sizeof(Api),       CV_VERSION,         read_image,
+                   write_image,       open_video_writer, write_video_frame,  close_video_writer,
+                   open_video_reader, read_video_frame,  close_video_reader, thinning};
 
 }  // namespace
 }  // namespace testbed::media_io::plugin

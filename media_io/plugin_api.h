@@ -1,7 +1,8 @@
 #pragma once
 // The table of functions libtestbed_media_io.so exports, shared by the plugin and its loader.
 // Both are built from this tree with the same compiler and the same OpenCV, so C++ types cross
-// the boundary; kAbiVersion and sizeof(Api) catch a plugin left over from another build.
+// the boundary; kAbiVersion, sizeof(Api) and OpenCV's version catch a plugin left over from
+// another build (bump kAbiVersion with any change to Api).
 #include <opencv2/core.hpp>
 #include <string>
 
@@ -12,6 +13,7 @@ inline constexpr int kAbiVersion = 1;
 struct Api {
   int abi_version;
   unsigned long api_size;
+  const char* opencv_version;  // CV_VERSION the plugin was built with (cv::Mat's layout)
   // cv::imread; empty if the file cannot be read or decoded.
   cv::Mat (*read_image)(const std::string& file, int imread_flags);
   // cv::imwrite; false if the encoder or the file fails.

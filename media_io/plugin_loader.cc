@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -37,9 +38,14 @@ const plugin::Api* try_load(const std::filesystem::path& file, std::string& why)
   }
   const plugin::Api* api = entry();
   if (api == nullptr || api->abi_version != plugin::kAbiVersion ||
-      api->api_size != sizeof(plugin::Api)) {
-    why = fmt::format("built for another testbed (ABI {}, this one {})",
-                      api == nullptr ? -1 : api->abi_version, plugin::kAbiVersion);
+      api->api_size != sizeof(plugin::Api) || std::strcmp(api->opencv_version, CV_VERSION) != 0) {
+    why = api == nullptr ? "its table is null"
+                         : fmt::format(
+                               "built for another testbed (table version {}, {} bytes, "
+                               "OpenCV {}; this one {}, {} bytes, OpenCV {})",
+                               api->abi_version, api->api_size,
+                               api->api_size == sizeof(plugin::Api) ? api->opencv_version : "?",
+                               plugin::kAbiVersion, sizeof(plugin::Api), CV_VERSION);
     return nullptr;
   }
   return api;

@@ -3,8 +3,12 @@
 #include <png.h>
 #include <zlib.h>
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <csetjmp>
 #include <cstdio>
+#include <system_error>
 #include <vector>
 
 namespace testbed::media_io {
@@ -58,13 +62,24 @@ bool write_png_file(const std::filesystem::path& file, const cv::Mat& image) {
   for (int r = 0; r < image.rows; ++r) {
     rows[static_cast<size_t>(r)] = const_cast<png_bytep>(image.ptr<png_byte>(r));
   }
-  std::FILE* out = std::fopen(file.c_str(), "wb");
+  // A file is written beside its name and renamed into place, so a reader (the console, a
+  // report) never sees half a PNG and a failed write leaves nothing. Something that exists and
+  // is not a regular file (a FIFO, a device) is written in place and never removed.
+  std::error_code ec;
+  const bool in_place =
+      std::filesystem::exists(file, ec) && !std::filesystem::is_regular_file(file, ec);
+  std::filesystem::path target = file;
+  if (!in_place) target += fmt::format(".tmp{}", static_cast<long>(getpid()));
+  std::FILE* out = std::fopen(target.c_str(), "wb");
   if (out == nullptr) return false;
   const bool encoded = encode(out, image, rows.data());
   const bool closed = std::fclose(out) == 0;
-  if (encoded && closed) return true;
-  std::error_code ec;
-  std::filesystem::remove(file, ec);
+  if (in_place) return encoded && closed;
+  if (encoded && closed) {
+    std::filesystem::rename(target, file, ec);
+    if (!ec) return true;
+  }
+  std::filesystem::remove(target, ec);
   return false;
 }
 

@@ -11,8 +11,8 @@ namespace testbed::media_io {
 // 8-bit images with 1 (grey), 3 (BGR) or 4 (BGRA) channels.
 bool png_writable(const cv::Mat& image);
 
-// Writes `image` (png_writable) as an 8-bit PNG; false if the file cannot be written, with a
-// partial file removed.
+// Writes `image` (png_writable) as an 8-bit PNG, through a temporary file renamed into place;
+// false if it cannot be written, leaving no partial file behind.
 bool write_png_file(const std::filesystem::path& file, const cv::Mat& image);
 
 }  // namespace testbed::media_io

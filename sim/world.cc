@@ -103,9 +103,11 @@ World::World(ModelPtr model) : model_(std::move(model)), source_("<model>") {
   data_.reset(mj_makeData(model_.get()));
   if (!data_) throw SimError("World: mj_makeData failed");
   warning_count_seen_.assign(mjNWARNING, 0);
-  // mj_step1 normalises free and ball joints' quaternions in qpos; a second normalisation of
-  // forward()'s normalised quaternion can change its last bits, so reusing forward() would not
-  // be the same computation bit for bit. Hinges and slides only, then (both arms are).
+  // mj_step1 normalises free and ball joints' quaternions in qpos, and mocap bodies' in
+  // mocap_quat; a second normalisation of forward()'s normalised quaternion can change its last
+  // bits, so reusing forward() would not be the same computation bit for bit. Hinges and slides
+  // only, then (both arms are).
+  quaternion_joints_ = model_->nmocap > 0;
   for (int j = 0; j < model_->njnt; ++j) {
     if (model_->jnt_type[j] == mjJNT_FREE || model_->jnt_type[j] == mjJNT_BALL) {
       quaternion_joints_ = true;
@@ -134,18 +136,13 @@ void World::step() {
 }
 
 void World::step1() {
-  if (reuse_forward_ && !quaternion_joints_ && forward_current_ && forward_inputs_unchanged()) {
-    // What mj_step1 does besides the stages: the state checks (which reset a bad state and
-    // warn). A reset state is not forward()'s, so compute it in full then.
-    const int warnings =
-        data_->warning[mjWARN_BADQPOS].number + data_->warning[mjWARN_BADQVEL].number;
-    mj_checkPos(model_.get(), data_.get());
-    mj_checkVel(model_.get(), data_.get());
-    if (data_->warning[mjWARN_BADQPOS].number + data_->warning[mjWARN_BADQVEL].number == warnings) {
-      ++step1_reused_;
-      return;
-    }
+  if (reuse_forward_ && !quaternion_joints_ && forward_current_ && forward_inputs_unchanged() &&
+      state_is_finite()) {
+    ++step1_reused_;
+    return;
   }
+  // Also what mj_step1 does besides the stages: mj_checkPos and mj_checkVel reset a bad state
+  // (and warn), which is then not forward()'s state: state_is_finite() leaves that to them.
   mj_step1(model_.get(), data_.get());
 }
 
@@ -156,9 +153,22 @@ void World::step2() {
 }
 
 void World::forward() {
+  forward_current_ = false;  // until it has finished
   mj_forward(model_.get(), data_.get());
   remember_forward_inputs();
   check_warnings();
+}
+
+bool World::state_is_finite() const {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  for (int i = 0; i < m->nq; ++i) {
+    if (mju_isBad(d->qpos[i])) return false;
+  }
+  for (int i = 0; i < m->nv; ++i) {
+    if (mju_isBad(d->qvel[i])) return false;
+  }
+  return true;
 }
 
 void World::remember_forward_inputs() {
@@ -172,12 +182,22 @@ void World::remember_forward_inputs() {
   forward_inputs_.insert(forward_inputs_.end(), d->mocap_pos, d->mocap_pos + 3 * m->nmocap);
   forward_inputs_.insert(forward_inputs_.end(), d->mocap_quat, d->mocap_quat + 4 * m->nmocap);
   model_edits_at_forward_ = model_edits_;
+  disable_flags_at_forward_ = m->opt.disableflags;
+  enable_flags_at_forward_ = m->opt.enableflags;
   forward_current_ = true;
 }
 
 bool World::forward_inputs_unchanged() const {
   if (model_edits_ != model_edits_at_forward_) return false;
   const mjModel* m = model_.get();
+  // Flags choose what the stages compute (gravity, contacts, limits, passive forces...): the
+  // same flags, except that sensors may be off now if they were on in forward() (its
+  // sensordata is then left as it is, which is what mj_step1 would leave).
+  const int now = m->opt.disableflags;
+  const int then = disable_flags_at_forward_;
+  if ((now & ~mjDSBL_SENSOR) != (then & ~mjDSBL_SENSOR)) return false;
+  if ((then & mjDSBL_SENSOR) != 0 && (now & mjDSBL_SENSOR) == 0) return false;
+  if (m->opt.enableflags != enable_flags_at_forward_) return false;
   const mjData* d = data_.get();
   // Bitwise (memcmp), not ==: a NaN written over a NaN is an edit too, and -0.0 is not 0.0.
   const mjtNum* saved = forward_inputs_.data();

@@ -44,8 +44,8 @@ class World {
     ++model_edits_;
     return model_.get();
   }
-  // mjOption.disableflags alone (e.g. mjDSBL_SENSOR on steps whose sensors nobody reads): they
-  // change which stages run, not the model, so forward()'s results stay reusable.
+  // mjOption.disableflags alone, e.g. mjDSBL_SENSOR on steps whose sensors nobody reads: not
+  // counted as a model edit. step1() compares the flags with forward()'s itself.
   void set_disable_flags(int flags) { model_->opt.disableflags = flags; }
   const mjData* data() const { return data_.get(); }
   mjData* mutable_data() { return data_.get(); }
@@ -98,6 +98,8 @@ class World {
   // The inputs of mj_step1's stages, as forward() last saw them.
   void remember_forward_inputs();
   bool forward_inputs_unchanged() const;
+  // No NaN or huge value in qpos and qvel (mj_checkPos's and mj_checkVel's test).
+  bool state_is_finite() const;
 
   ModelPtr model_;
   DataPtr data_;
@@ -108,6 +110,8 @@ class World {
   bool forward_current_ = false;    // data_'s derived quantities are forward()'s, step2 not run
   long model_edits_ = 0;
   long model_edits_at_forward_ = -1;
+  int disable_flags_at_forward_ = 0;
+  int enable_flags_at_forward_ = 0;
   std::vector<mjtNum> forward_inputs_;
   long step1_reused_ = 0;
 };

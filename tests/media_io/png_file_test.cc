@@ -1,10 +1,14 @@
 // media_io's PNG writer (libpng, no plugin) against OpenCV's own codecs in the plugin: the files
 // decode to the very pixels written, as cv::imwrite's do, and writing one loads no plugin.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "media_io/image_file.h"
 #include "media_io/plugin_loader.h"
@@ -16,7 +20,9 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_file(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "testbed_media_io_test";
+  // Per process: test cases run in parallel, and so may other build trees' tests.
+  const fs::path dir =
+      fs::temp_directory_path() / ("testbed_media_io_test_" + std::to_string(getpid()));
   fs::create_directories(dir);
   return dir / name;
 }
@@ -58,7 +64,7 @@ TEST(PngFile, GreyBgrAndBgraDecodeToThePixelsWrittenWithoutLoadingThePlugin) {
   EXPECT_TRUE(plugin_loaded());
 }
 
-TEST(PngFile, TheSameImageAsCvImwriteAtAboutTheSameSize) {
+TEST(PngFile, TheSameFileAsCvImwriteByteForByte) {
   const cv::Mat bgr = test_image(CV_8UC3, 4);
   const fs::path ours = temp_file("ours.png");
   const fs::path opencv = temp_file("opencv.png");
@@ -67,10 +73,12 @@ TEST(PngFile, TheSameImageAsCvImwriteAtAboutTheSameSize) {
   const cv::Mat a = read_image(ours, ImageColor::kAsIs);
   const cv::Mat b = read_image(opencv, ImageColor::kAsIs);
   EXPECT_EQ(max_difference(a, b), 0.0);
-  // The same zlib parameters: the sizes agree to within a few per cent.
-  const double ratio =
-      static_cast<double>(fs::file_size(ours)) / static_cast<double>(fs::file_size(opencv));
-  EXPECT_NEAR(ratio, 1.0, 0.05) << fs::file_size(ours) << " vs " << fs::file_size(opencv);
+  // The same zlib parameters, filter and chunks: the same bytes.
+  std::ifstream a_in(ours, std::ios::binary), b_in(opencv, std::ios::binary);
+  const std::string a_bytes((std::istreambuf_iterator<char>(a_in)), {});
+  const std::string b_bytes((std::istreambuf_iterator<char>(b_in)), {});
+  EXPECT_GT(a_bytes.size(), 1000u);
+  EXPECT_TRUE(a_bytes == b_bytes) << a_bytes.size() << " vs " << b_bytes.size() << " bytes";
 }
 
 TEST(PngFile, AnUnwritablePathIsFalseAndLeavesNoFile) {
@@ -78,7 +86,24 @@ TEST(PngFile, AnUnwritablePathIsFalseAndLeavesNoFile) {
   EXPECT_FALSE(write_image(missing_dir, test_image(CV_8UC3, 5)));
   EXPECT_FALSE(fs::exists(missing_dir));
   EXPECT_FALSE(write_png_file(temp_file("empty.png"), cv::Mat()));
-  EXPECT_FALSE(fs::exists(temp_file("empty.png")));
+  // Something that is not a regular file is written in place, never removed: a folder fails.
+  const fs::path folder = temp_file("a_folder.png");
+  fs::create_directories(folder);
+  EXPECT_FALSE(write_image(folder, test_image(CV_8UC3, 7)));
+  EXPECT_TRUE(fs::is_directory(folder));
+}
+
+TEST(PngFile, AWriteReplacesTheFileAndLeavesNoTemporary) {
+  const fs::path dir = temp_file("replace");
+  fs::create_directories(dir);
+  const fs::path file = dir / "frame.png";
+  ASSERT_TRUE(write_image(file, test_image(CV_8UC3, 8)));
+  const cv::Mat second = test_image(CV_8UC3, 9);
+  ASSERT_TRUE(write_image(file, second));
+  EXPECT_EQ(max_difference(read_image(file, ImageColor::kAsIs), second), 0.0);
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"frame.png"});
 }
 
 TEST(PngFile, OtherDepthsAndFormatsGoThroughOpenCv) {

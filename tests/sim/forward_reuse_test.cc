@@ -4,6 +4,7 @@
 // friction, sensors and actuators in play, and an edit of the state or the model between a
 // forward() and the next step must be seen (or the two would part).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -50,7 +51,10 @@ constexpr const char* kModel = R"(
 </mujoco>)";
 
 fs::path model_file(const std::string& name = "planar", const std::string& xml = kModel) {
-  const fs::path p = fs::temp_directory_path() / ("testbed_forward_reuse_test_" + name + ".xml");
+  // Per process and test: the cases run in parallel (and other build trees' too).
+  const fs::path p = fs::temp_directory_path() /
+                     ("testbed_forward_reuse_test_" + name + "_" + std::to_string(getpid()) + "_" +
+                      ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".xml");
   std::ofstream(p) << xml;
   return p;
 }
@@ -137,6 +141,35 @@ TEST(ForwardReuse, OnlyTheFirstStepAfterForwardIsReused) {
   w.step1();
   w.step2();
   EXPECT_EQ(w.step1_reused(), 1);
+}
+
+// SimClock's pattern: sensors off on the steps nobody samples (kept), and any other flag changed
+// after forward(), here gravity (not kept: it is in qfrc_bias), with the reference doing the same.
+TEST(ForwardReuse, SensorsOffAreReusedAndOtherFlagChangesAreNot) {
+  World reused(model_file());
+  World full(model_file());
+  full.set_reuse_forward(false);
+  const int flags = reused.model()->opt.disableflags;
+  constexpr int kTicks = 60;
+  int gravity_changes = 0;
+  for (int t = 0; t < kTicks; ++t) {
+    const bool gravity_off = t % 5 == 2;
+    gravity_changes += gravity_off ? 1 : 0;
+    for (World* w : {&reused, &full}) {
+      w->set_disable_flags(flags | mjDSBL_SENSOR | (gravity_off ? mjDSBL_GRAVITY : 0));
+    }
+    for (World* w : {&reused, &full}) {
+      for (int i = 0; i < 4; ++i) {
+        w->step1();
+        w->mutable_data()->ctrl[0] = 0.5;
+        w->step2();
+      }
+      w->set_disable_flags(flags);  // forward() with every sensor, as SimClock does
+      w->forward();
+    }
+    expect_same_state(reused, full, t);
+  }
+  EXPECT_EQ(reused.step1_reused(), kTicks - gravity_changes);
 }
 
 // mj_step1 normalises the quaternions of free and ball joints in qpos, and normalising forward()'s
