@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "sim/world.h"
 
@@ -50,12 +51,28 @@ constexpr const char* kModel = R"(
   </sensor>
 </mujoco>)";
 
+// The model files this process wrote, removed when the tests end.
+std::vector<fs::path>& written_models() {
+  static std::vector<fs::path> files;
+  return files;
+}
+class RemoveModels : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    for (const fs::path& f : written_models()) fs::remove(f, ec);
+  }
+};
+[[maybe_unused]] ::testing::Environment* const kRemoveModels =
+    ::testing::AddGlobalTestEnvironment(new RemoveModels);
+
 fs::path model_file(const std::string& name = "planar", const std::string& xml = kModel) {
   // Per process and test: the cases run in parallel (and other build trees' too).
   const fs::path p = fs::temp_directory_path() /
                      ("testbed_forward_reuse_test_" + name + "_" + std::to_string(getpid()) + "_" +
                       ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".xml");
   std::ofstream(p) << xml;
+  written_models().push_back(p);
   return p;
 }
 
