@@ -6,7 +6,8 @@
 # PNGs (every run's plots) through libpng itself, without the plugin.
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
-add_library(testbed_media_io_plugin MODULE plugin.cc)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+add_library(testbed_media_io_plugin MODULE plugin.cc h264_writer.cc)
 set_target_properties(testbed_media_io_plugin PROPERTIES
   OUTPUT_NAME testbed_media_io
   PREFIX lib
@@ -14,7 +15,8 @@ set_target_properties(testbed_media_io_plugin PROPERTIES
   CXX_VISIBILITY_PRESET hidden)
 target_include_directories(testbed_media_io_plugin PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_media_io_plugin
-  PRIVATE opencv_core opencv_imgcodecs opencv_videoio opencv_ximgproc testbed_warnings)
+  PRIVATE opencv_core opencv_imgcodecs opencv_videoio opencv_ximgproc PkgConfig::LIBAV
+          testbed_warnings)
 install(TARGETS testbed_media_io_plugin LIBRARY DESTINATION lib/testbed)
 
 add_library(testbed_media_io STATIC image_file.cc png_file.cc video_file.cc thinning.cc plugin_loader.cc)

@@ -7,6 +7,9 @@
 #include <opencv2/videoio.hpp>
 #include <opencv2/ximgproc.hpp>
 
+#include <memory>
+
+#include "media_io/h264_writer.h"
 #include "media_io/plugin_api.h"
 
 namespace testbed::media_io::plugin {
@@ -18,18 +21,38 @@ cv::Mat read_image(const std::string& file, int imread_flags) {
 
 bool write_image(const std::string& file, const cv::Mat& image) { return cv::imwrite(file, image); }
 
+// H.264 ('avc1') through our libavcodec writer (h264_writer.h says why); other codes through
+// cv::VideoWriter. The handle says which: a tagged pointer would be clever, a struct is clear.
+struct VideoWriterHandle {
+  std::unique_ptr<H264Writer> h264;
+  std::unique_ptr<cv::VideoWriter> opencv;
+};
+
 void* open_video_writer(const std::string& file, int fourcc, double fps, int width, int height) {
-  auto writer = std::make_unique<cv::VideoWriter>();
-  if (!writer->open(file, cv::CAP_FFMPEG, fourcc, fps, cv::Size(width, height))) return nullptr;
-  return writer.release();
+  auto handle = std::make_unique<VideoWriterHandle>();
+  if (fourcc == cv::VideoWriter::fourcc('a', 'v', 'c', '1')) {
+    handle->h264 = H264Writer::open(file, fps, width, height);
+    if (!handle->h264) return nullptr;
+  } else {
+    handle->opencv = std::make_unique<cv::VideoWriter>();
+    if (!handle->opencv->open(file, cv::CAP_FFMPEG, fourcc, fps, cv::Size(width, height))) {
+      return nullptr;
+    }
+  }
+  return handle.release();
 }
 
 void write_video_frame(void* writer, const cv::Mat& bgr) {
-  static_cast<cv::VideoWriter*>(writer)->write(bgr);
+  auto* handle = static_cast<VideoWriterHandle*>(writer);
+  if (handle->h264) {
+    handle->h264->write(bgr);
+  } else {
+    handle->opencv->write(bgr);
+  }
 }
 
 void close_video_writer(void* writer) {
-  delete static_cast<cv::VideoWriter*>(writer);  // release(): writes the MP4's index
+  delete static_cast<VideoWriterHandle*>(writer);  // each writer's destructor writes the index
 }
 
 void* open_video_reader(const std::string& file) {

@@ -1,7 +1,9 @@
 #include "render/video_recorder.h"
 
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include <algorithm>
 
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
@@ -85,6 +87,42 @@ TEST_F(VideoRecorderTest, WritesDecodableMp4AndPngFramesPerCamera) {
   EXPECT_TRUE(fs::exists(dir_ / "frames" / "top" / "frame_000029.png"));
   const cv::Mat png = media_io::read_image((dir_ / "frames" / "top" / "frame_000007.png").string());
   EXPECT_EQ(cv::norm(png, test_frame(7), cv::NORM_INF), 0.0) << "PNG must be lossless";
+}
+
+// The video shows the frames given, in order: each decoded frame is nearest (PSNR) to the
+// frame of its own index among its neighbours, and close to it (H.264 at CRF 23 on flat colour
+// and sharp edges: well above 30 dB; a swapped colour order or a shifted frame is far below).
+TEST_F(VideoRecorderTest, TheVideoShowsTheFramesInOrderAndInTheirColours) {
+  constexpr int kFrames = 24;
+  {
+    VideoRecorder rec(dir_, {"top"}, 30.0, kWidth, kHeight, false);
+    for (int i = 0; i < kFrames; ++i) rec.add_frame("top", test_frame(i));
+  }
+  media_io::VideoFileReader video(dir_ / "top.mp4");
+  ASSERT_TRUE(video.is_open());
+  cv::Mat frame;
+  int i = 0;
+  double worst_db = 1e9;
+  for (; video.read(frame) && i < 1000; ++i) {
+    const double own = cv::PSNR(frame, test_frame(i));
+    worst_db = std::min(worst_db, own);
+    if (i > 0) {
+      EXPECT_GT(own, cv::PSNR(frame, test_frame(i - 1)) + 3.0) << "frame " << i;
+    }
+    if (i + 1 < kFrames) {
+      EXPECT_GT(own, cv::PSNR(frame, test_frame(i + 1)) + 3.0) << "frame " << i;
+    }
+  }
+  EXPECT_EQ(i, kFrames);
+  EXPECT_GT(worst_db, 32.0);
+  // The background's colour, BGR (40, 90, 30), within 4:2:0 YUV's rounding (blue reads 36);
+  // swapped channels would read (30, 90, 40).
+  media_io::VideoFileReader again(dir_ / "top.mp4");
+  ASSERT_TRUE(again.read(frame));
+  const cv::Scalar background = cv::mean(frame(cv::Rect(0, 0, 40, 40)));
+  EXPECT_NEAR(background[0], 40.0, 5.0);
+  EXPECT_NEAR(background[1], 90.0, 5.0);
+  EXPECT_NEAR(background[2], 30.0, 5.0);
 }
 
 TEST_F(VideoRecorderTest, AbortByExceptionStillLeavesPlayableFile) {
