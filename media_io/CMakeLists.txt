@@ -3,7 +3,8 @@
 # directly, those three bring ~240 shared libraries whose symbol binding cost every testbed
 # process and every test ~0.25 s at start-up (0.37 s for `testbed --version`); plugin.cc says
 # more. Everything else links testbed_media_io, which needs only opencv_core, and writes 8-bit
-# PNGs (every run's plots) through libpng itself, without the plugin.
+# PNGs (every run's plots) through libpng itself, without the plugin. H.264 MP4s are encoded
+# in the plugin through libavcodec (h264_writer.h: the preset cv::VideoWriter cannot set).
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
