@@ -19,24 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Per process: test cases run in parallel, and so may other build trees' tests.
-fs::path temp_dir() {
-  return fs::temp_directory_path() / ("testbed_media_io_test_" + std::to_string(getpid()));
-}
-
-// Removes this process's folder when the tests end.
-class RemoveTempDir : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(temp_dir(), ec);
-  }
-};
-[[maybe_unused]] ::testing::Environment* const kRemoveTempDir =
-    ::testing::AddGlobalTestEnvironment(new RemoveTempDir);
-
 fs::path temp_file(const std::string& name) {
-  const fs::path dir = temp_dir();
+  // Per process: test cases run in parallel, and so may other build trees' tests.
+  const fs::path dir =
+      fs::temp_directory_path() / ("testbed_media_io_test_" + std::to_string(getpid()));
   fs::create_directories(dir);
   return dir / name;
 }
