@@ -5,8 +5,6 @@
 #include <array>
 #include <stdexcept>
 
-#include "media_io/thinning.h"
-
 namespace testbed::drawing {
 
 namespace {
@@ -72,9 +70,7 @@ int skeleton_neighbours(const cv::Mat& skeleton, int row, int col) {
 }
 
 cv::Mat skeletonize(const cv::Mat& mask, Thinning method) {
-  cv::Mat skeleton =
-      media_io::thin(mask, method == Thinning::kZhangSuen ? media_io::ThinningMethod::kZhangSuen
-                                                          : media_io::ThinningMethod::kGuoHall);
+  cv::Mat skeleton = media_io::thin(mask, method);
   // One raster pass, removing in place, so each decision sees the removals before it; every
   // removal keeps the neighbours connected, so the skeleton's connectivity never changes.
   for (int r = 0; r < skeleton.rows; ++r) {

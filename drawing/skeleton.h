@@ -3,9 +3,11 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "media_io/thinning.h"
+
 namespace testbed::drawing {
 
-enum class Thinning { kZhangSuen, kGuoHall };
+using Thinning = media_io::ThinningMethod;
 Thinning thinning_from_name(const std::string& name);  // zhang_suen | guo_hall
 
 // One-pixel skeleton of a 0/255 mask (cv::ximgproc::thinning), cleaned to be 8-connected

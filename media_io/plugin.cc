@@ -22,7 +22,7 @@ cv::Mat read_image(const std::string& file, int imread_flags) {
 bool write_image(const std::string& file, const cv::Mat& image) { return cv::imwrite(file, image); }
 
 // H.264 ('avc1') through our libavcodec writer (h264_writer.h says why); other codes through
-// cv::VideoWriter. The handle says which: a tagged pointer would be clever, a struct is clear.
+// cv::VideoWriter; the handle holds whichever was opened.
 struct VideoWriterHandle {
   std::unique_ptr<H264Writer> h264;
   std::unique_ptr<cv::VideoWriter> opencv;

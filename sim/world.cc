@@ -107,10 +107,10 @@ World::World(ModelPtr model) : model_(std::move(model)), source_("<model>") {
   // mocap_quat; a second normalisation of forward()'s normalised quaternion can change its last
   // bits, so reusing forward() would not be the same computation bit for bit. Hinges and slides
   // only, then (both arms are).
-  quaternion_joints_ = model_->nmocap > 0;
+  renormalises_quaternions_ = model_->nmocap > 0;
   for (int j = 0; j < model_->njnt; ++j) {
     if (model_->jnt_type[j] == mjJNT_FREE || model_->jnt_type[j] == mjJNT_BALL) {
-      quaternion_joints_ = true;
+      renormalises_quaternions_ = true;
     }
   }
   forward();
@@ -136,8 +136,8 @@ void World::step() {
 }
 
 void World::step1() {
-  if (reuse_forward_ && !quaternion_joints_ && forward_current_ && forward_inputs_unchanged() &&
-      state_is_finite()) {
+  if (reuse_forward_ && !renormalises_quaternions_ && forward_current_ &&
+      forward_inputs_unchanged() && state_is_finite()) {
     ++step1_reused_;
     return;
   }
@@ -179,8 +179,6 @@ void World::remember_forward_inputs() {
   forward_inputs_.insert(forward_inputs_.end(), d->qpos, d->qpos + m->nq);
   forward_inputs_.insert(forward_inputs_.end(), d->qvel, d->qvel + m->nv);
   forward_inputs_.insert(forward_inputs_.end(), d->act, d->act + m->na);
-  forward_inputs_.insert(forward_inputs_.end(), d->mocap_pos, d->mocap_pos + 3 * m->nmocap);
-  forward_inputs_.insert(forward_inputs_.end(), d->mocap_quat, d->mocap_quat + 4 * m->nmocap);
   model_edits_at_forward_ = model_edits_;
   disable_flags_at_forward_ = m->opt.disableflags;
   enable_flags_at_forward_ = m->opt.enableflags;
@@ -201,14 +199,14 @@ bool World::forward_inputs_unchanged() const {
   const mjData* d = data_.get();
   // Bitwise (memcmp), not ==: a NaN written over a NaN is an edit too, and -0.0 is not 0.0.
   const mjtNum* saved = forward_inputs_.data();
-  const auto same = [&saved](const mjtNum* now, int n) {
+  const auto same = [&saved](const mjtNum* current, int n) {
     const bool equal =
-        n == 0 || std::memcmp(saved, now, sizeof(mjtNum) * static_cast<size_t>(n)) == 0;
+        n == 0 || std::memcmp(saved, current, sizeof(mjtNum) * static_cast<size_t>(n)) == 0;
     saved += n;
     return equal;
   };
-  return same(&d->time, 1) && same(d->qpos, m->nq) && same(d->qvel, m->nv) && same(d->act, m->na) &&
-         same(d->mocap_pos, 3 * m->nmocap) && same(d->mocap_quat, 4 * m->nmocap);
+  // No mocap: a model with mocap bodies never reuses (see the constructor).
+  return same(&d->time, 1) && same(d->qpos, m->nq) && same(d->qvel, m->nv) && same(d->act, m->na);
 }
 
 void World::check_warnings() {

@@ -57,9 +57,10 @@ class World {
   // One physics step. step1/step2 split it so forces that depend on the current state
   // (gravity compensation from qfrc_bias) can be applied in between (Euler integrator).
   //
-  // step1() right after forward(), with the state (time, qpos, qvel, act, mocap) and the model
-  // unedited since, would compute forward()'s position and velocity stages over again from the
-  // same inputs: it checks the state (mj_checkPos, mj_checkVel) and keeps them instead. That is
+  // step1() right after forward(), with the state (time, qpos, qvel, act), the model and its
+  // flags unedited since, would compute forward()'s position and velocity stages over again from
+  // the same inputs: if the state is finite, it keeps them instead (never with free or ball
+  // joints or mocap bodies, whose quaternions mj_step1 renormalises: world.cc). That is
   // the first step of every control period; the trajectory is the same bit for bit (tests/sim),
   // and the IRB120's physics 3-4 % cheaper at its 20 steps per period.
   void step();
@@ -106,8 +107,8 @@ class World {
   std::string source_;
   std::vector<int> warning_count_seen_;
   bool reuse_forward_ = true;
-  bool quaternion_joints_ = false;  // free or ball joints: never reused
-  bool forward_current_ = false;    // data_'s derived quantities are forward()'s, step2 not run
+  bool renormalises_quaternions_ = false;  // free or ball joints, mocap bodies: never reused
+  bool forward_current_ = false;  // data_'s derived quantities are forward()'s, step2 not run
   long model_edits_ = 0;
   long model_edits_at_forward_ = -1;
   int disable_flags_at_forward_ = 0;

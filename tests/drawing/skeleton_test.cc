@@ -34,7 +34,9 @@ TEST(Skeletonize, ThinsAThickBarToOnePixelOnItsCentreLine) {
     // Every pixel: 1 (end) or 2 (line) neighbours on a bar.
     for (int r = 0; r < sk.rows; ++r) {
       for (int c = 0; c < sk.cols; ++c) {
-        if (sk.at<unsigned char>(r, c)) EXPECT_LE(skeleton_neighbours(sk, r, c), 2);
+        if (sk.at<unsigned char>(r, c)) {
+          EXPECT_LE(skeleton_neighbours(sk, r, c), 2);
+        }
       }
     }
   }
