@@ -194,6 +194,9 @@ void DashboardLogic::power_off() {
 
 std::string DashboardLogic::find_robot_file(std::string_view file) const {
   // Clients name programs relative to /programs or by the robot's absolute path.
+  // A Linux file name cannot hold a NUL, so such a name names no file. It must be refused here:
+  // the file-system call would read the name only up to the NUL and find another file.
+  if (file.find('\0') != std::string_view::npos) return "";
   std::string_view relative = file;
   if (relative.starts_with("/programs/")) relative.remove_prefix(10);
   while (relative.starts_with('/')) relative.remove_prefix(1);

@@ -128,6 +128,12 @@ TEST_F(DashboardLogicTest, LoadRefusesPathsOutsideThePrograms) {
   EXPECT_EQ(logic.handle("load /programs/prog.urp", 0.0), "Loading program: /programs/prog.urp");
   EXPECT_EQ(logic.handle("load ../prog.urp", 0.0), "File not found: ../prog.urp");
   EXPECT_EQ(logic.handle("load", 0.0), "File not found: ");
+  // A NUL ends the name for the file system, so "prog.urp" would be found under another name
+  // (the dashboard fuzzer's find: the loaded program then had no name, and programState no
+  // reply a client could parse).
+  using namespace std::string_literals;
+  EXPECT_EQ(logic.handle("load prog.urp\0/x/"s, 0.0), "File not found: prog.urp\0/x/"s);
+  EXPECT_EQ(logic.handle("programState", 0.0), "STOPPED prog.urp");
   EXPECT_EQ(logic.handle("load installation default.installation", 0.0),
             "Loading installation: /programs/default.installation");
   EXPECT_EQ(logic.handle("load installation nope.installation", 0.0),
