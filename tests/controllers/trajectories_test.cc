@@ -93,7 +93,9 @@ void expect_consistent(const CartesianPath& path, double max_speed, double max_a
   }
   EXPECT_LE(peak_speed, max_speed * (1 + 1e-9));
   EXPECT_LE(peak_accel, max_accel * 1.01);
-  if (reaches_speed) EXPECT_GT(peak_speed, 0.9 * max_speed);
+  if (reaches_speed) {
+    EXPECT_GT(peak_speed, 0.9 * max_speed);
+  }
 }
 
 TEST(CartesianPath, PassThroughWaypointsMakeOneQuinticMove) {
