@@ -2,8 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cctype>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
@@ -13,9 +11,7 @@
 namespace testbed::drawing {
 
 cv::Mat load_grey_image(const std::filesystem::path& file) {
-  std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = media_io::lowercase_extension(file);
   if (ext != ".png" && ext != ".jpg" && ext != ".jpeg" && ext != ".bmp") {
     throw std::invalid_argument(
         fmt::format("image {}: '{}' is not a PNG, JPEG or BMP file name", file.string(), ext));

@@ -26,14 +26,19 @@ int imread_flags(ImageColor color) {
 
 }  // namespace
 
+std::string lowercase_extension(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
 cv::Mat read_image(const std::filesystem::path& file, ImageColor color) {
   return plugin_api().read_image(file.string(), imread_flags(color));
 }
 
 bool write_image(const std::filesystem::path& file, const cv::Mat& image) {
-  std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = lowercase_extension(file);
   // PNG without the plugin (png_file.h says why); other formats and depths through OpenCV.
   if (ext == ".png" && png_writable(image)) return write_png_file(file, image);
   return plugin_api().write_image(file.string(), image);

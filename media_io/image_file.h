@@ -2,6 +2,7 @@
 // Image files through OpenCV's codecs, loaded on first use (media_io/plugin.cc says why).
 #include <filesystem>
 #include <opencv2/core.hpp>
+#include <string>
 
 namespace testbed::media_io {
 
@@ -10,6 +11,10 @@ enum class ImageColor {
   kBgr,   // 8-bit, three channels (cv::IMREAD_COLOR)
   kAsIs,  // as stored, alpha and depth included (cv::IMREAD_UNCHANGED)
 };
+
+// The file's extension in lower case, dot included (".png" for "Photo.PNG"): what OpenCV's
+// codecs choose an encoder by.
+std::string lowercase_extension(const std::filesystem::path& file);
 
 // Decodes the file; empty if it cannot be read or decoded (as cv::imread). Throws
 // std::runtime_error only if the plugin cannot be loaded.
