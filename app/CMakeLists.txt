@@ -13,6 +13,8 @@ target_link_libraries(testbed_app PUBLIC testbed_tasks testbed_hal_backends
 target_sources(testbed_app PRIVATE sweep_command.cc)
 # How the three `testbed virtual ...` commands run until a signal or their duration.
 target_sources(testbed_app PRIVATE peer_run_loop.cc)
+# Ctrl-C and SIGTERM as a request to stop, for `testbed run` and the virtual peers.
+target_sources(testbed_app PRIVATE stop_on_signal.cc)
 # `testbed virtual ur` (virtual/ur does the work).
 target_sources(testbed_app PRIVATE virtual_command.cc)
 target_link_libraries(testbed_app PRIVATE testbed_virtual_ur)

@@ -2,10 +2,9 @@
 
 #include <fmt/format.h>
 
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <fstream>
+#include <optional>
 
 #include "app/drawing_outputs.h"
 #include "app/fingerprint_run.h"
@@ -14,6 +13,7 @@
 #include "app/prepared_run.h"
 #include "app/progress_bar.h"
 #include "app/render_observer.h"
+#include "app/stop_on_signal.h"
 #include "app/teach_step.h"
 #include "outputs/paper_image.h"
 #include "report/comparison.h"
@@ -31,9 +31,6 @@ namespace {
 
 // The pen's line width (the model's pen tip), for the renders, paper.png and strokes.svg.
 constexpr double kPenWidth_m = 0.0008;
-
-std::atomic<bool> g_stop_requested{false};
-extern "C" void request_stop(int) { g_stop_requested.store(true); }
 
 std::vector<std::string> with_seed(std::vector<std::string> overrides,
                                    std::optional<int64_t> seed) {
@@ -170,11 +167,11 @@ int run_command(const RunRequest& request) {
   options.duration_cap_s = s.duration_s;
   options.log_every_n_cycles = s.outputs.log_every_n_cycles;
   options.log_csv = out_dir / "log.csv";
-  options.stop_requested = &g_stop_requested;
+  // From here to the task's end Ctrl-C and SIGTERM stop the robot safely and keep the log; the
+  // handlers go whichever way this function returns.
+  std::optional<StopOnSignal> signals(std::in_place);
+  options.stop_requested = &signals->stop();
   options.progress = [&progress](double t, double end) { progress.update(t, end); };
-  g_stop_requested.store(false);
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
 
   for (const BeliefDifference& d : run.belief_differences) {
     fmt::print("note: {} = {} (what the robot side is told) differs from the simulated tool's {}\n",
@@ -261,8 +258,7 @@ int run_command(const RunRequest& request) {
     }
     metrics["tool_belief_vs_world"] = d;
   }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  signals.reset();  // the task is over: a Ctrl-C while the outputs are written ends the process
   std::string render_error;
   if (renderer) {
     try {

@@ -4,8 +4,8 @@
 
 #include <cstdio>
 
-#include "app/peer_run_loop.h"
 #include "app/run_command.h"
+#include "app/stop_on_signal.h"
 #include "hal/net/serial_port.h"
 #include "virtual/sensor/virtual_sensor.h"
 
