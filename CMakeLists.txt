@@ -55,6 +55,15 @@ endif()
 # Where models live in the source tree; the app also looks next to the scenario file.
 set(TESTBED_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
 
+# Unity builds of the libraries and the app: each target compiles as batches of up to 8 of its
+# files, so the Eigen, fmt, JSON and YAML headers are parsed once a batch instead of once a file
+# (testbed_app: 105 -> 46 CPU-seconds; the libraries are most of a cold `make test`). A file
+# whose file-local names clash with a neighbour's is kept out of the batches in its folder's
+# CMakeLists.txt. Tests, benchmarks and fuzzers compile file by file, and so does the ASan build
+# of `make check`, which keeps every file compiling on its own.
+option(TESTBED_UNITY_BUILD "Compile the libraries and the app in unity batches" ON)
+set(CMAKE_UNITY_BUILD ${TESTBED_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 add_subdirectory(kinematics)
 add_subdirectory(controllers)
 add_subdirectory(analysis)
@@ -73,6 +82,7 @@ add_subdirectory(tasks)
 add_subdirectory(sweep)
 add_subdirectory(console)
 add_subdirectory(app)
+set(CMAKE_UNITY_BUILD OFF)
 
 # Tests and benchmarks are built when their packages are there: `make demo` installs only what
 # the testbed binary needs, `make test` adds tools/debian-packages-test.txt and configures again.

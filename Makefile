@@ -62,11 +62,13 @@ test-unit: build
 # bounded run of every fuzz target.
 check: test-asan fuzz
 
-# A second build with the sanitizers: tests only (no benchmarks), -O1 to keep it quick, and
-# -g1 (function names and line tables: what a sanitizer report's stack trace needs).
+# A second build with the sanitizers: tests only (no benchmarks), -O1 to keep it quick, -g1
+# (function names and line tables: what a sanitizer report's stack trace needs), and file by file
+# (no unity batches), so that every file is also compiled on its own.
 $(ASAN_BUILD)/build.ninja: | deps-test
 	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS=-O1 \
-	  -DCMAKE_CXX_FLAGS_DEBUG=-g1 -DTESTBED_SANITIZE=ON -DTESTBED_BUILD_BENCH=OFF
+	  -DCMAKE_CXX_FLAGS_DEBUG=-g1 -DTESTBED_SANITIZE=ON -DTESTBED_BUILD_BENCH=OFF \
+	  -DTESTBED_UNITY_BUILD=OFF
 
 test-asan: deps-test $(ASAN_BUILD)/build.ninja
 	cmake --build $(ASAN_BUILD) -j $(JOBS)

@@ -14,3 +14,6 @@ add_library(testbed_sensing STATIC
   fingerprint_quality.cc)
 target_include_directories(testbed_sensing PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_sensing PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres testbed_warnings)
+# Not in a unity batch (TESTBED_UNITY_BUILD): each has its own require(), as sensor_model.cc does.
+set_source_files_properties(gravity_compensation.cc polynomial_calibration.cc
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -13,3 +13,7 @@ target_link_libraries(testbed_tasks PUBLIC testbed_controllers testbed_force_con
                                            testbed_scenario testbed_outputs testbed_analysis
                                            testbed_drawing
                                            PRIVATE testbed_sysid fmt::fmt testbed_warnings)
+# Not in a unity batch (TESTBED_UNITY_BUILD): linear_plant_run.cc's kNaN is also
+# fingerprint_task.cc's; force_task.cc's Plan holds a file-local type, which GCC warns about
+# (-Wsubobject-linkage) once the file is included into another.
+set_source_files_properties(linear_plant_run.cc force_task.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

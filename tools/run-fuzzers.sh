@@ -8,7 +8,8 @@ seconds="${FUZZ_SECONDS:-60}"
 build="${FUZZ_BUILD:-build-fuzz}"
 if [[ ! -f "$build/build.ninja" ]]; then
   CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DTESTBED_FUZZ=ON -DTESTBED_BUILD_TESTS=OFF -DTESTBED_BUILD_BENCH=OFF > /dev/null
+    -DTESTBED_FUZZ=ON -DTESTBED_BUILD_TESTS=OFF -DTESTBED_BUILD_BENCH=OFF -DTESTBED_UNITY_BUILD=OFF \
+    > /dev/null
 fi
 targets=(scenario_fuzzer set_override_fuzzer sweep_file_fuzzer primary_fuzzer dashboard_fuzzer
          rtde_fuzzer arduino_fuzzer optoforce_fuzzer console_request_fuzzer egm_fuzzer

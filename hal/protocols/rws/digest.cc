@@ -91,8 +91,8 @@ std::string get(const std::map<std::string, std::string>& p, const char* name) {
   return it == p.end() ? std::string() : it->second;
 }
 
-// A quoted-string with '"' and '\' escaped.
-std::string quoted(std::string_view s) {
+// A quoted-string (RFC 2616 2.2) with '"' and '\' escaped.
+std::string quoted_string(std::string_view s) {
   std::string out = "\"";
   for (const char c : s) {
     if (c == '"' || c == '\\') out.push_back('\\');
@@ -105,9 +105,9 @@ std::string quoted(std::string_view s) {
 }  // namespace
 
 std::string www_authenticate_header(const DigestChallenge& c) {
-  std::string h = fmt::format("Digest realm={}, qop={}, nonce={}", quoted(c.realm), quoted(c.qop),
-                              quoted(c.nonce));
-  if (!c.opaque.empty()) h += ", opaque=" + quoted(c.opaque);
+  std::string h = fmt::format("Digest realm={}, qop={}, nonce={}", quoted_string(c.realm),
+                              quoted_string(c.qop), quoted_string(c.nonce));
+  if (!c.opaque.empty()) h += ", opaque=" + quoted_string(c.opaque);
   if (!c.algorithm.empty()) h += ", algorithm=" + c.algorithm;
   return h;
 }
@@ -147,12 +147,14 @@ std::optional<DigestCredentials> parse_authorization(std::string_view header) {
 }
 
 std::string authorization_header(const DigestCredentials& c) {
-  std::string h = fmt::format("Digest username={}, realm={}, nonce={}, uri={}", quoted(c.username),
-                              quoted(c.realm), quoted(c.nonce), quoted(c.uri));
+  std::string h =
+      fmt::format("Digest username={}, realm={}, nonce={}, uri={}", quoted_string(c.username),
+                  quoted_string(c.realm), quoted_string(c.nonce), quoted_string(c.uri));
   if (!c.algorithm.empty()) h += ", algorithm=" + c.algorithm;
-  if (!c.qop.empty()) h += fmt::format(", qop={}, nc={}, cnonce={}", c.qop, c.nc, quoted(c.cnonce));
-  h += ", response=" + quoted(c.response);
-  if (!c.opaque.empty()) h += ", opaque=" + quoted(c.opaque);
+  if (!c.qop.empty())
+    h += fmt::format(", qop={}, nc={}, cnonce={}", c.qop, c.nc, quoted_string(c.cnonce));
+  h += ", response=" + quoted_string(c.response);
+  if (!c.opaque.empty()) h += ", opaque=" + quoted_string(c.opaque);
   return h;
 }
 
