@@ -55,13 +55,19 @@ endif()
 # Where models live in the source tree; the app also looks next to the scenario file.
 set(TESTBED_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
 
-# Unity builds of the libraries and the app: each target compiles as batches of up to 8 of its
+# Unity builds of the libraries, the app and the tests: each target compiles as batches of up to 8 of its
 # files, so the Eigen, fmt, JSON and YAML headers are parsed once a batch instead of once a file
-# (testbed_app: 105 -> 46 CPU-seconds; the libraries are most of a cold `make test`). A file
+# (testbed_app: 105 -> 46 CPU-seconds; the libraries were 60 % of a cold build). A file
 # whose file-local names clash with a neighbour's is kept out of the batches in its folder's
-# CMakeLists.txt. Tests, benchmarks and fuzzers compile file by file, and so does the ASan build
-# of `make check`, which keeps every file compiling on its own.
-option(TESTBED_UNITY_BUILD "Compile the libraries and the app in unity batches" ON)
+# CMakeLists.txt (tests/ batches its test files the same way). The ASan and fuzz builds of
+# `make check`, and `make tidy`'s tree, compile file by file: every file still compiles on its own.
+if(TESTBED_SANITIZE OR TESTBED_FUZZ)
+  set(testbed_unity_default OFF)  # also for a tree configured before this option existed
+else()
+  set(testbed_unity_default ON)
+endif()
+option(TESTBED_UNITY_BUILD "Compile the libraries, the app and the tests in unity batches"
+       ${testbed_unity_default})
 set(CMAKE_UNITY_BUILD ${TESTBED_UNITY_BUILD})
 set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 add_subdirectory(kinematics)

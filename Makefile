@@ -3,7 +3,7 @@
 #   make demo   the testbed binary only (tools/debian-packages.txt), then the default scenario
 #   make test   everything (+ tools/debian-packages-test.txt), ctest, the format check: the
 #               command to run after a change
-#   make check  what CI adds: the tests again under ASan+UBSan, and the fuzzers
+#   make check  what CI adds: the tests again under ASan+UBSan, the fuzzers, the benchmarks' build
 # .ci/run is `make test` then `make check`.
 BUILD ?= build
 ASAN_BUILD ?= build-asan
@@ -18,7 +18,7 @@ ABB_BENCH_SECONDS ?= 20
 export FUZZ_SECONDS
 
 .PHONY: all deps deps-test configure configure-test build demo force-study test test-unit check \
-	test-asan fuzz format format-check tidy bench clean
+	test-asan fuzz format format-check tidy bench bench-build clean
 
 all: build
 
@@ -60,7 +60,7 @@ test-unit: build
 
 # What CI adds: the same tests under AddressSanitizer + UndefinedBehaviorSanitizer, and a
 # bounded run of every fuzz target.
-check: test-asan fuzz
+check: test-asan fuzz bench-build
 
 # A second build with the sanitizers: tests only (no benchmarks), -O1 to keep it quick, -g1
 # (function names and line tables: what a sanitizer report's stack trace needs), and file by file
@@ -85,9 +85,11 @@ format:
 format-check: deps-test
 	bash tools/check-format.sh
 
-# clang-tidy (.clang-tidy: bugprone, performance) over our sources, from build/'s compile commands.
-tidy: build
-	run-clang-tidy -p $(BUILD) -quiet \
+# clang-tidy (.clang-tidy: bugprone, performance) over our sources, from the ASan tree's compile
+# commands: it is built file by file, where build/ lists unity batches (TESTBED_UNITY_BUILD).
+tidy: deps-test $(ASAN_BUILD)/build.ninja
+	cmake --build $(ASAN_BUILD) -j $(JOBS)
+	run-clang-tidy -p $(ASAN_BUILD) -quiet \
 	  '$(CURDIR)/(app|controllers|hal|kinematics|outputs|render|scenario|sim|sysid|tasks)/.*\.cc$$'
 
 # Each program prints its figures and ratios; all of them also land in
@@ -97,7 +99,12 @@ BENCH_OUT = $(BUILD)/bench/results
 bench_gb = TESTBED_BENCH_JSON=$(BENCH_OUT)/$(1).figures.json ./$(BUILD)/bench/$(1) \
 	--benchmark_out=$(BENCH_OUT)/$(1).json --benchmark_out_format=json
 
-bench: build
+# The benchmark binaries: not in `make test`'s build, so `make check` builds them (they keep
+# compiling in CI) and `make bench` before it runs them.
+bench-build: configure-test
+	cmake --build $(BUILD) -j $(JOBS) --target benchmarks
+
+bench: build bench-build
 	rm -rf $(BENCH_OUT) && mkdir -p $(BENCH_OUT)
 	$(call bench_gb,sim_bench)
 	$(call bench_gb,render_bench)

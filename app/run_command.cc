@@ -167,8 +167,9 @@ int run_command(const RunRequest& request) {
   options.duration_cap_s = s.duration_s;
   options.log_every_n_cycles = s.outputs.log_every_n_cycles;
   options.log_csv = out_dir / "log.csv";
-  // From here to the task's end Ctrl-C and SIGTERM stop the robot safely and keep the log; the
-  // handlers go whichever way this function returns.
+  // From here to the task's end Ctrl-C and SIGTERM stop the robot safely and keep the log (the
+  // control loops look at the flag each cycle; a teach step's freedrive does not, it ends by its
+  // own timeout); the handlers go whichever way this function returns.
   std::optional<StopOnSignal> signals(std::in_place);
   options.stop_requested = &signals->stop();
   options.progress = [&progress](double t, double end) { progress.update(t, end); };

@@ -15,7 +15,7 @@ namespace testbed::app {
 
 namespace {
 
-constexpr char kDefaultCell[] = "name: virtual_abb\ncell: irb120_fingerprint\n";
+constexpr char kDefaultAbbCell[] = "name: virtual_abb\ncell: irb120_fingerprint\n";
 
 }  // namespace
 
@@ -25,7 +25,7 @@ int virtual_abb_command(const VirtualAbbRequest& request) {
   std::optional<scenario::LoadedScenario> loaded;
   try {
     loaded.emplace(request.scenario_file.empty()
-                       ? scenario::parse_scenario(kDefaultCell,
+                       ? scenario::parse_scenario(kDefaultAbbCell,
                                                   "(virtual abb: cell irb120_fingerprint)",
                                                   request.overrides)
                        : scenario::load_scenario(request.scenario_file, request.overrides));

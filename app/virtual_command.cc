@@ -16,7 +16,7 @@ namespace testbed::app {
 
 namespace {
 
-constexpr char kDefaultCell[] = "name: virtual_ur\ncell: ur5_draw\n";
+constexpr char kDefaultUrCell[] = "name: virtual_ur\ncell: ur5_draw\n";
 
 }  // namespace
 
@@ -26,8 +26,9 @@ int virtual_ur_command(const VirtualUrRequest& request) {
   std::optional<scenario::LoadedScenario> loaded_holder;
   try {
     loaded_holder.emplace(request.scenario_file.empty()
-                              ? scenario::parse_scenario(
-                                    kDefaultCell, "(virtual ur: cell ur5_draw)", request.overrides)
+                              ? scenario::parse_scenario(kDefaultUrCell,
+                                                         "(virtual ur: cell ur5_draw)",
+                                                         request.overrides)
                               : scenario::load_scenario(request.scenario_file, request.overrides));
     const scenario::LoadedScenario& loaded = *loaded_holder;
     if (loaded.scenario.cell != "ur5_draw") {

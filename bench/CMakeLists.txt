@@ -1,7 +1,11 @@
 # Benchmarks (Google Benchmark). Each prints its figures as ratios against a baseline measured in
-# the same run. `make bench` runs them all.
+# the same run. `make bench` runs them all. They are not in the default build (`make test` from
+# cold is mostly compile time): the `benchmarks` target builds them, for `make bench` and for
+# `make check`, which keeps them compiling in CI.
+add_custom_target(benchmarks)
 function(testbed_add_bench name)
-  add_executable(${name} ${ARGN})
+  add_executable(${name} EXCLUDE_FROM_ALL ${ARGN})
+  add_dependencies(benchmarks ${name})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE TESTBED_MODELS_DIR="${TESTBED_MODELS_DIR}")
   target_link_libraries(${name} PRIVATE benchmark::benchmark nlohmann_json::nlohmann_json testbed_warnings)
@@ -34,7 +38,8 @@ testbed_add_bench(drawing_bench drawing_bench.cc)
 target_link_libraries(drawing_bench PRIVATE testbed_drawing)
 
 # The serial force sensors through a pty (a timed run: latency and frame-interval percentiles).
-add_executable(serial_bench serial_bench.cc)
+add_executable(serial_bench EXCLUDE_FROM_ALL serial_bench.cc)
+add_dependencies(benchmarks serial_bench)
 target_include_directories(serial_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(serial_bench PRIVATE testbed_virtual_sensor testbed_net
                                            testbed_protocol_arduino testbed_protocol_optoforce

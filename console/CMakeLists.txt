@@ -14,3 +14,6 @@ target_link_libraries(testbed_console PUBLIC testbed_scenario nlohmann_json::nlo
 
 # The page's files go next to the binary's install: <prefix>/share/testbed/console/.
 install(DIRECTORY static/ DESTINATION share/testbed/console)
+# Not in a unity batch (TESTBED_UNITY_BUILD): cpp-httplib includes <resolv.h>, whose `_res`
+# macro breaks the Eigen headers of any file after it in the batch.
+set_source_files_properties(console_server.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -14,7 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kMissing = "-";
+constexpr const char* kNoValue = "-";
 
 // Columns a table shows: all but the optional ones no row has a value in.
 std::vector<size_t> shown_columns(const std::vector<ForceTableRow>& rows) {
@@ -22,17 +22,17 @@ std::vector<size_t> shown_columns(const std::vector<ForceTableRow>& rows) {
   std::vector<size_t> out;
   for (size_t c = 0; c < columns.size(); ++c) {
     bool any = !columns[c].optional;
-    for (const ForceTableRow& row : rows) any = any || row.cells[c] != kMissing;
+    for (const ForceTableRow& row : rows) any = any || row.cells[c] != kNoValue;
     if (any) out.push_back(c);
   }
   return out;
 }
 
 // A metric for display; null (a step that never settled) and absent both read "-".
-std::string cell(const RunData& run, const std::string& key) {
+std::string force_cell(const RunData& run, const std::string& key) {
   if (const auto value = metric_number(run.flat, key)) return format_number(*value);
   const auto text = metric_text(run.flat, key);
-  return text && *text != "null" ? *text : kMissing;
+  return text && *text != "null" ? *text : kNoValue;
 }
 
 std::string csv_field(const std::string& text) {
@@ -68,7 +68,8 @@ const std::vector<ForceTableColumn>& force_table_columns() {
 
 ForceTableRow force_table_row(const std::string& label, const RunData& run) {
   ForceTableRow row{label, run.folder, run.dir, {}};
-  for (const ForceTableColumn& c : force_table_columns()) row.cells.push_back(cell(run, c.key));
+  for (const ForceTableColumn& c : force_table_columns())
+    row.cells.push_back(force_cell(run, c.key));
   return row;
 }
 
@@ -82,7 +83,7 @@ ForceTableRow force_table_row(const ForceBaselineRow& baseline) {
       {"force_control.step.settling_time_5_s", &baseline.settling_time_5_s},
       {"force_control.step.settling_time_2_s", &baseline.settling_time_2_s}};
   for (const ForceTableColumn& c : force_table_columns()) {
-    std::string text = kMissing;
+    std::string text = kNoValue;
     for (const auto& [key, value] : given) {
       if (c.key == key && !value->empty()) text = *value;
     }
@@ -145,7 +146,7 @@ bool on_page(const ForceTableColumn& c) {
 
 // A cell as a page shows it: numbers to the digits that mean something.
 std::string page_cell(const std::string& text) {
-  if (text.empty() || text == kMissing) return text;
+  if (text.empty() || text == kNoValue) return text;
   size_t used = 0;
   try {
     const double v = std::stod(text, &used);

@@ -1,14 +1,19 @@
 # Tests mirror the source tree: tests/<folder>/ tests the target in <folder>/.
 # testbed_add_test(NAME name SOURCES a.cc b.cc LIBS target...) builds one gtest binary and
 # registers its cases with ctest. TESTBED_MODELS_DIR and TESTBED_SOURCE_DIR are defined in each.
-# The test files compile at -Og (TESTBED_TEST_OPTIMIZATION) while the code under test keeps the
-# build type's -O2: a test file is mostly assertions and set-up, the work is in the libraries,
-# and -Og compiles the gtest- and Eigen-heavy files 25-40 % faster (`make test` from cold is
-# mostly this build). Empty keeps the build type's flags.
+# The test files compile at -Og (TESTBED_TEST_OPTIMIZATION) while the libraries keep the build
+# type's -O2: a test file is mostly assertions and set-up, the work is in the libraries, and -Og
+# compiles the gtest- and Eigen-heavy files 25-40 % faster. Header code a test instantiates
+# (Eigen, inline helpers) is compiled at -Og in that test: slower, the same results (no fast-math,
+# no FMA). Empty keeps the build type's flags.
 set(TESTBED_TEST_OPTIMIZATION "-Og" CACHE STRING "Optimization flag for the test files only")
 if(TESTBED_TEST_OPTIMIZATION AND CMAKE_BUILD_TYPE MATCHES "^(RelWithDebInfo|Release)$")
   add_compile_options(${TESTBED_TEST_OPTIMIZATION})
 endif()
+
+# Test binaries in unity batches too (TESTBED_UNITY_BUILD), but for the files whose file-local
+# helpers share a neighbour's name (listed in their folder's CMakeLists.txt).
+set(CMAKE_UNITY_BUILD ${TESTBED_UNITY_BUILD})
 
 function(testbed_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS" ${ARGN})

@@ -84,3 +84,5 @@ if(TESTBED_ABB_ROBOT_HOST)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/real_abb_hold)
   set_tests_properties(RealAbb.HoldsItsPoseThroughTheAbbBackend PROPERTIES TIMEOUT 60)
 endif()
+# Not in a unity batch (TESTBED_UNITY_BUILD): file-local helpers named as a neighbour's.
+set_source_files_properties(force_run_test.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

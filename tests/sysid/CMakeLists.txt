@@ -7,3 +7,5 @@ testbed_add_test(NAME sysid_test
 testbed_add_test(NAME closed_loop_identification_test
                  SOURCES closed_loop_identification_test.cc
                  LIBS testbed_sysid)
+# Not in a unity batch (TESTBED_UNITY_BUILD): file-local helpers named as a neighbour's.
+set_source_files_properties(armax_test.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -15,3 +15,6 @@ target_link_libraries(testbed_virtual_abb PUBLIC testbed_virtual_abb_rws testbed
                                                  testbed_outputs
                                           PRIVATE testbed_virtual_fault_spec PkgConfig::HTTPLIB
                                                   fmt::fmt testbed_warnings)
+# Not in a unity batch (TESTBED_UNITY_BUILD): cpp-httplib includes <resolv.h>, whose `_res`
+# macro breaks the Eigen headers of any file after it in the batch.
+set_source_files_properties(virtual_abb_controller.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
