@@ -33,4 +33,9 @@ inline std::optional<double> closest_representation(double theta_rad, double ref
   return theta_rad + kTwoPi * std::clamp(k0, k_lo, k_hi);
 }
 
+// theta + pi or theta - pi, whichever stays in (-pi, pi]: atan2(-y, -x) from atan2(y, x).
+inline double turned_by_pi(double theta_rad) {
+  return theta_rad > 0.0 ? theta_rad - std::numbers::pi : theta_rad + std::numbers::pi;
+}
+
 }  // namespace testbed::kinematics

@@ -29,11 +29,6 @@ void set_status(Irb120IkBranch& b) {
   }
 }
 
-// theta + pi or theta - pi, whichever stays in (-pi, pi]: atan2(-y, -x) from atan2(y, x).
-double turned_by_pi(double theta_rad) {
-  return theta_rad > 0.0 ? theta_rad - kPi : theta_rad + kPi;
-}
-
 }  // namespace
 
 Irb120Geometry irb120_geometry_from(const PoeChain& chain) {

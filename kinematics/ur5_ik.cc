@@ -14,11 +14,6 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kHalfPi = std::numbers::pi / 2.0;
 
-// theta + pi or theta - pi, whichever stays in (-pi, pi]: atan2(-y, -x) from atan2(y, x).
-double turned_by_pi(double theta_rad) {
-  return theta_rad > 0.0 ? theta_rad - kPi : theta_rad + kPi;
-}
-
 int branch_index(int shoulder_sign, int wrist_sign, int elbow_sign) {
   return 4 * (shoulder_sign < 0) + 2 * (wrist_sign < 0) + (elbow_sign < 0);
 }

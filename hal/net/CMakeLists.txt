@@ -4,6 +4,3 @@ target_include_directories(testbed_net PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_net PRIVATE fmt::fmt testbed_warnings)
 # Serial ports (termios) and pseudo-terminals (the virtual sensor), with the same bounded waits.
 target_sources(testbed_net PRIVATE fd_io.cc serial_port.cc pty.cc)
-# Not in a unity batch (TESTBED_UNITY_BUILD): each has its own remaining_ms / errno_text, as
-# tcp.cc does.
-set_source_files_properties(fd_io.cc udp.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -5,16 +5,13 @@
 
 #include <cerrno>
 
+#include "hal/net/deadline.h"
+
 namespace testbed::hal::net {
 
 namespace {
 
 using SteadyClock = std::chrono::steady_clock;
-
-int remaining_ms(SteadyClock::time_point deadline) {
-  const auto left = std::chrono::duration_cast<Milliseconds>(deadline - SteadyClock::now()).count();
-  return left > 0 ? static_cast<int>(left) : 0;
-}
 
 IoStatus wait(int fd, short events, SteadyClock::time_point deadline) {
   for (int attempt = 0; attempt < 1000; ++attempt) {

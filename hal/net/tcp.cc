@@ -13,16 +13,13 @@
 #include <cerrno>
 #include <cstring>
 
+#include "hal/net/deadline.h"
+
 namespace testbed::hal::net {
 
 namespace {
 
 using SteadyClock = std::chrono::steady_clock;
-
-int remaining_ms(SteadyClock::time_point deadline) {
-  const auto left = std::chrono::duration_cast<Milliseconds>(deadline - SteadyClock::now()).count();
-  return left > 0 ? static_cast<int>(left) : 0;
-}
 
 // Waits until fd is ready for `events`; false on timeout. EINTR restarts the wait.
 IoStatus wait_ready(int fd, short events, SteadyClock::time_point deadline) {

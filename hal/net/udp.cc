@@ -27,7 +27,7 @@ sockaddr_in to_sockaddr(const UdpEndpoint& e) {
   return a;
 }
 
-std::string errno_text(int e) {
+std::string udp_errno_text(int e) {
   switch (e) {
     case EADDRINUSE:
       return "address already in use";
@@ -67,17 +67,17 @@ UdpEndpoint resolve_udp(const std::string& host, std::uint16_t port) {
 UdpSocket UdpSocket::bind(const std::string& host, std::uint16_t port) {
   const UdpEndpoint local = resolve_udp(host, port);
   Fd fd(::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0));
-  if (!fd) throw NetError(fmt::format("udp {}:{}: socket: {}", host, port, errno_text(errno)));
+  if (!fd) throw NetError(fmt::format("udp {}:{}: socket: {}", host, port, udp_errno_text(errno)));
   const sockaddr_in addr = to_sockaddr(local);
   if (::bind(fd.get(), reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) {
-    throw NetError(fmt::format("udp {}:{}: cannot bind: {}", host, port, errno_text(errno)));
+    throw NetError(fmt::format("udp {}:{}: cannot bind: {}", host, port, udp_errno_text(errno)));
   }
   sockaddr_in bound{};
   socklen_t len = sizeof bound;
   ::getsockname(fd.get(), reinterpret_cast<sockaddr*>(&bound), &len);
   UdpSocket s;
   if (::pipe2(s.wake_pipe_, O_CLOEXEC | O_NONBLOCK) != 0) {
-    throw NetError(fmt::format("udp {}:{}: pipe: {}", host, port, errno_text(errno)));
+    throw NetError(fmt::format("udp {}:{}: pipe: {}", host, port, udp_errno_text(errno)));
   }
   s.fd_ = std::move(fd);
   s.host_ = host;
