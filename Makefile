@@ -115,6 +115,7 @@ bench: build bench-build
 	TESTBED_BENCH_JSON=$(BENCH_OUT)/ur_loop_bench.json bash bench/ur_loop_bench.sh ./$(BUILD)/testbed 60
 	TESTBED_BENCH_JSON=$(BENCH_OUT)/abb_loop_bench.json bash bench/abb_loop_bench.sh ./$(BUILD)/testbed $(ABB_BENCH_SECONDS)
 	TESTBED_BENCH_JSON=$(BENCH_OUT)/scenario_runs_bench.json python3 bench/scenario_runs_bench.py ./$(BUILD)/testbed 5
+	TESTBED_BENCH_JSON=$(BENCH_OUT)/virtual_ur_connections_bench.json python3 bench/virtual_ur_connections_bench.py ./$(BUILD)/testbed 10000 10
 	python3 tools/bench_summary.py $(BENCH_OUT) $(BUILD)/bench/summary.json
 	python3 tools/bench_readme.py $(BUILD)/bench/summary.json README.md
 

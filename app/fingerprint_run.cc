@@ -10,6 +10,7 @@
 #include <numeric>
 
 #include "outputs/paper_image.h"
+#include "outputs/write_error.h"
 #include "sensing/fingerprint_quality.h"
 #include "tasks/fingerprint_task.h"
 #include "tasks/force_controller_factory.h"
@@ -169,6 +170,9 @@ FingerprintRunResult run_fingerprint_task(PreparedRun& run, const tasks::RunOpti
         c.p_base_tip_m.x(), c.p_base_tip_m.y(), c.p_base_tip_m.z(), c.rpy_base_tip_rad.x(),
         c.rpy_base_tip_rad.y(), c.rpy_base_tip_rad.z(), q.contact_area_mm2, q.sharpness, file);
     csv.flush();
+    if (!csv)
+      throw outputs::WriteError(
+          fmt::format("{}: write failed", (out_dir / "captures.csv").string()));
   };
   settings.on_capture = write_capture;
   tasks::FingerprintTruth truth;
@@ -185,6 +189,12 @@ FingerprintRunResult run_fingerprint_task(PreparedRun& run, const tasks::RunOpti
       safety, tasks::make_force_controller(s.force_controller, dt), settings, truth);
   try {
     result.outcome = task.run(options);
+  } catch (const outputs::WriteError& e) {
+    run.rig().stop();  // a capture could not be written: the safe stop, then the I/O error
+    result.outcome = {tasks::RunStatus::io_error,
+                      std::string("output: ") + e.what(),
+                      run.rig().clock().time_s(),
+                      {}};
   } catch (const std::exception& e) {
     run.rig().stop();
     result.outcome = {tasks::RunStatus::hardware_fault, e.what(), run.rig().clock().time_s(), {}};

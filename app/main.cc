@@ -1,6 +1,7 @@
 // testbed: runs scenario files headless in sim (and, with a backend change, on hardware).
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
+#include <csignal>
 
 #include "app/backends_command.h"
 #include "app/console_command.h"
@@ -17,8 +18,26 @@
 #define TESTBED_VERSION "0.0.0"
 #endif
 
+namespace {
+
+// An empty --out would fall back to the default folder (renders/<name>/) and clear what an
+// earlier run left there: refused instead, as any bad input.
+const CLI::Validator kNonEmptyFolder(
+    [](std::string& value) {
+      return value.empty() ? std::string(
+                                 "an empty folder name (give a folder, or leave --out out "
+                                 "for the default)")
+                           : std::string();
+    },
+    "DIR");
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace testbed::app;
+  // A file-size limit (RLIMIT_FSIZE) fails a write as a full disk does: the run ends with its
+  // I/O error and its files, not killed by the signal's default action.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App cli{"testbed: a physics-simulation testbed with a hardware-in-the-loop swap"};
   cli.set_version_flag("--version", std::string("testbed ") + TESTBED_VERSION);
   cli.require_subcommand(1);
@@ -30,14 +49,16 @@ int main(int argc, char** argv) {
       "  testbed force-study                             # seed 2: Table 3.1 and its report\n"
       "  testbed sweep run scenarios/sweeps/force_stiffness.yaml --jobs 2\n"
       "Each command has --help. Exit codes: 0 done, 2 bad input, 3 safety stop, 4 hardware or\n"
-      "connection fault, 5 some sweep runs failed, 130 interrupted.");
+      "connection fault, 5 some sweep runs failed, 6 a file could not be written, 130\n"
+      "interrupted.");
 
   RunRequest run;
   CLI::App* run_cmd = cli.add_subcommand("run", "Run a scenario (sim: headless, with renders)");
   run_cmd->add_option("scenario", run.scenario_file, "Scenario file (YAML)")
       ->required()
       ->check(CLI::ExistingFile);
-  run_cmd->add_option("--out", run.out_dir, "Output folder (default: renders/<scenario name>)");
+  run_cmd->add_option("--out", run.out_dir, "Output folder (default: renders/<scenario name>)")
+      ->check(kNonEmptyFolder);
   run_cmd->add_option("--set", run.overrides,
                       "Override a value: key.path=value (repeatable), e.g. control.rate_hz=250");
   run_cmd->add_flag("--no-render", run.no_render, "Skip the offscreen renders (PNG/MP4)");
@@ -72,7 +93,8 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("run_dirs", compare_dirs, "Run folders")
       ->required()
       ->check(CLI::ExistingDirectory);
-  compare_cmd->add_option("--out", compare_out, "Output folder (default: renders/comparison)");
+  compare_cmd->add_option("--out", compare_out, "Output folder (default: renders/comparison)")
+      ->check(kNonEmptyFolder);
   compare_cmd->footer(
       "Example: testbed compare renders/ur5_lines_ik renders/ur5_lines_rr renders/ur5_lines_jt");
 
@@ -81,7 +103,8 @@ int main(int argc, char** argv) {
       "force-study", "Seed 2 in one command: identification, four controllers, Table 3.1, report");
   study_cmd->add_option("--scenarios", study.scenarios_dir, "Folder of the irb120_* scenarios")
       ->check(CLI::ExistingDirectory);
-  study_cmd->add_option("--out", study.out_dir, "Output folder (default: renders/force_study)");
+  study_cmd->add_option("--out", study.out_dir, "Output folder (default: renders/force_study)")
+      ->check(kNonEmptyFolder);
   study_cmd->footer("Example: testbed force-study --out /tmp/study   (about 25 s)");
 
   SweepRequest sweep;
@@ -96,7 +119,8 @@ int main(int argc, char** argv) {
     c->add_option("sweep_file", sweep.sweep_file, "Sweep file (YAML)")
         ->required()
         ->check(CLI::ExistingFile);
-    c->add_option("--out", sweep.out_dir, "Output folder (default: the sweep file's out:)");
+    c->add_option("--out", sweep.out_dir, "Output folder (default: the sweep file's out:)")
+        ->check(kNonEmptyFolder);
     return c;
   };
   CLI::App* sweep_plan_cmd =
@@ -134,7 +158,8 @@ int main(int argc, char** argv) {
   virtual_ur_cmd->add_option("--secondary-port", vur.secondary_port, "Secondary interface port");
   virtual_ur_cmd->add_option("--version", vur.version, "e-series (500 Hz) or cb3 (125 Hz)");
   virtual_ur_cmd->add_option("--programs", vur.programs_dir, "The robot's programs folder");
-  virtual_ur_cmd->add_option("--out", vur.out_dir, "Run folder (log.csv, ink.csv, paper.png)");
+  virtual_ur_cmd->add_option("--out", vur.out_dir, "Run folder (log.csv, ink.csv, paper.png)")
+      ->check(kNonEmptyFolder);
   virtual_ur_cmd->add_option("--scenario", vur.scenario_file, "The cell's scenario file");
   virtual_ur_cmd->add_option("--set", vur.overrides, "key.path=value, as for run");
   virtual_ur_cmd->add_option("--fault", vur.faults,
@@ -202,7 +227,8 @@ int main(int argc, char** argv) {
                               "The controller's own UDP port (default 0: a free one)");
   virtual_abb_cmd->add_option("--sample-rate-ms", vabb.sample_rate_ms,
                               "EGM sample period until RWS sets egm_sample_ms (default 4)");
-  virtual_abb_cmd->add_option("--out", vabb.out_dir, "Run folder (log.csv, controller_log.txt)");
+  virtual_abb_cmd->add_option("--out", vabb.out_dir, "Run folder (log.csv, controller_log.txt)")
+      ->check(kNonEmptyFolder);
   virtual_abb_cmd->add_option("--scenario", vabb.scenario_file, "The cell's scenario file");
   virtual_abb_cmd->add_option("--set", vabb.overrides, "key.path=value, as for run");
   virtual_abb_cmd->add_option("--fault", vabb.faults,

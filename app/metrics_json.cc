@@ -84,6 +84,18 @@ void add_loop_json(nlohmann::json& metrics, const tasks::LoopStats& loop) {
   run["realtime_priority"] = loop.realtime_priority;
   run["missed_cycles"] = loop.missed_cycles;
   run["late_cycles"] = loop.late_cycles;
+  if (loop.real_time) {
+    // Sim runs never stall; their metrics stay as they were.
+    run["stalled_cycles"] = loop.stalled_cycles;
+    run["watchdog_s"] = loop.watchdog_s;
+    if (loop.stalled_cycles > 0) {
+      fmt::print(stderr,
+                 "note: {} states came more than {:.0f} control periods after the one before "
+                 "(the longest gap {:.1f} ms; the watchdog stops at {:.1f} ms)\n",
+                 loop.stalled_cycles, tasks::LoopStats::kStallPeriods, loop.dt_max_s * 1e3,
+                 loop.watchdog_s * 1e3);
+    }
+  }
   run["cycle_period_s"] = {{"nominal", loop.period_s},
                            {"mean", loop.dt_mean_s},
                            {"p99", loop.dt_p99_s},

@@ -249,7 +249,7 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
   context.arm_info = {run.cell.robot.joint_names, run.cell.robot.q_min_rad,
                       run.cell.robot.q_max_rad, run.cell.robot.max_joint_speed_rad_s};
   context.control_period_s = 1.0 / s.control.rate_hz;
-  context.watchdog_periods = s.control.watchdog_periods;
+  context.watchdog_s = s.control.watchdog_limit_s();
   context.flange_pose = [chain = run.cell.robot.chain](const Eigen::VectorXd& q) {
     return chain.flange_pose(q);
   };

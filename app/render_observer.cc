@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <stdexcept>
+
 #include "outputs/paper_image.h"
 
 namespace testbed::app {
@@ -56,7 +58,20 @@ void RenderObserver::update_ink_segments(const sim::World& world) {
 
 void RenderObserver::on_tick(const sim::World& world) {
   // Frame k is due at k / fps seconds of sim time.
-  if (world.time_s() + 1e-9 < frames_ / config_.fps) return;
+  if (world.time_s() + 1e-9 < (frames_ + frames_skipped_) / config_.fps) return;
+  if (!error_.empty()) {
+    ++frames_skipped_;
+    return;
+  }
+  try {
+    render_frames(world);
+  } catch (const std::exception& e) {
+    error_ = e.what();
+    ++frames_skipped_;
+  }
+}
+
+void RenderObserver::render_frames(const sim::World& world) {
   update_ink_segments(world);
   // PNG still k is due at k / png_fps seconds; it reuses the video frame rendered now.
   const bool png_due = config_.png_frames && world.time_s() + 1e-9 >= png_frames_ / config_.png_fps;
@@ -71,8 +86,13 @@ void RenderObserver::on_tick(const sim::World& world) {
 }
 
 void RenderObserver::close() {
-  writer_.close();  // every queued frame written (rethrows a failed write)
-  recorder_.close();
+  try {
+    writer_.close();  // every queued frame written (rethrows a failed write)
+    recorder_.close();
+  } catch (const std::exception& e) {
+    if (error_.empty()) error_ = e.what();
+  }
+  if (!error_.empty()) throw std::runtime_error(error_);
 }
 
 std::filesystem::path RenderObserver::video_path(const std::string& camera) const {

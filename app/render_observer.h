@@ -7,6 +7,7 @@
 // PNG) runs on the frame writer's thread, so the loop only renders and reads back.
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "render/async_frame_writer.h"
@@ -23,8 +24,13 @@ class RenderObserver {
   RenderObserver(const sim::World& world, const scenario::RenderConfig& config,
                  const std::filesystem::path& out_dir, const tasks::InkRecorder* ink,
                  double pen_width_m);
+  // A failed render or write (a full disk, a removed folder) is not fatal to the run: it is
+  // kept (error()), rendering stops there, and every frame due after it is counted as skipped.
   void on_tick(const sim::World& world);
+  // Writes out the queued frames and finalises the videos; throws the first failure.
   void close();
+  const std::string& error() const { return error_; }
+  int frames_skipped() const { return frames_skipped_; }
   int frames() const { return frames_; }
   int png_frames() const { return png_frames_; }
   const std::vector<std::string>& cameras() const { return config_.cameras; }
@@ -35,6 +41,7 @@ class RenderObserver {
 
  private:
   void update_ink_segments(const sim::World& world);
+  void render_frames(const sim::World& world);
 
   scenario::RenderConfig config_;
   render::OffscreenRenderer renderer_;
@@ -50,6 +57,8 @@ class RenderObserver {
   size_t ink_samples_used_ = 0;
   int frames_ = 0;
   int png_frames_ = 0;
+  int frames_skipped_ = 0;
+  std::string error_;
   std::filesystem::path frames_dir_;
 };
 

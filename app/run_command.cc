@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <functional>
 #include <optional>
 
 #include "app/drawing_outputs.h"
@@ -16,6 +17,7 @@
 #include "app/stop_on_signal.h"
 #include "app/teach_step.h"
 #include "outputs/paper_image.h"
+#include "outputs/reserved_file.h"
 #include "report/comparison.h"
 #include "report/run_report.h"
 #include "scenario/yaml_writer.h"
@@ -39,9 +41,33 @@ std::vector<std::string> with_seed(std::vector<std::string> overrides,
 }
 
 void write_text(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out) throw std::runtime_error(fmt::format("{}: cannot write", file.string()));
+  if (std::string error = outputs::write_file_atomically(file, text); !error.empty()) {
+    throw std::runtime_error(error);
+  }
+}
+
+// metrics.json holds this from the start of the motion until the run's end replaces it, so a
+// run whose process is killed, or whose disk fills, still leaves a readable file. The room
+// reserved is what the final file may take in place when there is no room for its copy.
+constexpr std::size_t kMetricsReservedBytes = 64 * 1024;
+
+std::string running_metrics(const scenario::Scenario& s) {
+  return nlohmann::json{{"scenario", s.name},
+                        {"outcome",
+                         {{"status", "running"},
+                          {"message", "the run has not ended (or its process was killed)"}}}}
+             .dump(2) +
+         "\n";
+}
+
+// What metrics.json says when the whole file does not fit in its reserved room on a full disk.
+std::string short_metrics(const nlohmann::json& metrics) {
+  nlohmann::json out;
+  for (const char* key : {"scenario", "cell", "backend", "outcome", "output_errors"}) {
+    if (metrics.contains(key)) out[key] = metrics[key];
+  }
+  out["truncated"] = "the full metrics did not fit on the disk";
+  return out.dump(2) + "\n";
 }
 
 int exit_code(tasks::RunStatus s) {
@@ -54,6 +80,8 @@ int exit_code(tasks::RunStatus s) {
       return kExitHardwareFault;
     case tasks::RunStatus::interrupted:
       return kExitInterrupted;
+    case tasks::RunStatus::io_error:
+      return kExitIoError;
   }
   return kExitHardwareFault;
 }
@@ -66,6 +94,7 @@ void clear_run_outputs(const fs::path& dir, const std::vector<std::string>& came
   }
   for (const auto& c : cameras) fs::remove(dir / (c + ".mp4"));
   fs::remove_all(dir / "frames");
+  fs::remove(dir / "metrics.json.tmp");
   fs::remove(dir / "captures.csv");
   fs::remove_all(dir / "captures");
 }
@@ -178,9 +207,18 @@ int run_command(const RunRequest& request) {
     fmt::print("note: {} = {} (what the robot side is told) differs from the simulated tool's {}\n",
                d.key, d.belief, d.world);
   }
-  options.watchdog_periods = s.control.watchdog_periods;
+  options.watchdog_s = s.control.watchdog_limit_s();
 
   if (const auto failed = teach_and_replan(run)) return *failed;
+  std::optional<outputs::ReservedFile> metrics_file;
+  try {
+    metrics_file.emplace(out_dir / "metrics.json", running_metrics(s), kMetricsReservedBytes);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitIoError;
+  }
+  // A failed write of the ink log stops the motion as the loop's own log does.
+  options.output_failure = [&ink] { return ink.failure(); };
 
   nlohmann::json metrics;
   tasks::RunOutcome outcome;
@@ -286,14 +324,51 @@ int run_command(const RunRequest& request) {
     metrics["physics"] = {{"timestep_s", run.sim->world().timestep_s()},
                           {"steps_per_cycle", run.sim->substeps_per_tick()}};
   }
-  write_text(out_dir / "metrics.json", metrics.dump(2) + "\n");
+  // The run's other files, then metrics.json saying what could not be written. A failed write
+  // after the motion (a full disk) is the run's I/O error unless it had already ended otherwise.
+  std::vector<std::string> output_errors;
+  const auto keep_going = [&output_errors](const std::function<void()>& write) {
+    try {
+      write();
+    } catch (const std::exception& e) {
+      output_errors.emplace_back(e.what());
+    }
+  };
+  if (std::string failure = ink.failure(); !failure.empty()) output_errors.push_back(failure);
+  // A failed render did not stop the motion (its log is the run's record), but its videos or
+  // stills are missing: the run's end says so.
+  if (!render_error.empty()) output_errors.push_back(render_error);
   if (drawing) {
-    outputs::write_png(out_dir / "paper.png",
-                       outputs::draw_paper(ink.paper_geometry(), ink.strokes_on_paper(),
-                                           {4.0, kPenWidth_m * 1e3, 50.0, s.name}));
+    keep_going([&] {
+      outputs::write_png(out_dir / "paper.png",
+                         outputs::draw_paper(ink.paper_geometry(), ink.strokes_on_paper(),
+                                             {4.0, kPenWidth_m * 1e3, 50.0, s.name}));
+    });
   }
   if (run.plan.image) {
-    write_drawing_files(out_dir, *run.plan.image, ink.paper_geometry(), kPenWidth_m);
+    keep_going(
+        [&] { write_drawing_files(out_dir, *run.plan.image, ink.paper_geometry(), kPenWidth_m); });
+  }
+  if (renderer && !renderer->error().empty()) {
+    metrics["render"]["frames_skipped"] = renderer->frames_skipped();
+  }
+  if (!output_errors.empty()) {
+    metrics["output_errors"] = output_errors;
+    if (outcome.status == tasks::RunStatus::completed) {
+      outcome.status = tasks::RunStatus::io_error;
+      outcome.message = "output: " + output_errors.front();
+      metrics["outcome"]["status"] = tasks::to_string(outcome.status);
+      metrics["outcome"]["message"] = outcome.message;
+    }
+  }
+  const std::string metrics_text = metrics.dump(2) + "\n";
+  if (std::string error = metrics_file->replace(metrics_text, short_metrics(metrics));
+      !error.empty()) {
+    fmt::print(stderr, "error: {}\n", error);
+    if (outcome.status == tasks::RunStatus::completed) {
+      outcome.status = tasks::RunStatus::io_error;
+      outcome.message = "output: " + error;
+    }
   }
 
   try {

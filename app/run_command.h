@@ -15,6 +15,7 @@ enum ExitCode : int {
   kExitSafetyStop = 3,
   kExitHardwareFault = 4,
   kExitRunsFailed = 5,     // testbed sweep run: some runs failed (listed), the others finished
+  kExitIoError = 6,        // a file of the run could not be written: the motion was stopped
   kExitInterrupted = 130,  // Ctrl-C / SIGTERM: the shell's convention
 };
 

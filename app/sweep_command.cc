@@ -13,6 +13,7 @@
 #include "sweep/local_runner.h"
 #include "sweep/run_record.h"
 #include "sweep/sweep_plan.h"
+#include "sweep/validation_progress.h"
 
 namespace testbed::app {
 
@@ -59,7 +60,12 @@ void validate_run(const LoadedSweep& s, const sweep::SweepRun& run) {
 }
 
 void validate_all(const LoadedSweep& s) {
-  for (const sweep::SweepRun& run : s.runs) validate_run(s, run);
+  sweep::ValidationProgress progress(static_cast<int>(s.runs.size()));
+  int checked = 0;
+  for (const sweep::SweepRun& run : s.runs) {
+    validate_run(s, run);
+    progress.checked(++checked);
+  }
 }
 
 fs::path testbed_binary() { return fs::read_symlink("/proc/self/exe"); }
@@ -112,6 +118,9 @@ void print_summary(const sweep::LocalRunSummary& sum) {
              sum.total, sum.finished, sum.skipped, sum.failed.size(),
              sum.interrupted ? ", interrupted" : "", sum.wall_s);
   for (int i : sum.failed) fmt::print("  failed: run {:04d}\n", i);
+  for (int i : sum.held) {
+    fmt::print("  not started: run {:04d} (its folder is held by another live process)\n", i);
+  }
 }
 
 }  // namespace
@@ -170,7 +179,7 @@ int sweep_run_command(const SweepRequest& request) {
                request.sweep_file.string());
     return kExitRunsFailed;
   }
-  return kExitOk;
+  return sum.held.empty() ? kExitOk : kExitRunsFailed;
 }
 
 int sweep_run_one_command(const SweepRequest& request) {
@@ -193,6 +202,7 @@ int sweep_run_one_command(const SweepRequest& request) {
   const std::optional<sweep::LocalRunSummary> sum = run_jobs({job}, options);
   if (!sum) return kExitBadInput;
   if (sum->interrupted) return kExitInterrupted;
+  if (!sum->held.empty()) return kExitRunsFailed;
   if (!sum->failed.empty()) return sweep::read_run_record(job.dir).exit_code;
   return kExitOk;
 }

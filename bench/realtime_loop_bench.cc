@@ -24,6 +24,10 @@ namespace {
 
 using namespace testbed;
 
+// Far above any stall: the bench measures the gaps (docs/safety.md's table of the default's
+// choice), it must not stop at one.
+constexpr double kWatchdog_s = 1.0;
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -41,7 +45,7 @@ void measure(double rate_hz, double seconds, std::map<std::string, double>& figu
       home, rate_hz, hal::mock::StreamFaults{}, signal,
       [spec](const Eigen::VectorXd& q) { return spec.chain.flange_pose(q); });
   hal::Rig rig(std::make_shared<hal::RealTimeClock>(
-                   hal::RealTimeClockOptions{1.0 / rate_hz, 3, "arm (mock_rt)", signal}),
+                   hal::RealTimeClockOptions{1.0 / rate_hz, kWatchdog_s, "arm (mock_rt)", signal}),
                arm, nullptr);
   scenario::SafetyConfig safety_config;
   safety_config.max_tracking_error_m = 1.0;
@@ -50,6 +54,7 @@ void measure(double rate_hz, double seconds, std::map<std::string, double>& figu
   bench::HoldPlan plan(static_cast<long>(seconds * rate_hz));
   tasks::RunOptions options;
   options.log_csv = std::filesystem::temp_directory_path() / "testbed_realtime_bench.csv";
+  options.watchdog_s = kWatchdog_s;
   const tasks::RunOutcome outcome = loop.run(plan, options);
   std::filesystem::remove(options.log_csv);
   if (outcome.status != tasks::RunStatus::completed) {

@@ -3,15 +3,14 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <condition_variable>
-#include <cstring>
+#include <future>
 #include <stdexcept>
 
-extern char** environ;
+#include "child_process/tied_child.h"
 
 namespace testbed::console {
 
@@ -36,43 +35,35 @@ ChildRun::ChildRun(const std::vector<std::string>& argv, LineCallback on_line, E
     ::close(out_pipe[1]);
     throw std::runtime_error("pipe failed");
   }
-  std::vector<char*> c;
-  for (const std::string& a : argv) c.push_back(const_cast<char*>(a.c_str()));
-  c.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, out_pipe[1], STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, err_pipe[1], STDERR_FILENO);
-  // The child's own stdin is /dev/null: a run that asks the user (freedrive teach) does not
-  // wait on the console's terminal.
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  // Default signal handling in the child whatever the console's, and its own process group, so
-  // a Ctrl-C at the console's terminal reaches the console, which stops the run itself.
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  sigset_t defaults;
-  sigemptyset(&defaults);
-  sigaddset(&defaults, SIGINT);
-  sigaddset(&defaults, SIGTERM);
-  sigaddset(&defaults, SIGPIPE);
-  posix_spawnattr_setsigdefault(&attr, &defaults);
-  sigset_t none;
-  sigemptyset(&none);
-  posix_spawnattr_setsigmask(&attr, &none);
-  posix_spawnattr_setpgroup(&attr, 0);
-  posix_spawnattr_setflags(&attr,
-                           POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETPGROUP);
-  const int rc = ::posix_spawn(&pid_, c[0], &actions, &attr, c.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
-  ::close(out_pipe[1]);
-  ::close(err_pipe[1]);
-  if (rc != 0) {
-    ::close(out_pipe[0]);
-    ::close(err_pipe[0]);
-    throw std::runtime_error(std::string("cannot start ") + argv[0] + ": " + std::strerror(rc));
+  // The watcher thread forks the child: the parent-death signal follows the forking thread,
+  // and this one lives exactly as long as the child (it reaps it), whereas the caller is an
+  // HTTP worker of a pool. The child dies with the console (SIGTERM: the run's safe stop)
+  // however the console ends, SIGKILL included.
+  std::promise<void> started;
+  std::future<void> started_result = started.get_future();
+  watcher_ = std::thread([this, argv, out_pipe, err_pipe, started = std::move(started)]() mutable {
+    child_process::TiedChildSpec spec;
+    spec.argv = argv;
+    spec.stdout_fd = out_pipe[1];
+    spec.stderr_fd = err_pipe[1];
+    try {
+      pid_ = child_process::spawn_tied_child(spec);
+    } catch (const std::exception& e) {
+      for (const int fd : {out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) ::close(fd);
+      started.set_exception(std::make_exception_ptr(std::runtime_error(e.what())));
+      return;
+    }
+    ::close(out_pipe[1]);
+    ::close(err_pipe[1]);
+    started.set_value();  // pid_ is published to the constructor's thread by the future
+    watch(out_pipe[0], err_pipe[0]);
+  });
+  try {
+    started_result.get();
+  } catch (...) {
+    watcher_.join();
+    throw;
   }
-  watcher_ = std::thread([this, o = out_pipe[0], e = err_pipe[0]] { watch(o, e); });
 }
 
 ChildRun::~ChildRun() {
@@ -88,7 +79,8 @@ bool ChildRun::running() const {
 void ChildRun::stop(std::chrono::milliseconds grace) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (exited_) return;
-  ::kill(pid_, SIGINT);  // not yet reaped (the watcher reaps under this mutex): our child
+  // Not yet reaped (the watcher reaps under this mutex): the group is still our child's.
+  child_process::signal_child_group(pid_, SIGINT);
   const auto at = std::chrono::steady_clock::now() + grace;
   if (!kill_at_ || at < *kill_at_) kill_at_ = at;
 }
@@ -138,7 +130,7 @@ void ChildRun::watch(int out_fd, int err_fd) {
     if (::waitpid(pid_, &status, WNOHANG) == pid_) {
       reaped = true;
     } else if (kill_at_ && std::chrono::steady_clock::now() >= *kill_at_) {
-      ::kill(pid_, SIGKILL);
+      child_process::signal_child_group(pid_, SIGKILL);
       kill_at_.reset();
     }
   }

@@ -2,8 +2,10 @@
 // One run as a child process (the testbed binary's own `run` command), watched from a thread:
 // its stdout and stderr lines are kept (the last few, bounded) and handed to a callback as they
 // come; its exit is reaped by that thread alone, so a signal never reaches a reused pid. Stop
-// is the run's own Ctrl-C (SIGINT: safe stop, log kept, exit 130), then SIGKILL after a
-// bounded wait.
+// is the run's own Ctrl-C (SIGINT: safe stop, log kept, exit 130) to its process group, then
+// SIGKILL after a bounded wait. The child dies with the console however that ends (SIGKILL,
+// SIGHUP included): it is tied to the watcher thread (child_process/tied_child.h), which
+// forks it and lives until it is reaped.
 #include <sys/types.h>
 
 #include <chrono>

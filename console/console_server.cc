@@ -14,6 +14,7 @@
 #include "console/event_hub.h"
 #include "console/file_serving.h"
 #include "console/folder_watch.h"
+#include "console/gated_http_server.h"
 #include "console/request_guard.h"
 #include "console/run_request.h"
 #include "console/run_tail.h"
@@ -26,7 +27,8 @@ using nlohmann::json;
 
 namespace {
 
-constexpr int kMaxEventStreams = 8;  // each holds a server thread; the pool has 16
+constexpr int kMaxEventStreams = 8;  // each holds a worker; the gate has 16 (request_gate.h)
+constexpr int kWorkers = 16;
 constexpr std::size_t kMaxBodyBytes = 64 * 1024;
 
 // The testbed's exit codes (app/run_command.h), in the operator's words.
@@ -40,6 +42,8 @@ std::string exit_meaning(int code) {
       return "safety stop";
     case 4:
       return "hardware or connection fault";
+    case 6:
+      return "a file could not be written (disk full?): safe stop";
     case 130:
       return "stopped (safe stop, as Ctrl-C)";
     case 137:
@@ -68,12 +72,23 @@ void send_error(httplib::Response& res, int status, const std::string& field,
   send_json(res, status, {{"error", message}, {"field", field}});
 }
 
+GateLimits gate_limits(const ConsoleOptions& o) {
+  GateLimits limits;
+  limits.request_deadline =
+      std::chrono::milliseconds(static_cast<long>(o.request_deadline_s * 1e3));
+  limits.max_body_bytes = kMaxBodyBytes;
+  limits.workers = kWorkers;
+  return limits;
+}
+
 }  // namespace
 
 struct ConsoleServer::Impl {
+  explicit Impl(ConsoleOptions o) : options(std::move(o)), http(gate_limits(options)) {}
+
   ConsoleOptions options;
   std::string token;
-  httplib::Server http;
+  GatedHttpServer http;
   EventHub hub{4096};
   fs::path static_dir;
   int port = 0;
@@ -381,9 +396,9 @@ struct ConsoleServer::Impl {
   }
 };
 
-ConsoleServer::ConsoleServer(ConsoleOptions options) : impl_(std::make_unique<Impl>()) {
+ConsoleServer::ConsoleServer(ConsoleOptions options)
+    : impl_(std::make_unique<Impl>(std::move(options))) {
   Impl& m = *impl_;
-  m.options = std::move(options);
   if (m.options.testbed_binary.empty()) {
     std::error_code ec;
     m.options.testbed_binary = fs::read_symlink("/proc/self/exe", ec);
@@ -396,7 +411,6 @@ ConsoleServer::ConsoleServer(ConsoleOptions options) : impl_(std::make_unique<Im
         "folder (console/static in the source tree)");
   }
   m.catalog = load_catalog(m.options.scenarios_dir);
-  m.http.new_task_queue = [] { return new httplib::ThreadPool(16); };
   m.http.set_payload_max_length(kMaxBodyBytes);
   m.http.set_read_timeout(5, 0);
   m.http.set_write_timeout(5, 0);
@@ -457,6 +471,7 @@ void ConsoleServer::stop() {
   child.reset();
   m.hub.close();
   m.http.stop();
+  m.http.stop_connections();
 }
 
 const std::string& ConsoleServer::token() const { return impl_->token; }
@@ -479,16 +494,25 @@ int run_console(ConsoleOptions options) {
     server.bind();
     fmt::print("console {}\n", server.url());
     std::fflush(stdout);
-    std::thread signals([&server, stop_signals] {
+    // Set by the signal thread, before it stops the server: the operator's Ctrl-C or a
+    // supervisor's SIGTERM ends the console as it ends `testbed run`, with 130, once the run
+    // it started has stopped (stop() waits for it).
+    std::atomic<bool> serving{true}, interrupted{false};
+    std::thread signals([&server, &serving, &interrupted, stop_signals] {
       int sig = 0;
       sigwait(&stop_signals, &sig);
-      if (sig == SIGINT || sig == SIGTERM) server.stop();
+      if (!serving.load()) return;  // the wake-up below
+      interrupted = true;
+      server.stop();
     });
     server.serve();
-    // Served to the end without a signal (a bind error after start): wake the signal thread.
-    ::kill(::getpid(), SIGTERM);
+    // Served to the end without a signal (the accept loop failed): wake the signal thread.
+    if (!interrupted.load()) {
+      serving = false;
+      ::kill(::getpid(), SIGTERM);
+    }
     signals.join();
-    return 0;
+    return interrupted.load() ? 130 : 0;
   } catch (const std::exception& e) {
     fmt::print(stderr, "error: console: {}\n", e.what());
     return 2;

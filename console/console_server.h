@@ -29,6 +29,9 @@ struct ConsoleOptions {
   std::filesystem::path testbed_binary;  // empty: this executable (/proc/self/exe)
   std::string token;                     // empty: a fresh random one
   double stop_grace_s = 10.0;            // SIGINT, then SIGKILL after this
+  // A whole request (head and body) must arrive within this from its connection's accept; a
+  // slower client is closed (request_gate.h), so drippers cannot hold the server.
+  double request_deadline_s = 10.0;
   double poll_hz = 30.0;  // the most the run folder is read (and events sent) a second
   // What the registry says of a backend (summary, simulated): the app fills it from
   // hal/backends so the console needs no change when a backend is added.
@@ -58,7 +61,8 @@ class ConsoleServer {
   std::unique_ptr<Impl> impl_;
 };
 
-// The command: prints "console URL" first, serves until SIGINT/SIGTERM. Returns the exit code.
+// The command: prints "console URL" first, serves until SIGINT/SIGTERM, stops the run it
+// started. Returns the exit code: 130 after SIGINT/SIGTERM (as `testbed run`), 2 bad options.
 int run_console(ConsoleOptions options);
 
 }  // namespace testbed::console

@@ -38,10 +38,39 @@ bool constant_time_equal(const std::string& a, const std::string& b) {
   return diff == 0;
 }
 
+namespace {
+
+// "[::1]:8080" -> {"::1", "8080"}, "localhost" -> {"localhost", ""}.
+std::pair<std::string, std::string> split_host_port(const std::string& host_port) {
+  if (!host_port.empty() && host_port.front() == '[') {
+    const auto end = host_port.find(']');
+    if (end == std::string::npos) return {host_port, ""};
+    const std::string rest = host_port.substr(end + 1);
+    return {host_port.substr(1, end - 1), rest.starts_with(":") ? rest.substr(1) : rest};
+  }
+  const auto colon = host_port.rfind(':');
+  if (colon == std::string::npos) return {host_port, ""};
+  return {host_port.substr(0, colon), host_port.substr(colon + 1)};
+}
+
+}  // namespace
+
+bool origin_is_this_console(const std::string& origin, const std::string& host_header) {
+  if (origin == "http://" + host_header) return true;
+  // The page the console serves for any of its loopback names (127.0.0.1, localhost, [::1])
+  // is the console's own page, whatever name the request's Host uses: the same port, the
+  // Host itself a loopback one (so a rebound name still gets nothing).
+  if (!origin.starts_with("http://") || !loopback_host_header(host_header)) return false;
+  const auto [origin_host, origin_port] = split_host_port(origin.substr(7));
+  const bool loopback_name =
+      origin_host == "127.0.0.1" || origin_host == "localhost" || origin_host == "::1";
+  return loopback_name && origin_port == split_host_port(host_header).second;
+}
+
 std::optional<std::string> refuse_robot_request(const GuardInput& in, const std::string& token) {
   // A browser tells where a request comes from; a page of another origin is refused first, so
   // a guessed or leaked token is no use to it.
-  if (!in.origin.empty() && in.origin != "http://" + in.host) {
+  if (!in.origin.empty() && !origin_is_this_console(in.origin, in.host)) {
     return "cross-origin request refused (Origin " + in.origin + " is not this console)";
   }
   if (!in.fetch_site.empty() && in.fetch_site != "same-origin" && in.fetch_site != "none") {

@@ -22,6 +22,10 @@ struct GuardInput {
 // nullopt: allowed; else the reason for a 403.
 std::optional<std::string> refuse_robot_request(const GuardInput& in, const std::string& token);
 
+// True when a browser's Origin is this console's page: "http://" + the Host header, or, for a
+// loopback Host, http:// with any of 127.0.0.1, localhost, [::1] and the Host's port.
+bool origin_is_this_console(const std::string& origin, const std::string& host_header);
+
 // Equal strings in time independent of where they differ.
 bool constant_time_equal(const std::string& a, const std::string& b);
 

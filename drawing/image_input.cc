@@ -7,10 +7,11 @@
 #include <string>
 
 #include "media_io/image_file.h"
+#include "media_io/image_header.h"
 
 namespace testbed::drawing {
 
-cv::Mat load_grey_image(const std::filesystem::path& file) {
+cv::Mat load_grey_image(const std::filesystem::path& file, double max_pixels) {
   const std::string ext = media_io::lowercase_extension(file);
   if (ext != ".png" && ext != ".jpg" && ext != ".jpeg" && ext != ".bmp") {
     throw std::invalid_argument(
@@ -18,6 +19,20 @@ cv::Mat load_grey_image(const std::filesystem::path& file) {
   }
   if (!std::filesystem::is_regular_file(file)) {
     throw std::invalid_argument(fmt::format("image {}: no such file", file.string()));
+  }
+  // The size from the header first: a decoder given a header that claims 2^30 pixels allocates
+  // them (or throws), and a 20000 x 20000 image takes minutes and gigabytes to plan.
+  const std::optional<media_io::ImageSize> size = media_io::image_size(file);
+  if (!size) {
+    throw std::invalid_argument(
+        fmt::format("image {}: not a readable {} image (no image size in its header)",
+                    file.string(), ext.substr(1)));
+  }
+  if (size->pixels() > max_pixels) {
+    throw std::invalid_argument(fmt::format(
+        "image {}: {} x {} pixels ({:.1f} megapixels) is over the limit of {:.1f} megapixels "
+        "(task.image.max_megapixels)",
+        file.string(), size->width_px, size->height_px, size->pixels() / 1e6, max_pixels / 1e6));
   }
   cv::Mat grey = media_io::read_image(file, media_io::ImageColor::kGrey);
   if (grey.empty()) {

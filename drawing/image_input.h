@@ -6,8 +6,9 @@
 namespace testbed::drawing {
 
 // Loads a PNG, JPEG or BMP file as 8-bit grey. Throws std::invalid_argument naming the file
-// for a missing file, another format, or a file that does not decode.
-cv::Mat load_grey_image(const std::filesystem::path& file);
+// for a missing file, another format, a header whose size is over max_pixels (read before
+// anything is decoded), or a file that does not decode.
+cv::Mat load_grey_image(const std::filesystem::path& file, double max_pixels = 40e6);
 
 struct BinarizeOptions {
   int threshold = -1;         // grey level 0..255 below which a pixel is ink; -1: Otsu's threshold

@@ -82,3 +82,9 @@ foreach(target egm_fuzzer rws_fuzzer)
   target_compile_options(${target} PRIVATE ${fuzz_flags})
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()
+# An image file's header (media_io/image_header.cc): the size is read before anything decodes.
+add_executable(image_header_fuzzer image_header_fuzzer.cc
+                                   ${PROJECT_SOURCE_DIR}/media_io/image_header.cc)
+target_include_directories(image_header_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(image_header_fuzzer PRIVATE ${fuzz_flags})
+target_link_options(image_header_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)

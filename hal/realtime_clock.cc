@@ -30,8 +30,8 @@ std::uint64_t PacketSignal::sequence() const {
 
 RealTimeClock::RealTimeClock(RealTimeClockOptions options)
     : options_(std::move(options)), start_(SteadyClock::now()), dt_s_(options_.period_s) {
-  if (!(options_.period_s > 0.0) || options_.watchdog_periods < 1) {
-    throw std::invalid_argument("RealTimeClock: need period_s > 0 and watchdog_periods >= 1");
+  if (!(options_.period_s > 0.0) || !(options_.watchdog_s > 0.0)) {
+    throw std::invalid_argument("RealTimeClock: need period_s > 0 and watchdog_s > 0");
   }
   last_tick_ = start_;
   next_deadline_ = start_;
@@ -64,14 +64,15 @@ Result RealTimeClock::wait_for_tick() {
 
 Result RealTimeClock::wait_for_packet() {
   const auto limit = std::chrono::duration_cast<std::chrono::nanoseconds>(
-      std::chrono::duration<double>(options_.period_s * options_.watchdog_periods));
+      std::chrono::duration<double>(options_.watchdog_s));
   const std::uint64_t newest = options_.pacer->wait_newer(seen_, limit);
   if (newest == seen_) {
     return Result::error(
         ErrorKind::connection,
-        fmt::format("watchdog: {} went quiet: no state for {:.1f} ms ({} periods of {:.1f} ms)",
-                    options_.source, options_.period_s * options_.watchdog_periods * 1e3,
-                    options_.watchdog_periods, options_.period_s * 1e3));
+        fmt::format("watchdog: {} went quiet: no state for {:.1f} ms ({:.1f} control periods of "
+                    "{:.1f} ms)",
+                    options_.source, options_.watchdog_s * 1e3,
+                    options_.watchdog_s / options_.period_s, options_.period_s * 1e3));
   }
   // More than one new packet: the loop was late and the older ones were overtaken.
   const long overtaken = static_cast<long>(newest - seen_) - 1;

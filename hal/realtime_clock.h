@@ -1,7 +1,7 @@
 #pragma once
 // The clock of a rig on real hardware: ticks when the pacing device's next state arrives (a UR
 // controller's RTDE packet, an IRC5's EgmRobot message), or on a monotonic timer where no
-// device streams. Its watchdog: no state within watchdog_periods control periods ends the wait
+// device streams. Its watchdog: no state within watchdog_s seconds ends the wait
 // with ErrorKind::connection naming the silent source. Timing is measured, never assumed:
 // dt_s() is the real interval, missed_ticks() the periods without a state.
 #include <chrono>
@@ -32,7 +32,7 @@ class PacketSignal {
 
 struct RealTimeClockOptions {
   double period_s = 0.008;
-  int watchdog_periods = 3;             // no state for this many periods: connection error
+  double watchdog_s = 0.1;              // no state for this long: connection error
   std::string source = "timer";         // the pacing device, named in the watchdog's message
   std::shared_ptr<PacketSignal> pacer;  // null: a monotonic timer paces the loop
 };

@@ -20,7 +20,7 @@ target_link_libraries(testbed_media_io_plugin
           testbed_warnings)
 install(TARGETS testbed_media_io_plugin LIBRARY DESTINATION lib/testbed)
 
-add_library(testbed_media_io STATIC image_file.cc png_file.cc video_file.cc thinning.cc plugin_loader.cc)
+add_library(testbed_media_io STATIC image_file.cc image_header.cc png_file.cc video_file.cc thinning.cc plugin_loader.cc)
 target_include_directories(testbed_media_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(testbed_media_io
   PRIVATE TESTBED_MEDIA_IO_BUILD_PLUGIN="$<TARGET_FILE:testbed_media_io_plugin>")

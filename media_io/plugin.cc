@@ -15,11 +15,24 @@
 namespace testbed::media_io::plugin {
 namespace {
 
+// cv::Exception (a header over OpenCV's own pixel limit, a corrupt stream, a full disk in an
+// encoder) becomes the empty image or false the API promises: it must not reach the caller as
+// an exception from a plugin it does not know the types of.
 cv::Mat read_image(const std::string& file, int imread_flags) {
-  return cv::imread(file, imread_flags);
+  try {
+    return cv::imread(file, imread_flags);
+  } catch (const cv::Exception&) {
+    return {};
+  }
 }
 
-bool write_image(const std::string& file, const cv::Mat& image) { return cv::imwrite(file, image); }
+bool write_image(const std::string& file, const cv::Mat& image) {
+  try {
+    return cv::imwrite(file, image);
+  } catch (const cv::Exception&) {
+    return false;
+  }
+}
 
 // H.264 ('avc1') through our libavcodec writer (h264_writer.h says why); other codes through
 // cv::VideoWriter; the handle holds whichever was opened.

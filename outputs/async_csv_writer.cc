@@ -41,6 +41,7 @@ void AsyncCsvWriter::row(std::vector<double> values) {
                                        values.size(), columns_));
   }
   std::unique_lock<std::mutex> lock(mutex_);
+  if (!error_.empty()) return;  // the file ends at its last whole row (failure() says why)
   if (queue_.size() >= capacity_) {
     ++stats_.full_events;
     if (policy_ == QueueFullPolicy::drop) {
@@ -62,6 +63,11 @@ void AsyncCsvWriter::flush() {
   has_work_.notify_one();
   drained_.wait(lock, [&] { return flushes_done_ >= ticket || !error_.empty(); });
   if (!error_.empty()) throw std::runtime_error(error_);
+}
+
+std::string AsyncCsvWriter::failure() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return error_;
 }
 
 WriterStats AsyncCsvWriter::stats() const {
@@ -86,7 +92,7 @@ void AsyncCsvWriter::run() {
       for (const auto& r : batch) csv_->row(r);
       // Every batch goes to the OS: a run that crashes keeps its log up to the last batch.
       if (!batch.empty() || flush_ticket > flushes_done_ || stop) csv_->flush();
-      if (!csv_->good()) failure = fmt::format("{}: write failed (disk full?)", file_.string());
+      if (!csv_->good()) failure = csv_->error();
     } catch (const std::exception& e) {
       failure = e.what();
     }
@@ -94,7 +100,10 @@ void AsyncCsvWriter::run() {
     batch.clear();
     lock.lock();
     stats_.rows_written += written;
-    if (!failure.empty() && error_.empty()) error_ = failure;
+    if (!failure.empty() && error_.empty()) {
+      error_ = failure;
+      failed_.store(true, std::memory_order_relaxed);
+    }
     if (flush_ticket > flushes_done_) flushes_done_ = flush_ticket;
     drained_.notify_all();
     has_room_.notify_all();

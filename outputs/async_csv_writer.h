@@ -6,6 +6,7 @@
 // When the queue is full the policy decides, and either way it is counted and reported:
 //   block: the producer waits for room (sim: the run stays deterministic, nothing is lost);
 //   drop:  the row is dropped (real time: a control cycle must not wait for a disk).
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
@@ -44,6 +45,11 @@ class AsyncCsvWriter {
   // Returns when every row queued so far is written and flushed to the file. Throws
   // std::runtime_error when the writer thread failed (disk full, folder gone).
   void flush();
+  // True once a write has failed (one atomic load: the control loop asks every cycle); the
+  // file then ends at its last whole row and later rows are dropped.
+  bool failed() const { return failed_.load(std::memory_order_relaxed); }
+  // The failure, naming the file and the system's error; empty while none.
+  std::string failure() const;
   WriterStats stats() const;
   std::size_t columns() const { return columns_; }
   const std::filesystem::path& file() const { return file_; }
@@ -64,6 +70,7 @@ class AsyncCsvWriter {
   long flush_requests_ = 0, flushes_done_ = 0;
   bool writing_ = false;
   std::string error_;
+  std::atomic<bool> failed_{false};
   WriterStats stats_;
   std::thread thread_;
 };

@@ -2,10 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
+#include <cstring>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "media_io/image_file.h"
+#include "outputs/write_error.h"
 
 namespace testbed::outputs {
 
@@ -67,8 +70,14 @@ cv::Mat draw_paper(const PaperGeometry& paper, const std::vector<Stroke>& stroke
 }
 
 void write_png(const std::filesystem::path& file, const cv::Mat& image) {
+  errno = 0;
   if (!media_io::write_image(file, image)) {
-    throw std::runtime_error(fmt::format("{}: cannot write PNG", file.string()));
+    // errno as the failed write or rename left it (ENOSPC, EACCES, ENOENT); none for an image
+    // the encoder refused.
+    const int err = errno;
+    throw WriteError(
+        err != 0 ? fmt::format("{}: cannot write PNG: {}", file.string(), std::strerror(err))
+                 : fmt::format("{}: cannot write PNG", file.string()));
   }
 }
 

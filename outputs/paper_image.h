@@ -30,6 +30,7 @@ cv::Mat draw_paper(const PaperGeometry& paper, const std::vector<Stroke>& stroke
 cv::Point2d paper_to_pixel(const PaperGeometry& paper, const Eigen::Vector2d& p_paper_m,
                            double px_per_mm);
 
+// Throws outputs::WriteError naming the file (and the system's error, where there is one).
 void write_png(const std::filesystem::path& file, const cv::Mat& image);
 
 }  // namespace testbed::outputs

@@ -200,6 +200,10 @@ struct FingerprintTaskConfig {
   // With a calibrate_wrist step: the wrist reading in the loop is compensated for the probe's
   // weight at every orientation (instead of the tare at each stop).
   bool gravity_compensation = false;
+  // The most steps the program may have once every repeat and for_each_sensor is expanded
+  // (each expanded step is a phase held in memory: nested repeats multiply, and are counted
+  // before anything is expanded).
+  int max_program_steps = 1000000;
   std::vector<BenchSensorConfig> bench = default_bench();
   std::vector<ProgramStep> program;
   template <class V>
@@ -217,6 +221,7 @@ struct FingerprintTaskConfig {
     v.field("capture_settle_s", capture_settle_s, checks::in_range(0.0, 10.0));
     v.field("press_timeout_s", press_timeout_s, checks::in_range(0.01, 600.0));
     v.field("gravity_compensation", gravity_compensation);
+    v.field("max_program_steps", max_program_steps, checks::int_in_range(1, 10000000));
     v.field("bench", bench);
     v.field("program", program);
   }

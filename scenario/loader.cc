@@ -33,7 +33,9 @@ void apply_override(YAML::Node& root, const std::string& text, SourceMap& source
   try {
     value = YAML::Load(text.substr(eq + 1));
   } catch (const YAML::Exception& e) {
-    throw ScenarioError(where, key_path, fmt::format("value is not valid YAML: {}", e.msg));
+    // The parser's mark is in the value's text: name its column in the argument.
+    throw ScenarioError(override_where(text, e.mark), key_path,
+                        fmt::format("value is not valid YAML: {}", e.msg));
   }
   std::vector<YAML::Node> chain{root};
   for (size_t i = 0; i + 1 < keys.size(); ++i) {

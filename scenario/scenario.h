@@ -23,12 +23,19 @@ struct PhysicsConfig {
 
 struct ControlConfig {
   double rate_hz = 125.0;  // UR CB3 RTDE rate; ABB EGM runs at 250 Hz
-  // The watchdog: a device silent for this many control periods stops the run (exit code 4).
-  int watchdog_periods = 3;
+  // The watchdog: a device silent for longer than watchdog_s stops the run (exit code 4). A PC
+  // without a real-time kernel stalls for tens of milliseconds now and then (docs/safety.md,
+  // "The watchdog's default"): three periods (24 ms at 125 Hz) failed real runs at random.
+  double watchdog_s = 0.1;
+  int watchdog_periods = 0;  // > 0: the limit is this many control periods instead of watchdog_s
+  double watchdog_limit_s() const {
+    return watchdog_periods > 0 ? watchdog_periods / rate_hz : watchdog_s;
+  }
   template <class V>
   void visit(V& v) {
     v.field("rate_hz", rate_hz, checks::in_range(1.0, 2000.0));
-    v.field("watchdog_periods", watchdog_periods, checks::int_in_range(1, 1000));
+    v.field("watchdog_s", watchdog_s, checks::in_range(0.001, 10.0));
+    v.field("watchdog_periods", watchdog_periods, checks::int_in_range(0, 1000));
   }
 };
 
@@ -371,6 +378,7 @@ struct ImageConfig {
   int threshold = -1;               // grey level below which a pixel is ink; -1: Otsu's threshold
   bool invert = false;              // light lines on a dark ground
   double min_speck_area_mm2 = 0.5;  // ink blobs smaller than this are dirt, not lines
+  double max_megapixels = 40.0;     // a larger image (by its header) is refused before decoding
   std::string thinning = "zhang_suen";  // zhang_suen | guo_hall
   double spur_length_mm = 2.0;          // skeleton branches shorter than this into a free end go
   double simplify_tolerance_mm = 0.05;  // Douglas-Peucker on the strokes
@@ -391,6 +399,7 @@ struct ImageConfig {
     v.field("threshold", threshold, checks::int_in_range(-1, 255));
     v.field("invert", invert);
     v.field("min_speck_area_mm2", min_speck_area_mm2, checks::non_negative());
+    v.field("max_megapixels", max_megapixels, checks::in_range(0.01, 400.0));
     v.field("thinning", thinning, checks::one_of({"zhang_suen", "guo_hall"}));
     v.field("spur_length_mm", spur_length_mm, checks::non_negative());
     v.field("simplify_tolerance_mm", simplify_tolerance_mm, checks::in_range(0.0, 5.0));

@@ -4,10 +4,28 @@
 
 namespace testbed::scenario {
 
+std::string override_where(const std::string& text, const YAML::Mark& mark) {
+  const auto eq = text.find('=');
+  if (mark.is_null() || mark.line != 0 || eq == std::string::npos) return "--set " + text;
+  return fmt::format("--set {} (column {})", text, eq + 1 + mark.column + 1);
+}
+
 std::string SourceMap::where(const std::string& key_path, const YAML::Mark& mark) const {
-  // A value set on the command line has no position in the file: name the override instead.
+  // A value set on the command line has no position in the file: name the override instead
+  // (the most specific one, when one --set is inside another's value), and for a key or an
+  // item inside its flow value ("a.b[1]", "a.b.c" under --set a.b={c: ...}) the column there:
+  // the mark is in the argument's text, not in the file.
+  const std::string* found_path = nullptr;
+  const std::string* found_text = nullptr;
   for (const auto& [path, text] : overrides_) {
-    if (key_path == path || key_path.starts_with(path + ".")) return "--set " + text;
+    const bool inside = key_path.starts_with(path + ".") || key_path.starts_with(path + "[");
+    if ((key_path == path || inside) && (!found_path || path.size() > found_path->size())) {
+      found_path = &path;
+      found_text = &text;
+    }
+  }
+  if (found_path) {
+    return key_path == *found_path ? "--set " + *found_text : override_where(*found_text, mark);
   }
   if (mark.is_null()) return file_;
   return fmt::format("{}:{}:{}", file_, mark.line + 1, mark.column + 1);

@@ -21,6 +21,11 @@
 
 namespace testbed::scenario {
 
+// Where in a --set argument ("k=v") a node of its value is: "--set k=v (column N)", N counted
+// in the argument, for a fault inside a flow value ("k=[a, {b: 1}]"); "--set k=v" when the mark
+// says nothing (null, or a later line of a multi-line value).
+std::string override_where(const std::string& text, const YAML::Mark& mark);
+
 // Where each key path came from, for error messages: file:line:col or "--set k=v".
 class SourceMap {
  public:

@@ -4,8 +4,11 @@
 // one of the finished exit codes gets its finished marker (run_record.h); any other exit is
 // recorded as failed with its code and the last lines of its stderr, and the others go on.
 // Runs already finished are skipped, so running again after Ctrl-C or a crash does only what
-// is left. SIGINT/SIGTERM stop the sweep: the children get SIGTERM (they stop their loop and
-// exit 130), are waited for (bounded, then SIGKILL) and get no marker.
+// is left. SIGINT/SIGTERM/SIGHUP stop the sweep: the children's process groups get SIGTERM
+// (they stop their loop and exit 130), are waited for (bounded, then SIGKILL) and get no
+// marker; so does an exception out of the runner. Each child dies with the sweep however that
+// ends (SIGKILL included: child_process/tied_child.h) and holds its run folder's lock
+// (run_lock.h) for its whole life, so a rerun never starts an index whose process is alive.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -23,6 +26,10 @@ struct LocalRunOptions {
   int jobs = 1;
   std::vector<int> finished_exit_codes = {0};
   double child_stop_timeout_s = 10.0;  // after SIGTERM, before SIGKILL
+  // How long a run whose folder another process holds is waited for before it is left (not
+  // started). That process is most likely a run of an earlier sweep killed with -9: it got
+  // SIGTERM when that sweep died and ends within its own stop time.
+  double held_wait_s = 30.0;
 };
 
 struct LocalRunSummary {
@@ -30,6 +37,7 @@ struct LocalRunSummary {
   int skipped = 0;  // already finished before this call
   int finished = 0;
   std::vector<int> failed;  // indices
+  std::vector<int> held;    // not started: their folders stayed held by another process
   bool interrupted = false;
   double wall_s = 0.0;
 };

@@ -20,6 +20,8 @@ const char* to_string(RunStatus s) {
       return "hardware_fault";
     case RunStatus::interrupted:
       return "interrupted";
+    case RunStatus::io_error:
+      return "io_error";
   }
   return "?";
 }
@@ -46,6 +48,14 @@ double percentile(std::vector<double> v, double p) {
 }
 
 RunEnd fault(std::string message) { return {RunStatus::hardware_fault, std::move(message), {}}; }
+
+RunEnd io_error(const std::string& failure) {
+  return {RunStatus::io_error,
+          "output: " + failure +
+              " (the motion was stopped; the files keep "
+              "what was written before)",
+          {}};
+}
 
 // On a real-time rig the control thread asks for SCHED_FIFO (best effort: it needs root or
 // CAP_SYS_NICE; refused, the loop runs as it is and metrics.json says so). Threads started after
@@ -93,6 +103,7 @@ RunOutcome ControlLoop::run(CyclePlan& plan, const RunOptions& options) {
   stats_ = {};
   stats_.period_s = rig_.clock().period_s();
   stats_.real_time = rig_.clock().real_time();
+  stats_.watchdog_s = options.watchdog_s;
   std::unique_ptr<outputs::AsyncCsvWriter> log;
   if (!options.log_csv.empty()) {
     log = std::make_unique<outputs::AsyncCsvWriter>(
@@ -133,8 +144,9 @@ RunOutcome ControlLoop::run(CyclePlan& plan, const RunOptions& options) {
         log->flush();
       } catch (const std::exception& e) {
         if (outcome.status == RunStatus::completed) {
-          outcome.status = RunStatus::hardware_fault;
-          outcome.message = e.what();
+          RunEnd end = io_error(e.what());
+          outcome.status = end.status;
+          outcome.message = std::move(end.message);
         }
       }
       stats_.log_queue = log->stats();
@@ -151,7 +163,7 @@ RunOutcome ControlLoop::run(CyclePlan& plan, const RunOptions& options) {
   std::vector<std::pair<std::string, hal::ForceReading>> sensors;
   for (const auto& [name, sensor] : rig_.force_sensors())
     sensors.emplace_back(name, hal::ForceReading{});
-  const double watchdog_s = options.watchdog_periods * stats_.period_s;
+  const double watchdog_s = options.watchdog_s;
   std::vector<double> row;
 
   for (;;) {
@@ -164,6 +176,7 @@ RunOutcome ControlLoop::run(CyclePlan& plan, const RunOptions& options) {
     in.log_every_n_cycles = options.log_every_n_cycles;
     dts.push_back(in.dt_s);
     if (in.dt_s > 1.25 * stats_.period_s) ++stats_.late_cycles;
+    if (in.dt_s > LoopStats::kStallPeriods * stats_.period_s) ++stats_.stalled_cycles;
 
     if (hal::Result r = rig_.arm().read(state); !r) return finish(fault(r.message));
     in.arm = &state;
@@ -214,6 +227,12 @@ RunOutcome ControlLoop::run(CyclePlan& plan, const RunOptions& options) {
     row.clear();
     plan.record(in, step, row);
     if (log && !row.empty()) log->row(row);
+    if (log && log->failed()) return finish(io_error(log->failure()));
+    if (options.output_failure) {
+      if (std::string failure = options.output_failure(); !failure.empty()) {
+        return finish(io_error(failure));
+      }
+    }
     compute_s.push_back(std::chrono::duration<double>(WallClock::now() - compute_start).count());
     if (options.progress) options.progress(in.t_s, plan.expected_end_s());
     if (options.stop_requested && options.stop_requested->load()) {

@@ -25,7 +25,9 @@
 
 namespace testbed::tasks {
 
-enum class RunStatus { completed, safety_stop, hardware_fault, interrupted };
+// io_error: a file of the run could not be written (disk full, permission, a removed folder):
+// the motion stops as for any other end, and what was written is kept.
+enum class RunStatus { completed, safety_stop, hardware_fault, interrupted, io_error };
 const char* to_string(RunStatus s);
 
 struct RunOutcome {
@@ -47,8 +49,11 @@ struct RunOptions {
   std::filesystem::path log_csv;  // empty: no log
   const std::atomic<bool>* stop_requested = nullptr;
   std::function<void(double t_s, double expected_end_s)> progress;
-  // A device silent for this many control periods stops the run (exit 4), naming it.
-  int watchdog_periods = 3;
+  // Asked every cycle besides the loop's own log: the first failed write of the run's other
+  // outputs (the ink log), naming the file and the error; empty while all is well.
+  std::function<std::string()> output_failure;
+  // A device silent for this long stops the run (exit 4), naming it.
+  double watchdog_s = 0.1;
   std::size_t log_queue_rows = 16384;
 };
 
@@ -57,7 +62,12 @@ struct LoopStats {
   long cycles = 0;
   long missed_cycles = 0;  // periods without a state (the clock's count)
   long late_cycles = 0;    // cycles whose dt exceeded 1.25 periods
-  double period_s = 0.0;   // nominal
+  // Cycles whose state came more than kStallPeriods periods after the last: a stall the
+  // watchdog let pass (below its limit), counted and reported.
+  static constexpr double kStallPeriods = 3.0;
+  long stalled_cycles = 0;
+  double watchdog_s = 0.0;
+  double period_s = 0.0;  // nominal
   double dt_mean_s = 0.0, dt_p99_s = 0.0, dt_max_s = 0.0;
   double compute_p99_s = 0.0, compute_max_s = 0.0;  // read -> write, wall clock
   bool real_time = false;

@@ -43,6 +43,13 @@ class Compiler {
   CompiledProgram run() {
     const std::string path = "task.fingerprint.program";
     if (cfg_.program.empty()) fail(path, "the program has no steps");
+    const ExpandedCount count = count_expanded(cfg_.program, 1.0);
+    if (count.steps > cfg_.max_program_steps) {
+      fail(path, fmt::format("the program expands to {:.4g} steps ({:.4g} presses) after every "
+                             "repeat and for_each_sensor, over the limit of {} "
+                             "(task.fingerprint.max_program_steps)",
+                             count.steps, count.presses, cfg_.max_program_steps));
+    }
     expand(cfg_.program, path, -1);
     if (cfg_.gravity_compensation) {
       if (cfg_.sensor != "wrist") {
@@ -292,6 +299,37 @@ class Compiler {
     stage_ = Stage::above;
     offset_window_m_.setZero();
     rotation_tool_rad_.setZero();
+  }
+
+  // What expand() would produce, counted without expanding, in doubles (1e5 nested four deep is
+  // 1e20: no integer overflow, and precision does not matter against the limit). Each
+  // for_each_sensor step adds the move_to before its steps.
+  struct ExpandedCount {
+    double steps = 0.0, presses = 0.0;
+  };
+  ExpandedCount count_expanded(const std::vector<scenario::ProgramStep>& steps,
+                               double times) const {
+    ExpandedCount c;
+    for (const scenario::ProgramStep& st : steps) {
+      if (st.repeat) {
+        const ExpandedCount inner = count_expanded(st.repeat->steps, st.repeat->times);
+        c.steps += inner.steps;
+        c.presses += inner.presses;
+      } else if (st.for_each_sensor) {
+        const size_t n = st.for_each_sensor->sensors.empty() ? out_.bench.size()
+                                                             : st.for_each_sensor->sensors.size();
+        const ExpandedCount inner =
+            count_expanded(st.for_each_sensor->steps, static_cast<double>(n));
+        c.steps += inner.steps + static_cast<double>(n);
+        c.presses += inner.presses;
+      } else {
+        c.steps += 1.0;
+        if (st.press) c.presses += 1.0;
+      }
+    }
+    c.steps *= times;
+    c.presses *= times;
+    return c;
   }
 
   // for_each_sensor's current sensor (-1: none); a move_to inside it is an error.

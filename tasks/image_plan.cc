@@ -117,8 +117,8 @@ MotionPlan plan_draw_image(const scenario::Scenario& s, const kinematics::RobotS
   auto target = std::make_shared<ImageTarget>();
   target->image_file = image_file;
   target->drawing =
-      drawing::plan_drawing(drawing::load_grey_image(image_file), drawing_options(cfg),
-                            {s.paper.size_m[0], s.paper.size_m[1]}, start);
+      drawing::plan_drawing(drawing::load_grey_image(image_file, cfg.max_megapixels * 1e6),
+                            drawing_options(cfg), {s.paper.size_m[0], s.paper.size_m[1]}, start);
   const drawing::DrawingPlan& d = target->drawing;
   const PathBuilder builder{cfg, X_base_paper, pen_down_orientation(X_base_home.linear())};
   const double cutoff = cfg.join_cutoff_mm * 1e-3;

@@ -35,7 +35,12 @@ void InkRecorder::add(double t_s, const Eigen::Vector3d& p_tip_base_m, double co
 }
 
 void InkRecorder::flush() {
-  if (csv_) csv_->flush();
+  if (!csv_) return;
+  try {
+    csv_->flush();
+  } catch (const std::runtime_error&) {
+    // Kept by the writer and reported through failure(): the run's end says so.
+  }
 }
 
 Eigen::Vector2d InkRecorder::to_paper(const Eigen::Vector3d& p_base_m) const {

@@ -32,7 +32,10 @@ class InkRecorder {
               double contact_threshold_N = 0.05);
 
   void add(double t_s, const Eigen::Vector3d& p_tip_base_m, double contact_force_N);
+  // Writes out what is queued; a failed write does not throw: failure() says what failed.
   void flush();
+  // The ink log's first failed write (file and error); empty while none, or with no file.
+  std::string failure() const { return csv_ && csv_->failed() ? csv_->failure() : std::string(); }
 
   const std::vector<InkSample>& samples() const { return samples_; }
   // The tool force above which the pen counts as pressing (inking) the paper.

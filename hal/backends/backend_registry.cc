@@ -259,7 +259,7 @@ AssembledRig assemble_rig(const scenario::DevicesConfig& devices, const CellCont
     ur_connection = std::make_shared<ur::UrConnection>("arm", options, signal);
     arm = std::make_shared<ur::UrArm>("arm", cell.arm_info, ur_connection);
     clock = std::make_shared<RealTimeClock>(
-        RealTimeClockOptions{cell.control_period_s, cell.watchdog_periods,
+        RealTimeClockOptions{cell.control_period_s, cell.watchdog_s,
                              fmt::format("arm (ur {}:{})", c.host, c.rtde_port), signal});
   } else if (arm_config.backend == "abb") {
     const scenario::AbbBackendConfig& c = arm_config.abb;
@@ -280,15 +280,15 @@ AssembledRig assemble_rig(const scenario::DevicesConfig& devices, const CellCont
     abb_connection = std::make_shared<abb::AbbConnection>("arm", options, signal);
     arm = std::make_shared<abb::AbbArm>("arm", cell.arm_info, abb_connection);
     clock = std::make_shared<RealTimeClock>(RealTimeClockOptions{
-        cell.control_period_s, cell.watchdog_periods,
+        cell.control_period_s, cell.watchdog_s,
         fmt::format("arm (abb {}, EGM on UDP {})", c.host, c.egm_port), signal});
   } else {  // mock_rt
     auto signal = std::make_shared<PacketSignal>();
     arm = std::make_shared<mock::StreamingMockArm>(
         "arm", cell.arm_info, cell.q_initial_rad, stream_rate_hz(arm_config.mock_rt, cell),
         faults(arm_config.mock_rt), signal, cell.flange_pose);
-    clock = std::make_shared<RealTimeClock>(RealTimeClockOptions{
-        cell.control_period_s, cell.watchdog_periods, "arm (mock_rt)", signal});
+    clock = std::make_shared<RealTimeClock>(
+        RealTimeClockOptions{cell.control_period_s, cell.watchdog_s, "arm (mock_rt)", signal});
   }
 
   const auto make_sensor = [&](const std::string& name) -> std::shared_ptr<ForceSensor> {

@@ -25,7 +25,7 @@ struct CellContext {
   ArmInfo arm_info;
   Eigen::VectorXd q_initial_rad;  // where a mock arm starts (the model's home keyframe)
   double control_period_s = 0.008;
-  int watchdog_periods = 3;
+  double watchdog_s = 0.1;  // a pacing device silent this long: connection error
   // Forward kinematics to the flange, for arms without a model of their own (mock).
   std::function<Eigen::Isometry3d(const Eigen::VectorXd&)> flange_pose;
   sim::SimCellSpec sim_spec;               // for the sim backend

@@ -81,7 +81,7 @@ std::optional<rtde::Package> RtdeClient::receive(milliseconds timeout) {
     }
     return rtde::decode_package(bytes);
   } catch (const rtde::WireError& e) {
-    throw UrError(fmt::format("RTDE {}: malformed package: {}", address_, e.what()));
+    throw RtdeMalformedError(fmt::format("RTDE {}: malformed package: {}", address_, e.what()));
   }
 }
 

@@ -22,6 +22,13 @@ class UrError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The controller's bytes are not RTDE (a package that does not decode): the link is up but out
+// of step, which is not the same fault as a link that went quiet or was lost.
+class RtdeMalformedError : public UrError {
+ public:
+  using UrError::UrError;
+};
+
 class RtdeClient {
  public:
   // Connects and negotiates the protocol (2, else 1); throws UrError.
@@ -36,7 +43,7 @@ class RtdeClient {
   bool send_inputs(const protocols::rtde::Recipe& recipe,
                    const std::vector<protocols::rtde::Value>& values);
   // The next package (receive thread); nullopt on timeout; throws UrError when the link is
-  // gone or the stream is malformed.
+  // gone, RtdeMalformedError when the stream is malformed.
   std::optional<protocols::rtde::Package> receive(std::chrono::milliseconds timeout);
   // Text messages received so far (taken: each is returned once).
   std::vector<std::string> take_messages();

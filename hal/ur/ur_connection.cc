@@ -270,14 +270,20 @@ void UrConnection::receive_loop() {
       if (const std::string f = describe_state_fault(s); !f.empty()) set_fault(f);
       state_.store(s);
       if (signal_) signal_->notify();
+    } catch (const RtdeMalformedError& e) {
+      set_fault(fmt::format("the controller sent a malformed RTDE package: {}", e.what()));
+      break;
     } catch (const UrError& e) {
       if (receiving_) set_fault(fmt::format("connection to the robot lost: {}", e.what()));
       break;
     } catch (const rtde::WireError& e) {
-      set_fault(fmt::format("malformed RTDE data: {}", e.what()));
+      set_fault(fmt::format("the controller sent malformed RTDE data: {}", e.what()));
       break;
     }
   }
+  // Wakes the loop's clock once more so it reads the fault and names it: without this the
+  // clock's watchdog fires first and reports the robot as gone quiet, whatever the cause.
+  if (signal_ && !fault().empty()) signal_->notify();
 }
 
 bool UrConnection::send_command(urs::Command command, const Eigen::VectorXd& joints, double arg6) {

@@ -64,6 +64,21 @@ TEST(BadInput, SquareOffThePaper) {
                    "lies off the paper", out_dir("off_paper"));
 }
 
+// `--out ""` used to fall back to ./renders/<name>/ and clear the frames and videos an earlier
+// run had left there.
+TEST(BadInput, AnEmptyOutFolderIsRefusedAndDeletesNothing) {
+  const fs::path cwd = out_dir("empty_out_cwd");
+  const fs::path kept = cwd / "renders" / "demo" / "frames" / "overview" / "frame_000000.png";
+  fs::create_directories(kept.parent_path());
+  std::ofstream(kept) << "an earlier run's frame";
+  const RunResult r = run_testbed_in(cwd, "run " + scenario("demo.yaml") + " --no-render --out ''");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--out: an empty folder name"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(kept));
+  EXPECT_FALSE(fs::exists(cwd / "renders" / "demo" / "log.csv"));
+  fs::remove_all(cwd);
+}
+
 TEST(Cli, ValidateVersionAndHelp) {
   EXPECT_EQ(run_testbed("validate " + scenario("demo.yaml")).exit_code, 0);
   const auto f = write_scenario("validate_bad", "cell: ur10\n");

@@ -87,6 +87,25 @@ TEST(DrawImage, AnyImageFromTheCommandLineLandsWhereTheImageSaysOnThePaper) {
   EXPECT_EQ(d["strokes"].get<int>(), 1);  // one closed stroke, one pen-down
 }
 
+// The header's size is checked before decoding, end to end: exit 2 naming the key, fast, where
+// OpenCV's cv::Exception aborted `testbed validate` (exit 134).
+TEST(DrawImage, AnImageOverThePixelLimitIsBadInput) {
+  const fs::path png = fs::temp_directory_path() / "testbed_app_test_huge_header.png";
+  const unsigned char huge_png[] = {0x89, 'P',  'N', 'G', '\r', '\n', 0x1a, '\n', 0,    0, 0,
+                                    13,   'I',  'H', 'D', 'R',  0,    0,    0x4e, 0x20, 0, 0,
+                                    0x4e, 0x20, 8,   0,   0,    0,    0,    0,    0,    0, 0};
+  std::ofstream(png, std::ios::binary)
+      .write(reinterpret_cast<const char*>(huge_png), sizeof huge_png);
+  const RunResult r = run_testbed("validate " + scenario("ur5_draw_image.yaml") +
+                                  " --set task.image.path=" + png.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("20000 x 20000 pixels (400.0 megapixels) is over the limit of 40.0 "
+                          "megapixels (task.image.max_megapixels)"),
+            std::string::npos)
+      << r.output;
+  fs::remove(png);
+}
+
 TEST(DrawImage, SameScenarioSameLogBitForBit) {
   const fs::path png = fs::temp_directory_path() / "testbed_app_test_det.png";
   cv::Mat img(200, 200, CV_8U, cv::Scalar(255));

@@ -113,6 +113,32 @@ TEST(FingerprintProgram, BadStepsAreErrorsNamingTheStepBeforeAnythingMoves) {
       "/bin/true}}\n");
 }
 
+// Nested repeats multiply: 1e5 x 1e5 presses were expanded one by one until std::bad_alloc
+// (exit 134) or the machine's memory ran out. They are counted before anything is expanded.
+TEST(FingerprintProgram, NestedRepeatsAreCountedBeforeTheyAreExpanded) {
+  const std::string press_cycle =
+      "                - approach\n                - press: {hold_s: 0.1}\n"
+      "                - release\n";
+  expect_bad_program("fp_nested_repeat",
+                     "      - move_to: jig\n      - repeat:\n          times: 100000\n"
+                     "          steps:\n            - repeat:\n                times: 100000\n"
+                     "                steps:\n" +
+                         press_cycle,
+                     "task.fingerprint.program: the program expands to 3e+10 steps (1e+10 "
+                     "presses) after every repeat and for_each_sensor, over the limit of 1000000 "
+                     "(task.fingerprint.max_program_steps)");
+  // Within the limit it compiles: 3 x 4 presses, 1 + 36 steps.
+  const fs::path f = write_scenario(
+      "fp_nested_small",
+      fingerprint_scenario("      - move_to: jig\n      - repeat:\n          times: 3\n"
+                           "          steps:\n            - repeat:\n                times: 4\n"
+                           "                steps:\n" +
+                           press_cycle));
+  const RunResult r = run_testbed("validate " + f.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("12 presses"), std::string::npos) << r.output;
+}
+
 TEST(FingerprintProgram, QualityRisesWithForceAndTheForceAtCaptureIsWithinTwoPercent) {
   const fs::path f = write_scenario(
       "fp_forces", fingerprint_scenario("      - move_to: jig\n"

@@ -106,8 +106,8 @@ TEST(Watchdog, ASilentArmStopsTheRunWithExitCode4) {
           "watchdog_arm");
   EXPECT_EQ(r.exit_code, 4) << r.output;
   EXPECT_TRUE(says(r,
-                   "watchdog: arm (mock_rt) went quiet: no state for 80.0 ms (10 periods of "
-                   "8.0 ms)"))
+                   "watchdog: arm (mock_rt) went quiet: no state for 80.0 ms (10.0 control "
+                   "periods of 8.0 ms)"))
       << r.output;
   const fs::path dir = dir_of("watchdog_arm");
   const auto t = csv_column(dir / "log.csv", "t_s");
@@ -116,6 +116,25 @@ TEST(Watchdog, ASilentArmStopsTheRunWithExitCode4) {
   const auto m = read_json(dir / "metrics.json");
   EXPECT_EQ(m["outcome"]["status"], "hardware_fault");
   EXPECT_EQ(m["run"]["real_time"], true);
+}
+
+// The default watchdog is a time an ordinary PC meets (100 ms): a 40 ms stall every 0.2 s,
+// what this machine shows while compiling (docs/safety.md), is counted and reported, and the
+// run goes on. The old default, three periods (24 ms at 125 Hz), stopped such runs (exit 4).
+TEST(Watchdog, TheDefaultRidesOutTheStallsOfAnOrdinaryPcAndCountsThem) {
+  const RunResult r =
+      run("demo.yaml",
+          "--set task.type=hold --set task.hold_s=1 --set devices.arm.backend=mock_rt"
+          " --set devices.tool_force.backend=mock"
+          " --set devices.arm.mock_rt.delay_every_n=25 --set devices.arm.mock_rt.delay_s=0.04",
+          "watchdog_stalls");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto m = read_json(dir_of("watchdog_stalls") / "metrics.json");
+  EXPECT_DOUBLE_EQ(m["run"]["watchdog_s"].get<double>(), 0.1);
+  // About 1 s with a stall every 25 states: 4 or 5 of them, each a gap of ~5 periods.
+  EXPECT_GE(m["run"]["stalled_cycles"].get<long>(), 3) << m["run"].dump();
+  EXPECT_GE(m["run"]["cycle_period_s"]["max"].get<double>(), 0.035);
+  EXPECT_TRUE(says(r, "control periods after the one before")) << r.output;
 }
 
 TEST(Watchdog, DroppedStatesAreCountedInMetrics) {

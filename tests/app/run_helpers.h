@@ -16,8 +16,9 @@ struct RunResult {
   std::string output;  // stdout and stderr
 };
 
-inline RunResult run_testbed(const std::string& args) {
-  const std::string cmd = std::string(TESTBED_BINARY) + " " + args + " 2>&1";
+// Runs a shell command line, stdout and stderr together.
+inline RunResult run_testbed_command(const std::string& command_line) {
+  const std::string cmd = command_line + " 2>&1";
   RunResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -26,6 +27,15 @@ inline RunResult run_testbed(const std::string& args) {
   const int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+inline RunResult run_testbed(const std::string& args) {
+  return run_testbed_command(std::string(TESTBED_BINARY) + " " + args);
+}
+
+// The same, with `dir` as the working folder.
+inline RunResult run_testbed_in(const std::filesystem::path& dir, const std::string& args) {
+  return run_testbed_command("cd '" + dir.string() + "' && " + TESTBED_BINARY + " " + args);
 }
 
 inline std::string scenario(const std::string& name) {

@@ -241,5 +241,22 @@ TEST(UrBadInput, APoweredOffRobotIsNamedUnlessPowerOnIsAllowed) {
   EXPECT_LT(read_json(out / "run2" / "metrics.json")["outcome"]["t_end_s"].get<double>(), 1.5);
 }
 
+// Issue 27: the controller serves one run after another (the first run's RTDE session is
+// reaped when it hangs up, and its registers go to the next run).
+TEST(UrRuns, RunAfterRunAgainstOneController) {
+  const fs::path out = out_dir("ur_run_after_run");
+  VirtualUrProcess robot(out, {});
+  ASSERT_TRUE(robot.ready()) << robot.output();
+  const std::string hold = " --set task.type=hold --set task.hold_s=0.5 --set duration_s=5";
+  for (int i = 0; i < 3; ++i) {
+    const RunResult r = run_testbed("run " + scenario("ur5_lines_ik.yaml") + " --no-render " +
+                                    robot.backend_sets() + hold + kTolerantTiming + " --out " +
+                                    (out / ("run" + std::to_string(i))).string());
+    ASSERT_EQ(r.exit_code, 0) << "run " << i << ":\n" << r.output;
+  }
+  const std::string robot_output = robot.stop();
+  EXPECT_NE(robot_output.find("scripts run 3"), std::string::npos) << robot_output;
+}
+
 }  // namespace
 }  // namespace testbed::app_test

@@ -9,6 +9,7 @@
 #include "console/csv_tail.h"
 #include "console/event_hub.h"
 #include "console/file_serving.h"
+#include "console/request_gate.h"
 #include "console/request_guard.h"
 #include "console/scenario_catalog.h"
 
@@ -41,6 +42,74 @@ TEST(RequestGuard, TokenAndOriginDecideWhoMayMoveTheRobot) {
   EXPECT_FALSE(loopback_host_header("evil.example:8080"));  // a rebound name
   EXPECT_FALSE(loopback_host_header("127.0.0.1.evil.example"));
   EXPECT_FALSE(loopback_host_header(""));
+}
+
+// Issue 27, item 10: the page opened as http://localhost:PORT (or [::1]) is this console's page
+// though the request's Host says 127.0.0.1, and the other way round; another port, another
+// scheme, a name that only begins like localhost or a rebound Host are still other origins.
+TEST(RequestGuard, TheConsolesLoopbackNamesWithItsPortAreItsOrigin) {
+  const std::string token = make_token();
+  const auto allowed = [&](const std::string& origin, const std::string& host) {
+    return !refuse_robot_request({token, "", origin, host, "same-origin"}, token);
+  };
+  EXPECT_TRUE(allowed("http://localhost:8080", "127.0.0.1:8080"));
+  EXPECT_TRUE(allowed("http://localhost:8080", "localhost:8080"));
+  EXPECT_TRUE(allowed("http://127.0.0.1:8080", "localhost:8080"));
+  EXPECT_TRUE(allowed("http://[::1]:8080", "127.0.0.1:8080"));
+  EXPECT_TRUE(allowed("http://localhost:8080", "[::1]:8080"));
+  EXPECT_TRUE(allowed("http://robot-pc:8080", "robot-pc:8080"));  // --allow-remote: exact
+  EXPECT_FALSE(allowed("http://localhost:8081", "127.0.0.1:8080"));
+  EXPECT_FALSE(allowed("http://localhost", "127.0.0.1:8080"));
+  EXPECT_FALSE(allowed("https://localhost:8080", "127.0.0.1:8080"));
+  EXPECT_FALSE(allowed("http://localhost.evil.example:8080", "127.0.0.1:8080"));
+  EXPECT_FALSE(allowed("http://127.0.0.2:8080", "127.0.0.1:8080"));
+  EXPECT_FALSE(allowed("http://localhost:8080", "evil.example:8080"));  // a rebound name
+  EXPECT_FALSE(allowed("http://localhost:8080", "robot-pc:8080"));
+  EXPECT_FALSE(allowed("http://[::1]:8080", "127.0.0.1:80800"));
+}
+
+// What the gate waits for before a worker takes a connection (request_gate.h): the whole
+// request, so no worker ever waits on a slow client.
+TEST(RequestGate, AWorkerGetsAConnectionOnlyOnceItsWholeRequestIsHere) {
+  constexpr std::size_t kMaxBody = 65536;
+  const std::string get = "GET /api/status HTTP/1.1\r\nHost: 127.0.0.1:8080\r\n\r\n";
+  EXPECT_EQ(request_head_end(get), get.size());
+  EXPECT_EQ(request_head_end(get.substr(0, get.size() - 2)), std::string::npos);
+  EXPECT_EQ(plan_request(get, get.size(), kMaxBody).bytes, get.size());
+  // The body of a Content-Length is waited for too (any spelling of the name).
+  const std::string post = "POST /api/run HTTP/1.1\r\ncontent-LENGTH:  27\r\n\r\n";
+  const RequestPlan plan = plan_request(post, post.size(), kMaxBody);
+  EXPECT_EQ(plan.bytes, post.size() + 27);
+  EXPECT_EQ(plan.refusal, "");
+  EXPECT_EQ(plan.expect_begin, std::string::npos);
+  EXPECT_FALSE(plan.add_zero_length);
+  // A POST without a length has an empty body: said in the head (httplib would read to EOF).
+  const std::string bare = "POST /api/stop HTTP/1.1\r\nHost: 127.0.0.1:8080\r\n\r\n";
+  EXPECT_TRUE(plan_request(bare, bare.size(), kMaxBody).add_zero_length);
+  EXPECT_EQ(plan_request(bare, bare.size(), kMaxBody).bytes, bare.size());
+  // Refused at the gate: a body over the limit, a chunked one, a malformed length.
+  const auto refusal = [&](const std::string& header) {
+    const std::string head = "POST /api/run HTTP/1.1\r\n" + header + "\r\n\r\n";
+    return plan_request(head, head.size(), kMaxBody).refusal;
+  };
+  EXPECT_EQ(refusal("Content-Length: 65537"), "413 Payload Too Large");
+  EXPECT_EQ(refusal("Content-Length: 65536"), "");
+  EXPECT_EQ(refusal("Transfer-Encoding: chunked"), "411 Length Required");
+  EXPECT_EQ(refusal("Content-Length: 1e3"), "400 Bad Request");
+  // Where httplib and the gate would disagree on the request's end (httplib reads the first of
+  // two lengths and no length with a space before its colon): refused, or 16 such requests
+  // would each hold a worker waiting on a body the gate never gathered.
+  EXPECT_EQ(refusal("Content-Length: 65536\r\nContent-Length: 0"), "400 Bad Request");
+  EXPECT_EQ(refusal("Content-Length: 5\r\nContent-Length: 5"), "400 Bad Request");
+  EXPECT_EQ(refusal("Content-Length : 5"), "400 Bad Request");
+  // "Expect: 100-continue": the gate answers it; its line is what it takes out of the head.
+  const std::string expect =
+      "POST / HTTP/1.1\r\nContent-Length: 100\r\nExpect: 100-continue\r\n\r\n";
+  const RequestPlan go_on = plan_request(expect, expect.size(), kMaxBody);
+  EXPECT_EQ(go_on.bytes, expect.size() + 100);
+  ASSERT_NE(go_on.expect_begin, std::string::npos);
+  EXPECT_EQ(expect.substr(go_on.expect_begin, go_on.expect_end - go_on.expect_begin),
+            "Expect: 100-continue\r\n");
 }
 
 TEST(ProgramOverride, RepeatsAndSensorOrderRewriteTheProgram) {

@@ -12,6 +12,7 @@
 
 #include "console/console_server.h"
 #include "console/csv_tail.h"
+#include "tests/console/hold_scenario.h"
 
 namespace testbed::console {
 namespace {
@@ -19,15 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// A hold of the UR5 on mock devices: the arm streams in real time (mock_rt), so the run lasts
-// as long as it is told and can be stopped; the pen's force sensor reads a constant 1.5 N.
-std::string hold_yaml(const std::string& name, double hold_s) {
-  return "name: " + name +
-         "\ncell: ur5_draw\nduration_s: 60\ntask: {type: hold, hold_s: " + std::to_string(hold_s) +
-         "}\ndevices:\n  arm: {backend: mock_rt}\n"
-         "  tool_force: {backend: mock, mock: {force_N: [0, 0, 1.5]}}\n"
-         "outputs: {render: {enabled: false}}\n";
-}
+using console_test::hold_yaml;
 
 class ConsoleServerTest : public ::testing::Test {
  protected:
@@ -188,6 +181,29 @@ TEST_F(ConsoleServerTest, StartWithoutTokenOrFromAnotherOriginIsRefusedAndNothin
   EXPECT_EQ(stop->status, 403);
   EXPECT_EQ(status()["state"], "idle");
   EXPECT_EQ(runs_made(), 0u);
+}
+
+// Issue 27, item 10: the page served for Host: localhost sends Origin: http://localhost:PORT;
+// it is this console, so its Stop is answered (409: nothing runs), not refused as another page.
+TEST_F(ConsoleServerTest, AStopFromThePageOpenedAsLocalhostIsThisConsolesOwn) {
+  const std::string origin = "http://localhost:" + std::to_string(port_);
+  httplib::Headers from_localhost = with_token();
+  from_localhost.emplace("Origin", origin);
+  auto stop = post("/api/stop", "{}", from_localhost);
+  ASSERT_TRUE(stop);
+  EXPECT_EQ(stop->status, 409) << stop->body;
+  EXPECT_EQ(json::parse(stop->body)["field"], "run");
+  httplib::Headers named_localhost = from_localhost;
+  named_localhost.emplace("Host", "localhost:" + std::to_string(port_));
+  auto same = post("/api/stop", "{}", named_localhost);
+  ASSERT_TRUE(same);
+  EXPECT_EQ(same->status, 409) << same->body;
+  // Another port on localhost is another page.
+  httplib::Headers other_port = with_token();
+  other_port.emplace("Origin", "http://localhost:" + std::to_string(port_ + 1));
+  auto other = post("/api/stop", "{}", other_port);
+  ASSERT_TRUE(other);
+  EXPECT_EQ(other->status, 403);
 }
 
 TEST_F(ConsoleServerTest, BadInputIsA4xxNamingTheFieldAndNothingStarts) {

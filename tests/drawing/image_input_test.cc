@@ -60,6 +60,32 @@ TEST(LoadGreyImage, NamesTheFileForEveryBadInput) {
   EXPECT_NE(e.find("not a readable png image"), std::string::npos) << e;
 }
 
+// A PNG of a few bytes whose header claims 2^31 pixels made OpenCV throw cv::Exception out of
+// `testbed validate` (exit 134); a 20000 x 20000 one kept it planning for minutes at 2.9 GB.
+// The size is read from the header and refused before anything is decoded.
+TEST(LoadGreyImage, RefusesAnImageOverThePixelLimitFromItsHeader) {
+  const fs::path dir = temp_dir();
+  // Signature, IHDR (65536 x 32768, 8-bit grey), a 10-byte IDAT, IEND: 67 bytes.
+  const unsigned char huge_png[] = {
+      0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0,    0,    0,   13,  'I',  'H',  'D',  'R', 0,
+      1,    0,   0,   0,   0,    0x80, 0,    8,    0,    0,    0,   0,   0,    0,    0,    0,   0,
+      0,    0,   10,  'I', 'D',  'A',  'T',  0x78, 0x9c, 0x63, 0,   1,   0,    0,    5,    0,   1,
+      0,    0,   0,   0,   0,    0,    0,    0,    'I',  'E',  'N', 'D', 0xae, 0x42, 0x60, 0x82};
+  std::ofstream(dir / "huge.png", std::ios::binary)
+      .write(reinterpret_cast<const char*>(huge_png), sizeof huge_png);
+  const std::string e = error_of([&] { load_grey_image(dir / "huge.png"); });
+  EXPECT_NE(e.find("huge.png: 65536 x 32768 pixels (2147.5 megapixels) is over the limit of "
+                   "40.0 megapixels (task.image.max_megapixels)"),
+            std::string::npos)
+      << e;
+  // Just over and just under a limit, with a real image: 30 x 20 = 600 pixels.
+  const cv::Mat small(20, 30, CV_8UC1, cv::Scalar(128));
+  ASSERT_TRUE(media_io::write_image(dir / "small.png", small));
+  EXPECT_NE(error_of([&] { load_grey_image(dir / "small.png", 599); }).find("over the limit"),
+            std::string::npos);
+  EXPECT_EQ(load_grey_image(dir / "small.png", 600).size(), cv::Size(30, 20));
+}
+
 TEST(Binarize, OtsuSeparatesDarkLinesFromALightGround) {
   cv::Mat g(40, 60, CV_8U, cv::Scalar(210));
   cv::line(g, {5, 20}, {55, 20}, cv::Scalar(40), 3);

@@ -29,10 +29,11 @@ struct StreamingRig {
   std::shared_ptr<mock::StreamingMockArm> arm;
   std::shared_ptr<RealTimeClock> clock;
   StreamingRig(double rate_hz, mock::StreamFaults faults, int watchdog_periods = 3) {
+    // The clock takes a time: a multiple of the period here, as control.watchdog_periods gives.
     arm = std::make_shared<mock::StreamingMockArm>("arm", ur5_info(), Eigen::VectorXd::Zero(6),
                                                    rate_hz, faults, signal);
     clock = std::make_shared<RealTimeClock>(
-        RealTimeClockOptions{1.0 / rate_hz, watchdog_periods, "arm (mock_rt)", signal});
+        RealTimeClockOptions{1.0 / rate_hz, watchdog_periods / rate_hz, "arm (mock_rt)", signal});
   }
 };
 
@@ -82,7 +83,8 @@ TEST(RealTimeClock, WatchdogNamesTheSilentSourceAfterItsLimit) {
   ASSERT_FALSE(last);
   const double waited_s = std::chrono::duration<double>(SteadyClock::now() - last_ok).count();
   EXPECT_EQ(last.kind, ErrorKind::connection);
-  EXPECT_NE(last.message.find("arm (mock_rt) went quiet: no state for 15.0 ms (3 periods"),
+  EXPECT_NE(last.message.find(
+                "arm (mock_rt) went quiet: no state for 15.0 ms (3.0 control periods of 5.0 ms)"),
             std::string::npos)
       << last.message;
   EXPECT_GE(waited_s, 0.015 * 0.9);  // it waited its limit ...

@@ -10,6 +10,7 @@ namespace testbed::scenario {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 std::string error_of(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
   try {
@@ -123,6 +124,31 @@ TEST(Scenario, SetOverridesAreAppliedAndCheckedLikeFileValues) {
   EXPECT_THAT(error_of("name: a\n", {"name.x=1"}), HasSubstr("'name' is not a section"));
   EXPECT_THAT(error_of("", {"control..rate_hz=1"}), HasSubstr("empty key"));
   EXPECT_THAT(error_of("", {"control.rate_hz=[1"}), HasSubstr("value is not valid YAML"));
+}
+
+// Issue 27, item 10: a fault inside a --set flow value used to be reported at the scenario's
+// line 1 (the mark is in the argument's text); it names the --set argument and its column.
+TEST(Scenario, AFaultInsideASetFlowValueNamesTheArgumentAndItsColumn) {
+  // The flow list never ends: the parser's mark is its '[' (column 24 of the argument).
+  const std::string unclosed = error_of("", {"outputs.render.cameras=[overview"});
+  EXPECT_THAT(unclosed, HasSubstr("--set outputs.render.cameras=[overview (column 24): "
+                                  "outputs.render.cameras: value is not valid YAML"));
+  EXPECT_THAT(unclosed, Not(HasSubstr("s.yaml")));
+  // The list's second item is a map, not a camera name: "{" is at column 35.
+  const std::string item = error_of("", {"outputs.render.cameras=[overview, {a: 1}]"});
+  EXPECT_THAT(item, HasSubstr("--set outputs.render.cameras=[overview, {a: 1}] (column 35): "
+                              "outputs.render.cameras[1]: expected a string"));
+  EXPECT_THAT(item, Not(HasSubstr("s.yaml")));
+  // A bad value and an unknown key inside a flow map: their own columns and key paths.
+  EXPECT_THAT(error_of("", {"outputs.render={fps: x}"}),
+              HasSubstr("--set outputs.render={fps: x} (column 22): outputs.render.fps: "
+                        "expected a number, got 'x'"));
+  EXPECT_THAT(error_of("", {"outputs.render={bogus: 1}"}),
+              HasSubstr("--set outputs.render={bogus: 1} (column 17): outputs.render.bogus: "
+                        "unknown key"));
+  // The same fault in the file is still at its file:line:column.
+  EXPECT_THAT(error_of("outputs:\n  render: {cameras: [overview, {a: 1}]}\n"),
+              HasSubstr("s.yaml:2:32: outputs.render.cameras[1]: expected a string"));
 }
 
 TEST(Scenario, TheShippedScenariosLoad) {

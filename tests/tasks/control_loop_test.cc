@@ -84,7 +84,7 @@ fs::path log_file(const std::string& name) {
 
 // A generous watchdog (100 ms at 250 Hz): CI machines stall, and only the test of the
 // watchdog itself should trip it.
-constexpr int kWatchdogPeriods = 25;
+constexpr double kWatchdog_s = 0.1;
 
 struct RealTimeRig {
   std::shared_ptr<hal::PacketSignal> signal = std::make_shared<hal::PacketSignal>();
@@ -96,7 +96,7 @@ struct RealTimeRig {
         "arm", ur5_info(), home(), rate_hz, faults, signal,
         [spec](const Eigen::VectorXd& q) { return spec.chain.flange_pose(q); });
     rig = std::make_unique<hal::Rig>(std::make_shared<hal::RealTimeClock>(hal::RealTimeClockOptions{
-                                         1.0 / rate_hz, kWatchdogPeriods, "arm (mock_rt)", signal}),
+                                         1.0 / rate_hz, kWatchdog_s, "arm (mock_rt)", signal}),
                                      arm, nullptr);
     rig->set_backend_name("arm", "mock_rt");
   }
@@ -132,7 +132,7 @@ TEST(ControlLoop, RealTimeRigMeasuresDtAndCountsDroppedStates) {
                    permissive_safety());
   HoldPlan plan(100);
   RunOptions options;
-  options.watchdog_periods = kWatchdogPeriods;
+  options.watchdog_s = kWatchdog_s;
   options.log_csv = log_file("rt");
   const RunOutcome o = loop.run(plan, options);
   EXPECT_EQ(o.status, RunStatus::completed) << o.message;
@@ -161,7 +161,7 @@ TEST(ControlLoop, ASilentSensorTripsTheWatchdogAndTheLogIsKept) {
                    permissive_safety());
   HoldPlan plan(1000);  // 4 s unless stopped
   RunOptions options;
-  options.watchdog_periods = kWatchdogPeriods;
+  options.watchdog_s = kWatchdog_s;
   options.log_csv = log_file("watchdog");
   const RunOutcome o = loop.run(plan, options);
   EXPECT_EQ(o.status, RunStatus::hardware_fault);

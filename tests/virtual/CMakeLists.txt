@@ -1,8 +1,11 @@
 # The virtual robot controllers' logic (virtual/), without sockets.
 testbed_add_test(NAME virtual_ur_dashboard_test SOURCES ur/dashboard_logic_test.cc
                  LIBS testbed_virtual_ur_dashboard)
-# The virtual UR controller on loopback: hand-made bytes and the project's RTDE client.
+# The virtual UR controller on loopback: hand-made bytes and the project's RTDE client, many
+# clients one after another, and the ur backend's connection against it when its stream goes bad.
 testbed_add_test(NAME virtual_ur_test SOURCES ur/virtual_ur_test.cc ur/motion_interpreter_test.cc
+                                              ur/virtual_ur_sessions_test.cc
+                                              ur/ur_connection_faults_test.cc
                  LIBS testbed_virtual_ur testbed_hal_ur testbed_app)
 # The virtual IRC5 on loopback: hand-made HTTP (digest computed by hand) and EGM datagrams.
 testbed_add_test(NAME virtual_abb_test SOURCES abb/virtual_abb_test.cc

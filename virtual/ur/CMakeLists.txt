@@ -8,6 +8,7 @@ target_link_libraries(testbed_virtual_ur_dashboard PUBLIC testbed_protocol_dashb
 # ports. Uses sim/ the way the sim backend does (through hal/sim), and tasks' ink recorder to
 # measure what the physics drew.
 add_library(testbed_virtual_ur STATIC motion_interpreter.cc output_fields.cc rtde_server.cc
+                                      connection_pool.cc printable_text.cc
                                       fault_plan.cc virtual_ur_controller.cc
                                       virtual_ur_servers.cc)
 target_include_directories(testbed_virtual_ur PUBLIC ${PROJECT_SOURCE_DIR})

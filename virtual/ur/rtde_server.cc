@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <system_error>
+
+#include "hal/net/deadline.h"
 
 #include "virtual/cycle_pacer.h"
 #include "virtual/ur/output_fields.h"
@@ -16,26 +19,33 @@ using std::chrono::milliseconds;
 namespace {
 constexpr milliseconds kPoll{50};
 constexpr milliseconds kWriteTimeout{500};
+// A package must be whole within this time of its first byte: a deadline per package, not per
+// byte, so a client that trickles bytes cannot hold a session half-read.
+constexpr milliseconds kPackageDeadline{1000};
 }  // namespace
 
 RtdeSession::RtdeSession(int id, hal::net::TcpStream stream, RtdeHost& host)
     : id_(id), stream_(std::move(stream)), host_(host) {}
 
-RtdeSession::~RtdeSession() { stop(); }
-
-void RtdeSession::start() {
+void RtdeSession::run() {
   running_ = true;
-  reader_ = std::thread([this] { read_loop(); });
-  streamer_ = std::thread([this] { stream_loop(); });
-}
-
-void RtdeSession::stop() {
+  try {
+    streamer_ = std::thread([this] { stream_loop(); });
+  } catch (const std::system_error& e) {
+    host_.log(
+        fmt::format("rtde[{}]: no thread for the output stream ({}); closing", id_, e.what()));
+    return;
+  }
+  try {
+    read_loop();
+  } catch (const std::exception& e) {
+    host_.log(fmt::format("rtde[{}]: {}; closing", id_, e.what()));
+  }
   running_ = false;
   stream_.shutdown();
-  if (reader_.joinable()) reader_.join();
-  if (streamer_.joinable()) streamer_.join();
+  streamer_.join();
+  // The client is gone: its registers are free for the next one (as on the robot).
   host_.release_inputs(id_);
-  done_ = true;
 }
 
 void RtdeSession::send(const rtde::Bytes& package) {
@@ -52,21 +62,41 @@ void RtdeSession::refuse(const std::string& message) {
   }
 }
 
-void RtdeSession::read_loop() {
+bool RtdeSession::read_package(rtde::Bytes& bytes) {
   std::uint8_t header[rtde::kHeaderSize];
-  while (running_ && !host_.disconnected()) {
-    const IoStatus s = stream_.read_exact(header, sizeof header, kPoll);
+  std::size_t got = 0;
+  while (running_ && host_.serving()) {
+    const IoStatus s = stream_.read_some(header, sizeof header, got, kPoll);
     if (s == IoStatus::timeout) continue;
-    if (s != IoStatus::ok) break;
+    if (s != IoStatus::ok) return false;  // hung up (the usual end) or reset
+    break;
+  }
+  if (got == 0) return false;
+  const auto deadline = std::chrono::steady_clock::now() + kPackageDeadline;
+  // The rest of the package, by the deadline; a client that hangs up mid-package just ends.
+  const auto rest = [&](std::uint8_t* data, std::size_t n, const char* what) {
+    const IoStatus s = stream_.read_exact(data, n, milliseconds(hal::net::remaining_ms(deadline)));
+    if (s == IoStatus::timeout) {
+      host_.log(fmt::format("rtde[{}]: {} not complete within {} ms of its first byte; closing",
+                            id_, what, kPackageDeadline.count()));
+    }
+    return s == IoStatus::ok;
+  };
+  if (got < sizeof header && !rest(header + got, sizeof header - got, "a package header")) {
+    return false;
+  }
+  const std::size_t size = rtde::package_size(header);
+  bytes.assign(header, header + sizeof header);
+  bytes.resize(size);
+  return size <= rtde::kHeaderSize ||
+         rest(bytes.data() + rtde::kHeaderSize, size - rtde::kHeaderSize, "a package");
+}
+
+void RtdeSession::read_loop() {
+  rtde::Bytes bytes;
+  while (running_ && host_.serving()) {
     try {
-      const std::size_t size = rtde::package_size(header);
-      rtde::Bytes bytes(header, header + sizeof header);
-      bytes.resize(size);
-      if (size > rtde::kHeaderSize &&
-          stream_.read_exact(bytes.data() + rtde::kHeaderSize, size - rtde::kHeaderSize,
-                             milliseconds(1000)) != IoStatus::ok) {
-        break;
-      }
+      if (!read_package(bytes)) break;
       handle(rtde::decode_package(bytes));
     } catch (const rtde::WireError& e) {
       // A stream out of step cannot be resynchronised: the controller drops the client.
@@ -74,8 +104,6 @@ void RtdeSession::read_loop() {
       break;
     }
   }
-  running_ = false;
-  stream_.shutdown();
 }
 
 void RtdeSession::handle(const rtde::Package& p) {
@@ -210,7 +238,7 @@ void RtdeSession::stream_loop() {
   rtde::Recipe recipe;
   std::vector<rtde::Value> values;
   while (running_) {
-    if (host_.disconnected()) {
+    if (!host_.serving()) {
       running_ = false;
       stream_.shutdown();
       break;

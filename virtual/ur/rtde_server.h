@@ -4,7 +4,9 @@
 // the URControl version of the reported generation, output recipes at any divisor of the
 // controller rate up to its maximum (125 Hz CB3, 500 Hz e-Series; a faster request is refused),
 // NOT_FOUND for names the controller does not have, IN_USE for an input another client owns,
-// start/pause, and text messages for what it refuses.
+// start/pause, and text messages for what it refuses. A session ends when its client's socket
+// closes, when a package is malformed or not complete within its deadline, or when the
+// controller stops serving; its inputs are released as it ends, for the next client.
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -38,20 +40,23 @@ class RtdeHost {
   // Faults that act on the stream: packets to drop, a delay before the next one, a cut.
   virtual bool take_dropped_packet() = 0;
   virtual double take_packet_delay_s() = 0;
-  virtual bool disconnected() const = 0;
+  // False once the controller stops, or cuts its links (the disconnect fault): sessions end.
+  virtual bool serving() const = 0;
   virtual void log(const std::string& line) = 0;
 };
 
 class RtdeSession {
  public:
   RtdeSession(int id, hal::net::TcpStream stream, RtdeHost& host);
-  ~RtdeSession();
-  void start();
-  void stop();
-  bool done() const { return done_.load(); }
+  RtdeSession(const RtdeSession&) = delete;
+  RtdeSession& operator=(const RtdeSession&) = delete;
+  // Serves the client on the calling thread (its output stream on a second one) until the
+  // session ends; then the streamer is joined and the client's inputs are released.
+  void run();
 
  private:
   void read_loop();
+  bool read_package(hal::protocols::rtde::Bytes& bytes);  // false: the session ends
   void stream_loop();
   void handle(const hal::protocols::rtde::Package& package);
   void send(const hal::protocols::rtde::Bytes& package);
@@ -69,8 +74,7 @@ class RtdeSession {
   std::vector<hal::protocols::rtde::Recipe> input_recipes_;  // by id - 1
   std::atomic<bool> streaming_{false};
   std::atomic<bool> running_{false};
-  std::atomic<bool> done_{false};
-  std::thread reader_, streamer_;
+  std::thread streamer_;
 };
 
 }  // namespace testbed::virtual_peer::ur

@@ -11,6 +11,7 @@
 #include "tasks/ink_recorder.h"
 #include "virtual/cycle_pacer.h"
 #include "virtual/ur/output_fields.h"
+#include "virtual/ur/printable_text.h"
 
 namespace testbed::virtual_peer::ur {
 
@@ -25,6 +26,10 @@ namespace {
 // booting, so the virtual one starts where a robot stands a minute after power-up.
 constexpr double kControllerClockStart_s = 60.0;
 constexpr double kPenWidth_m = 0.0008;
+// controller_log.txt's bound: a controller serving clients for days must not grow its log in
+// memory without end (dashboard commands are logged, and any client may send them); the last
+// kMaxMessages are kept.
+constexpr std::size_t kMaxMessages = 20000;
 
 Vector6 to6(const Eigen::VectorXd& v) {
   Vector6 a{};
@@ -123,6 +128,11 @@ void VirtualUrController::start() {
   ports_.primary = listen(options_.primary_port);
   ports_.secondary = listen(options_.secondary_port);
 
+  for (std::size_t i = 0; i < listeners_.size(); ++i) {
+    pools_.push_back(std::make_unique<ConnectionPool>(
+        std::max<std::size_t>(1, options_.max_connections_per_port),
+        [this](const std::string& what) { log("connection handler: " + what); }));
+  }
   running_ = true;
   physics_ = std::thread([this] { physics_loop(); });
   acceptor_ = std::thread([this] { accept_loop(); });
@@ -135,13 +145,8 @@ void VirtualUrController::stop() {
   snapshot_cv_.notify_all();
   if (physics_.joinable()) physics_.join();
   if (acceptor_.joinable()) acceptor_.join();
-  {
-    std::lock_guard<std::mutex> lock(sessions_mutex_);
-    for (auto& s : rtde_sessions_) s->stop();
-  }
-  for (auto& t : connection_threads_) {
-    if (t.joinable()) t.join();
-  }
+  // Every handler polls serving() (false now) within its poll period: they all end.
+  for (auto& pool : pools_) pool->join_all();
   for (auto& l : listeners_) l.close();
   if (rig_) rig_->stop();
   write_outputs();
@@ -158,6 +163,10 @@ void VirtualUrController::write_outputs() {
   }
   std::ofstream messages(options_.out_dir / "controller_log.txt");
   std::lock_guard<std::mutex> lock(state_mutex_);
+  if (messages_dropped_ > 0) {
+    messages << fmt::format("({} earlier messages not kept: the log keeps the last {})\n",
+                            messages_dropped_, kMaxMessages);
+  }
   for (const std::string& m : messages_) messages << m << "\n";
 }
 
@@ -165,7 +174,21 @@ int VirtualUrController::ink_strokes() const { return ink_ ? ink_->stroke_count(
 
 void VirtualUrController::log(const std::string& line) {
   std::lock_guard<std::mutex> lock(state_mutex_);
-  messages_.push_back(fmt::format("{:.3f} {}", now_s(), line));
+  note(fmt::format("{:.3f} {}", now_s(), line));
+}
+
+void VirtualUrController::note(const std::string& line) {
+  messages_.push_back(printable(line));
+  if (messages_.size() > kMaxMessages) {
+    messages_.pop_front();  // the latest are what explain how a run ended
+    ++messages_dropped_;
+  }
+}
+
+std::size_t VirtualUrController::live_connections() {
+  std::size_t n = 0;
+  for (auto& pool : pools_) n += pool->live();
+  return n;
 }
 
 void VirtualUrController::inject(const FaultEvent& fault) {
@@ -174,14 +197,13 @@ void VirtualUrController::inject(const FaultEvent& fault) {
 }
 
 void VirtualUrController::stop_program(const char* why) {
-  if (program_) messages_.push_back(fmt::format("{:.3f} program stopped: {}", now_s(), why));
+  if (program_) note(fmt::format("{:.3f} program stopped: {}", now_s(), why));
   program_.reset();
   status_.program_state = dashboard::ProgramState::STOPPED;
 }
 
 void VirtualUrController::apply_fault(const FaultEvent& f) {
-  messages_.push_back(
-      fmt::format("{:.3f} fault injected: {} {}", now_s(), to_string(f.kind), f.argument));
+  note(fmt::format("{:.3f} fault injected: {} {}", now_s(), to_string(f.kind), f.argument));
   switch (f.kind) {
     case FaultKind::drop:
       drop_remaining_ += static_cast<long>(f.argument);
@@ -254,12 +276,11 @@ void VirtualUrController::physics_loop() {
           program_.emplace(*pending_program_, q_set_, cycle_s_);
           status_.program_state = dashboard::ProgramState::PLAYING;
           program_started_s_ = t;
-          messages_.push_back(fmt::format("{:.3f} control program started", t));
+          note(fmt::format("{:.3f} control program started", t));
         } else {
-          messages_.push_back(
-              fmt::format("{:.3f} control program refused: robot mode {}, safety {}", t,
-                          dashboard::to_string(status_.robot_mode),
-                          dashboard::to_string(status_.safety_status)));
+          note(fmt::format("{:.3f} control program refused: robot mode {}, safety {}", t,
+                           dashboard::to_string(status_.robot_mode),
+                           dashboard::to_string(status_.safety_status)));
         }
         pending_program_.reset();
       }
@@ -279,11 +300,11 @@ void VirtualUrController::physics_loop() {
         q_set_ = out.q_set_rad;
         qd_set_ = out.qd_set_rad_s;
         if (out.error) {
-          messages_.push_back(fmt::format("{:.3f} {}", t, *out.error));
+          note(fmt::format("{:.3f} {}", t, *out.error));
           dashboard_->protective_stop(t);
           stop_program("bad command");
         } else if (program_->finished() && out.qd_set_rad_s.isZero()) {
-          messages_.push_back(fmt::format("{:.3f} watchdog: the PC went quiet, arm stopped", t));
+          note(fmt::format("{:.3f} watchdog: the PC went quiet, arm stopped", t));
           program_.reset();
           status_.program_state = dashboard::ProgramState::STOPPED;
         }
@@ -299,7 +320,7 @@ void VirtualUrController::physics_loop() {
     }
     if (hal::Result r = rig_->arm().write(command); !r) {
       std::lock_guard<std::mutex> lock(state_mutex_);
-      messages_.push_back(fmt::format("{:.3f} arm refused the set point: {}", now_s(), r.message));
+      note(fmt::format("{:.3f} arm refused the set point: {}", now_s(), r.message));
       dashboard_->protective_stop(now_s());
       stop_program("arm fault");
       rig_->arm().deactivate();
@@ -444,13 +465,13 @@ void VirtualUrController::run_script(const std::string& script) {
   if (const auto program = urs::parse_control_program(script)) {
     pending_program_ = *program;
     ++scripts_run_;
-    messages_.push_back(fmt::format("{:.3f} script: the testbed control program (watchdog {} s)",
-                                    now_s(), program->watchdog_s));
+    note(fmt::format("{:.3f} script: the testbed control program (watchdog {} s)", now_s(),
+                     program->watchdog_s));
   } else {
     ++scripts_ignored_;
     const std::string first = script.substr(0, script.find('\n'));
-    messages_.push_back(fmt::format("{:.3f} script acknowledged, not run ({} bytes): {}", now_s(),
-                                    script.size(), first.substr(0, 80)));
+    note(fmt::format("{:.3f} script acknowledged, not run ({} bytes): {}", now_s(), script.size(),
+                     first.substr(0, 80)));
   }
 }
 

@@ -6,6 +6,12 @@
 //   dashboard 29999   hal/protocols/dashboard, virtual/ur/dashboard_logic
 //   primary 30001, secondary 30002   version message, robot state at 10 Hz, URScript in
 //
+// Each port's connections are served by its own bounded pool of handler threads
+// (virtual/ur/connection_pool): a client's session ends when its socket closes or a request
+// misses its deadline, and is reaped then, its RTDE inputs released for the next client. A
+// connection beyond the bound of live ones is closed at once; the bound is on live connections,
+// never on how many the controller has served.
+//
 // One physics thread owns the cell: each controller cycle (2 ms e-Series, 8 ms CB3) it runs
 // the control program's register protocol (virtual/ur/motion_interpreter), steps the physics
 // through the cycle, and publishes the state the interfaces report. It measures what the
@@ -14,6 +20,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <deque>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -28,6 +35,7 @@
 #include "hal/sim/sim_backend.h"
 #include "scenario/scenario.h"
 #include "tasks/tool_model.h"
+#include "virtual/ur/connection_pool.h"
 #include "virtual/ur/controller_snapshot.h"
 #include "virtual/ur/dashboard_logic.h"
 #include "virtual/ur/fault_plan.h"
@@ -48,12 +56,13 @@ struct VirtualUrOptions {
   // 0 picks a free port (tests); ports() tells which.
   std::uint16_t rtde_port = 30004, dashboard_port = 29999;
   std::uint16_t primary_port = 30001, secondary_port = 30002;
-  bool e_series = true;                // 500 Hz, URControl 5.11; else CB3: 125 Hz, 3.15
-  bool start_powered_off = false;      // else booted, powered, brakes released (RUNNING)
-  std::filesystem::path programs_dir;  // the robot's /programs (dashboard `load`)
-  std::filesystem::path out_dir;       // log.csv, ink.csv, paper.png (empty: none)
-  std::vector<FaultEvent> faults;      // timed, from the control program's start
-  std::filesystem::path control_file;  // faults appended as lines while running
+  bool e_series = true;                       // 500 Hz, URControl 5.11; else CB3: 125 Hz, 3.15
+  bool start_powered_off = false;             // else booted, powered, brakes released (RUNNING)
+  std::filesystem::path programs_dir;         // the robot's /programs (dashboard `load`)
+  std::filesystem::path out_dir;              // log.csv, ink.csv, paper.png (empty: none)
+  std::vector<FaultEvent> faults;             // timed, from the control program's start
+  std::filesystem::path control_file;         // faults appended as lines while running
+  std::size_t max_connections_per_port = 32;  // live at once; more are closed at accept
 };
 
 // The cell, from the scenario (the app builds it).
@@ -92,6 +101,9 @@ class VirtualUrController : public RtdeHost {
   long packets_dropped() const { return dropped_total_.load(); }
   long scripts_run() const { return scripts_run_.load(); }
   long scripts_ignored() const { return scripts_ignored_.load(); }
+  long scripts_refused() const { return scripts_refused_.load(); }          // over 1 MiB, not run
+  long connections_refused() const { return connections_refused_.load(); }  // over the bound
+  std::size_t live_connections();  // all ports, after reaping the finished ones
   int ink_strokes() const;
   std::string status_line() const;
 
@@ -107,7 +119,7 @@ class VirtualUrController : public RtdeHost {
                     const std::vector<hal::protocols::rtde::Value>& values) override;
   bool take_dropped_packet() override;
   double take_packet_delay_s() override;
-  bool disconnected() const override { return disconnected_.load(); }
+  bool serving() const override { return running_.load() && !disconnected_.load(); }
   void log(const std::string& line) override;
 
  private:
@@ -122,6 +134,9 @@ class VirtualUrController : public RtdeHost {
   void record(const hal::ArmState& arm, double tool_force_N);
   void write_outputs();
   double now_s() const;  // controller time
+  // One line for controller_log.txt: timestamped by the caller, made printable; the oldest go
+  // (counted) beyond a bound. state_mutex_ held.
+  void note(const std::string& line);
 
   VirtualUrOptions options_;
   VirtualUrCell cell_;
@@ -147,7 +162,8 @@ class VirtualUrController : public RtdeHost {
   long drop_remaining_ = 0;
   double delay_next_s_ = 0.0;
   Eigen::VectorXd q_set_, qd_set_;
-  std::vector<std::string> messages_;
+  std::deque<std::string> messages_;
+  long messages_dropped_ = 0;
 
   // The latest cycle, for the interfaces.
   mutable std::mutex snapshot_mutex_;
@@ -160,11 +176,11 @@ class VirtualUrController : public RtdeHost {
   std::atomic<bool> running_{false};
   std::atomic<bool> disconnected_{false};
   std::atomic<long> cycles_{0}, dropped_total_{0}, scripts_run_{0}, scripts_ignored_{0};
+  std::atomic<long> scripts_refused_{0}, connections_refused_{0};
   std::thread physics_, acceptor_;
-  std::mutex sessions_mutex_;
-  std::vector<std::unique_ptr<RtdeSession>> rtde_sessions_;
-  std::vector<std::thread> connection_threads_;
-  int next_session_ = 1;
+  std::vector<std::unique_ptr<ConnectionPool>> pools_;  // by listener: rtde, dashboard, primary,
+                                                        // secondary
+  std::atomic<int> next_session_{1};
   std::size_t control_file_offset_ = 0;
   bool stopped_ = false;
 };

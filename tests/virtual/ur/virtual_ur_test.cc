@@ -12,6 +12,7 @@
 #include "hal/protocols/primary/version_message.h"
 #include "hal/protocols/rtde/rtde_codec.h"
 #include "hal/ur/rtde_client.h"
+#include "tests/virtual/ur/virtual_ur_fixture.h"
 #include "virtual/ur/virtual_ur_controller.h"
 
 namespace testbed::virtual_peer::ur {
@@ -21,20 +22,9 @@ namespace rtde = hal::protocols::rtde;
 using hal::net::IoStatus;
 using hal::net::TcpStream;
 using std::chrono::milliseconds;
-
-VirtualUrCell ur5_cell() {
-  const scenario::LoadedScenario loaded =
-      scenario::parse_scenario("name: t\ncell: ur5_draw\n", "(test)");
-  const app::Cell cell = app::make_cell(loaded);
-  return {cell.sim_spec, tasks::ToolModel::from(loaded.scenario.tool), loaded.scenario.paper, true};
-}
-
-VirtualUrOptions free_ports(bool e_series = true) {
-  VirtualUrOptions o;
-  o.rtde_port = o.dashboard_port = o.primary_port = o.secondary_port = 0;
-  o.e_series = e_series;
-  return o;
-}
+using test::connect;
+using test::free_ports;
+using test::ur5_cell;
 
 rtde::Bytes bytes(std::initializer_list<int> list) {
   rtde::Bytes b;
@@ -53,10 +43,6 @@ rtde::Bytes read_package(TcpStream& s) {
     return {};
   }
   return p;
-}
-
-TcpStream connect(std::uint16_t port) {
-  return TcpStream::connect("127.0.0.1", port, milliseconds(2000));
 }
 
 TEST(VirtualUr, AnswersTheRtdeHandshakeByteForByte) {
