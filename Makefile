@@ -18,7 +18,7 @@ ABB_BENCH_SECONDS ?= 20
 export FUZZ_SECONDS
 
 .PHONY: all deps deps-test configure configure-test build demo force-study test test-unit check \
-	test-asan fuzz format format-check tidy bench bench-build clean
+	test-asan fuzz format format-check tidy bench bench-build results clean
 
 all: build
 
@@ -50,6 +50,15 @@ force-study: configure
 	cmake --build $(BUILD) -j $(JOBS) --target testbed
 	./$(BUILD)/testbed force-study --out renders/force_study
 
+# The deterministic result tables in README.md and docs/ (each between <!-- results:NAME:begin -->
+# and <!-- results:NAME:end -->): the fingerprint programs, the UR5 lines and the force study run
+# headless into $(BUILD)/results/ (about 15 s), then every block is rewritten from them
+# (tools/results_tables.py; the ResultsDrift test fails when a committed figure drifts).
+results: configure
+	cmake --build $(BUILD) -j $(JOBS) --target testbed
+	rm -rf $(BUILD)/results
+	python3 tools/results_tables.py --run ./$(BUILD)/testbed $(BUILD)/results
+
 # After a change: the unit and end-to-end tests, and formatting.
 test: test-unit format-check
 
@@ -62,6 +71,8 @@ test-unit: build
 # bounded run of every fuzz target.
 check: test-asan fuzz bench-build
 
+# The tests labelled `realtime` (end-to-end runs paced by the wall clock against virtual peers,
+# tests/CMakeLists.txt) run once, in `make test`, not again here.
 # A second build with the sanitizers: tests only (no benchmarks), -O1 to keep it quick, -g1
 # (function names and line tables: what a sanitizer report's stack trace needs), and file by file
 # (no unity batches), so that every file is also compiled on its own.
@@ -74,7 +85,7 @@ test-asan: deps-test $(ASAN_BUILD)/build.ninja
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan.supp UBSAN_OPTIONS=print_stacktrace=1 \
 	  TESTBED_MODEL_CACHE=$(CURDIR)/$(ASAN_BUILD)/model_cache \
-	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)
+	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) -LE realtime
 
 fuzz: deps-test
 	bash tools/run-fuzzers.sh
@@ -94,7 +105,7 @@ tidy: deps-test $(ASAN_BUILD)/build.ninja
 
 # Each program prints its figures and ratios; all of them also land in
 # $(BUILD)/bench/summary.json ({"name": value}, units in the names: tools/bench_summary.py), and
-# the README's benchmark table is rewritten from it (tools/bench_readme.py).
+# the benchmark table of docs/benchmarks.md is rewritten from it (tools/bench_readme.py).
 BENCH_OUT = $(BUILD)/bench/results
 bench_gb = TESTBED_BENCH_JSON=$(BENCH_OUT)/$(1).figures.json ./$(BUILD)/bench/$(1) \
 	--benchmark_out=$(BENCH_OUT)/$(1).json --benchmark_out_format=json
@@ -117,7 +128,7 @@ bench: build bench-build
 	TESTBED_BENCH_JSON=$(BENCH_OUT)/scenario_runs_bench.json python3 bench/scenario_runs_bench.py ./$(BUILD)/testbed 5
 	TESTBED_BENCH_JSON=$(BENCH_OUT)/virtual_ur_connections_bench.json python3 bench/virtual_ur_connections_bench.py ./$(BUILD)/testbed 10000 10
 	python3 tools/bench_summary.py $(BENCH_OUT) $(BUILD)/bench/summary.json
-	python3 tools/bench_readme.py $(BUILD)/bench/summary.json README.md
+	python3 tools/bench_readme.py $(BUILD)/bench/summary.json docs/benchmarks.md
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) build-fuzz

@@ -7,6 +7,7 @@
 #include "app/console_command.h"
 #include "app/force_study_command.h"
 #include "app/run_command.h"
+#include "app/stop_on_signal.h"
 #include "app/sweep_command.h"
 #include "app/virtual_abb_command.h"
 #include "app/virtual_command.h"
@@ -38,6 +39,9 @@ int main(int argc, char** argv) {
   // A file-size limit (RLIMIT_FSIZE) fails a write as a full disk does: the run ends with its
   // I/O error and its files, not killed by the signal's default action.
   std::signal(SIGXFSZ, SIG_IGN);
+  // The terminal closed, or the console that started this run died: stop as for Ctrl-C, with
+  // the output sent to /dev/null (app/stop_on_signal.h).
+  install_hangup_handler();
   CLI::App cli{"testbed: a physics-simulation testbed with a hardware-in-the-loop swap"};
   cli.set_version_flag("--version", std::string("testbed ") + TESTBED_VERSION);
   cli.require_subcommand(1);
@@ -113,7 +117,7 @@ int main(int argc, char** argv) {
   sweep_cmd->require_subcommand(1);
   sweep_cmd->footer(
       "Example: testbed sweep plan scenarios/sweeps/force_stiffness.yaml; sweep run ... --jobs 2;\n"
-      "sweep collect ... (results.csv, report.html). The file format: README, Parameter sweeps.");
+      "sweep collect ... (results.csv, report.html). The file format: docs/sweeps.md.");
   const auto sweep_sub = [&](const char* name, const char* help) {
     CLI::App* c = sweep_cmd->add_subcommand(name, help);
     c->add_option("sweep_file", sweep.sweep_file, "Sweep file (YAML)")

@@ -8,7 +8,7 @@
 
 namespace testbed::app {
 
-// Exit codes of the testbed (README, "Exit codes").
+// Exit codes of the testbed (docs/command-line.md, "Exit codes").
 enum ExitCode : int {
   kExitOk = 0,
   kExitBadInput = 2,

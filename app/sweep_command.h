@@ -1,6 +1,6 @@
 #pragma once
 // `testbed sweep plan | run | run-one | submit | collect`: parameter sweeps from a sweep file
-// (sweep/sweep_file.h; README, "Parameter sweeps"). Every run is a child `testbed run`
+// (sweep/sweep_file.h; docs/sweeps.md). Every run is a child `testbed run`
 // process with its own run folder under <out>/runs/; before anything starts, every run's
 // scenario is checked as `testbed validate` checks one.
 #include <filesystem>

@@ -37,7 +37,7 @@ ChildRun::ChildRun(const std::vector<std::string>& argv, LineCallback on_line, E
   }
   // The watcher thread forks the child: the parent-death signal follows the forking thread,
   // and this one lives exactly as long as the child (it reaps it), whereas the caller is an
-  // HTTP worker of a pool. The child dies with the console (SIGTERM: the run's safe stop)
+  // HTTP worker of a pool. The child dies with the console (SIGHUP: the run's safe stop)
   // however the console ends, SIGKILL included.
   std::promise<void> started;
   std::future<void> started_result = started.get_future();
@@ -46,6 +46,10 @@ ChildRun::ChildRun(const std::vector<std::string>& argv, LineCallback on_line, E
     spec.argv = argv;
     spec.stdout_fd = out_pipe[1];
     spec.stderr_fd = err_pipe[1];
+    // SIGHUP, the hang-up: the run stops safely and knows that nobody reads its output any
+    // more (the pipes to this console are gone), so it does not die of SIGPIPE at its next line
+    // (app/stop_on_signal.h).
+    spec.parent_death_signal = SIGHUP;
     try {
       pid_ = child_process::spawn_tied_child(spec);
     } catch (const std::exception& e) {

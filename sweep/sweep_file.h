@@ -1,7 +1,7 @@
 #pragma once
 // A sweep file: one base scenario run many times with different `--set` overrides (a grid of
 // values and/or seeded random samples), the metrics.json figures to collect from each run, and
-// the folder the runs go to. Format and an example: README, "Parameter sweeps".
+// the folder the runs go to. Format and an example: docs/sweeps.md.
 //
 // Parsing is strict like the scenario schema: an unknown key, a wrong type or a missing base
 // scenario is a scenario::ScenarioError naming the sweep file, line, column and key.

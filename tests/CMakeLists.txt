@@ -15,15 +15,24 @@ endif()
 # helpers share a neighbour's name (listed in their folder's CMakeLists.txt).
 set(CMAKE_UNITY_BUILD ${TESTBED_UNITY_BUILD})
 
+# LABELS: ctest labels for every case of the binary. `realtime`: end-to-end tests that run
+# processes paced by the wall clock (a backend against a virtual peer, a console, a sweep):
+# `make test` runs them; the sanitizer run leaves them out (`make test-asan`: -LE realtime),
+# since they wait on real time and their protocol and parser parts have unit tests of their
+# own that it does run.
 function(testbed_add_test)
-  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gmock GTest::gtest GTest::gtest_main
                                             testbed_warnings)
   target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${T_NAME} PRIVATE TESTBED_MODELS_DIR="${TESTBED_MODELS_DIR}"
                                                TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(T_LABELS)
+    gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${T_LABELS}")
+  else()
+    gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endfunction()
 
 # TESTBED_SKIP_TEST_DIRS: test folders to leave out (e.g. one mid-edit), "a;b".

@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
-"""Regenerates the README's benchmark table from build/bench/summary.json (`make bench`).
+"""Regenerates the benchmark table of docs/benchmarks.md from build/bench/summary.json (`make bench`).
 
 The table sits between the markers `<!-- bench-table:begin -->` and `<!-- bench-table:end -->`;
-everything else in the README is left as it is. Each row is a figure of the issue's list with
+everything else in the page is left as it is. Each row is a figure of the issue's list with
 its ratio against the baseline measured in the same run; a figure the summary lacks (its
 program skipped or failed) says so instead of keeping a stale number.
 
-Usage: bench_readme.py SUMMARY_JSON README_MD [--check]
-  --check: exit 1 if the README's table differs from what the summary gives (nothing written).
+Usage: bench_readme.py SUMMARY_JSON PAGE_MD [--check]
+  PAGE_MD: the page that holds the table (`make bench` passes docs/benchmarks.md).
+  --check: exit 1 if the page's table differs from what the summary gives (nothing written).
 """
 import datetime
 import json

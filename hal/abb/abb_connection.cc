@@ -133,7 +133,7 @@ void AbbConnection::check_ready() {
     const std::string said = rws::parse_error_message(r.body);
     throw AbbError(fmt::format(
         "the RAPID module {} is not loaded in task {} (reading {} answered HTTP {}{}): load "
-        "hal/abb/rapid/TestbedEGM.mod into the task (README, Run on a real IRB120), or set "
+        "hal/abb/rapid/TestbedEGM.mod into the task (docs/abb.md, Run on a real IRB120), or set "
         "devices.arm.abb.rapid_task / rapid_module",
         options_.rapid_module, options_.rapid_task, egm::kSampleRateVariable, r.status,
         said.empty() ? "" : ": " + said));

@@ -15,13 +15,14 @@ set_tests_properties(ReportInBrowser.EveryImageAndVideoLoadsAndThePageFits1280px
 
 # The ur backend against `testbed virtual ur` on loopback (both child processes).
 testbed_add_test(NAME ur_hil_test SOURCES ur_backend_test.cc
-                 LIBS nlohmann_json::nlohmann_json testbed_tasks testbed_scenario testbed_hal_ur)
+                 LIBS nlohmann_json::nlohmann_json testbed_tasks testbed_scenario testbed_hal_ur
+                 LABELS realtime)
 target_compile_definitions(ur_hil_test PRIVATE TESTBED_BINARY="$<TARGET_FILE:testbed>")
 add_dependencies(ur_hil_test testbed)
 
 # On a real UR (opt-in): cmake -DTESTBED_UR_ROBOT_HOST=192.168.1.10. The arm holds its pose for
 # 2 s through the ur backend (readiness checks, the control program, the watchdog); nothing in
-# it moves the arm. README, "Run on a real UR", before the first run.
+# it moves the arm. docs/ur.md, "Run on a real UR", before the first run.
 set(TESTBED_UR_ROBOT_HOST "" CACHE STRING "A real UR's address: adds the real-robot tests")
 if(TESTBED_UR_ROBOT_HOST)
   add_test(NAME RealUr.HoldsItsPoseThroughTheUrBackend
@@ -37,7 +38,8 @@ endif()
 
 # The serial backend against `testbed virtual sensor` through a pty (both child processes).
 testbed_add_test(NAME serial_hil_test SOURCES serial_backend_test.cc
-                 LIBS nlohmann_json::nlohmann_json testbed_hal_serial)
+                 LIBS nlohmann_json::nlohmann_json testbed_hal_serial
+                 LABELS realtime)
 target_compile_definitions(serial_hil_test PRIVATE TESTBED_BINARY="$<TARGET_FILE:testbed>")
 add_dependencies(serial_hil_test testbed)
 
@@ -61,7 +63,8 @@ endif()
 
 # The abb backend against `testbed virtual abb` on loopback (both child processes).
 testbed_add_test(NAME abb_hil_test SOURCES abb_backend_test.cc
-                 LIBS nlohmann_json::nlohmann_json testbed_net)
+                 LIBS nlohmann_json::nlohmann_json testbed_net
+                 LABELS realtime)
 target_compile_definitions(abb_hil_test PRIVATE TESTBED_BINARY="$<TARGET_FILE:testbed>")
 add_dependencies(abb_hil_test testbed)
 if(TESTBED_SANITIZE)
@@ -72,7 +75,7 @@ endif()
 # model's home pose (30 % of its joint speeds) and holds it for 2 s at 250 Hz through the abb
 # backend (RWS readiness, the RAPID module, EGM, the watchdogs); the force devices on mock, so
 # no Force Control option is needed.
-# README, "Run on a real IRB120", before the first run.
+# docs/abb.md, "Run on a real IRB120", before the first run.
 set(TESTBED_ABB_ROBOT_HOST "" CACHE STRING "A real IRC5's address: adds the real-robot tests")
 if(TESTBED_ABB_ROBOT_HOST)
   add_test(NAME RealAbb.HoldsItsPoseThroughTheAbbBackend

@@ -140,8 +140,15 @@ TEST(AbbLatePacket, IsDroppedAndTheRunCompletes) {
                                   (out / "run").string());
   robot.stop();
   EXPECT_EQ(r.exit_code, 0) << r.output;
+  // Exactly one: the virtual controller delays one EgmRobot (its seqno s) and keeps sending the
+  // newer ones from the same thread in order, so s arrives after s + 1 (UDP on loopback keeps
+  // a sender's order) and is the only datagram older than the newest. It would arrive in order
+  // only if that thread sent nothing for the whole 100 ms (25 periods at 250 Hz).
   EXPECT_NE(r.output.find("1 out of order dropped"), std::string::npos) << r.output;
-  EXPECT_GE(read_json(out / "run" / "metrics.json")["run"]["missed_cycles"].get<long>(), 1);
+  // The gap it left (two periods between s - 1 and s + 1) is measured on the wall clock and
+  // closes if s - 1 came 1 ms late, so it is not asserted here (the clock's accounting has
+  // exact tests of its own: RealTimeClock.CountsAtLeastEveryGapAndEveryOvertakenPacket).
+  EXPECT_EQ(read_json(out / "run" / "metrics.json")["outcome"]["status"], "completed");
 }
 
 TEST(AbbBadInput, TheUr5CellAndSimulatedSensorsAreScenarioErrors) {

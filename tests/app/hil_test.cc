@@ -147,8 +147,15 @@ TEST(Watchdog, DroppedStatesAreCountedInMetrics) {
           "watchdog_drops");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto m = read_json(dir_of("watchdog_drops") / "metrics.json");
-  // About 1 s at 125 Hz with one state in eight lost: ~15 drops.
-  EXPECT_GE(m["run"]["missed_cycles"].get<long>(), 12) << m["run"].dump();
+  // About 1 s at 125 Hz with one state in eight lost: ~15 drops, each a two-period gap on the
+  // wall clock. A state before a drop that comes a quarter period late (2 ms: a loaded CI
+  // machine, or the sanitizers) closes that gap below the 1.75 periods the clock counts as a
+  // miss, so the count is not held exactly here; it is where time is scripted or the packets
+  // are sent by hand (ControlLoop.CountsExactlyTheGapsItsClockReports,
+  // RealTimeClock.CountsAtLeastEveryGapAndEveryOvertakenPacket). Here: the drops reach the
+  // metrics, and they are no more than the periods of the run.
+  EXPECT_GE(m["run"]["missed_cycles"].get<long>(), 1) << m["run"].dump();
+  EXPECT_LE(m["run"]["missed_cycles"].get<long>(), 125 + 25) << m["run"].dump();
   EXPECT_GE(m["run"]["cycle_period_s"]["max"].get<double>(), 0.014);
   EXPECT_EQ(m["run"]["log_queue"]["dropped_rows"].get<long>(), 0);
 }

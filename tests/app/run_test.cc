@@ -2,10 +2,16 @@
 // output, and does so deterministically; a safety stop and Ctrl-C keep the log.
 #include <gtest/gtest.h>
 
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <csignal>
 #include <thread>
 
 #include "tests/app/run_helpers.h"
+
+extern char** environ;
 
 namespace testbed::app_test {
 namespace {
@@ -109,6 +115,51 @@ TEST(EndToEnd, CtrlCStopsTheRunWithItsLogOnDisk) {
   EXPECT_GT(cycles, 10);
   const std::string log = read_file(dir / "log.csv");
   EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), cycles + 1);  // every cycle flushed
+}
+
+// SIGHUP: the terminal closed, or the console that started the run died (its parent-death
+// signal). Nobody reads the run's output any more: it stops as for Ctrl-C and prints to
+// /dev/null. Before, SIGHUP ended it at once; and an orphan stopped by SIGTERM died of SIGPIPE
+// at its next line (the stall note below), its metrics.json left "running".
+TEST(EndToEnd, AHangUpStopsTheRunSafelyThoughNobodyReadsItsOutput) {
+  const auto dir = out_dir("sighup");
+  const auto file = write_scenario(
+      "sighup",
+      "name: hangup_hold\ncell: ur5_draw\nduration_s: 60\ntask: {type: hold, hold_s: 40}\n"
+      "devices:\n  arm: {backend: mock_rt, mock_rt: {delay_every_n: 3, delay_s: 0.04}}\n"
+      "  tool_force: {backend: mock, mock: {force_N: [0, 0, 1.5]}}\n");
+  int output[2];
+  ASSERT_EQ(pipe(output), 0);
+  std::vector<std::string> args = {TESTBED_BINARY, "run",   file.string(),
+                                   "--no-render",  "--out", dir.string()};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, output[1], STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, output[1], STDERR_FILENO);
+  posix_spawn_file_actions_addclose(&actions, output[0]);
+  pid_t pid = -1;
+  ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  close(output[1]);
+  for (int i = 0; i < 200 && !fs::exists(dir / "log.csv"); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // stalls seen: a note to print
+  close(output[0]);                                             // the reader is gone
+  ASSERT_EQ(kill(pid, SIGHUP), 0);
+  int status = 0;
+  for (int i = 0; i < 400 && waitpid(pid, &status, WNOHANG) != pid; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_TRUE(WIFEXITED(status)) << "ended by signal "
+                                 << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const auto m = read_json(dir / "metrics.json");
+  EXPECT_EQ(m["outcome"]["status"], "interrupted");
+  EXPECT_GT(m["run"]["stalled_cycles"].get<long>(), 0);
 }
 
 }  // namespace

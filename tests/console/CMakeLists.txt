@@ -11,10 +11,11 @@ add_test(NAME ConsoleInBrowser.FingerprintProgramAndDrawingFromThePage
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/console_in_browser.sh $<TARGET_FILE:testbed>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/console_in_browser)
 set_tests_properties(ConsoleInBrowser.FingerprintProgramAndDrawingFromThePage PROPERTIES
-                     SKIP_RETURN_CODE 77 TIMEOUT 600)
+                     SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS realtime)
 
 # `testbed console` as a process of its own: its run ends with it (SIGKILL, SIGHUP).
 testbed_add_test(NAME console_children_test SOURCES console_children_test.cc
-                 LIBS PkgConfig::CONSOLE_TEST_HTTPLIB nlohmann_json::nlohmann_json)
+                 LIBS PkgConfig::CONSOLE_TEST_HTTPLIB nlohmann_json::nlohmann_json
+                 LABELS realtime)
 target_compile_definitions(console_children_test PRIVATE TESTBED_BINARY="$<TARGET_FILE:testbed>")
 add_dependencies(console_children_test testbed)

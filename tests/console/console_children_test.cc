@@ -49,7 +49,7 @@ class ConsoleChildren : public ::testing::Test {
     fs::create_directories(root_ / "scenarios");
     // A 120 s hold on a real-time mock arm: alive until stopped, for as long as the test needs.
     std::ofstream(root_ / "scenarios" / "long_hold.yaml")
-        << console_test::hold_yaml("long_hold", 120, 150);
+        << console_test::hold_yaml("long_hold", 120, 150, "delay_every_n: 3, delay_s: 0.04");
     std::vector<std::string> args = {TESTBED_BINARY, "console",
                                      "--port",       "0",
                                      "--scenarios",  (root_ / "scenarios").string(),
@@ -144,7 +144,11 @@ TEST_F(ConsoleChildren, TheRunEndsWhenTheConsoleIsKilled) {
   const std::optional<double> ended_s = process_watch::wait_until_ended({run}, seconds(20));
   ASSERT_TRUE(ended_s) << "the run outlived the console";
   std::printf("the run ended %.2f s after the console's SIGKILL\n", *ended_s);
-  // Its own safe stop (the parent-death signal is SIGTERM), log and outcome kept.
+  // Its own safe stop (the parent-death signal is SIGHUP), log and outcome kept. The arm
+  // stalls 40 ms every 3 states, so the run prints a note on the stalls at its end, to a
+  // stderr whose reader (the console) is gone: it must not die of SIGPIPE there (it did, with
+  // metrics.json left "running").
+  ASSERT_TRUE(process_watch::has_ended(run));
   EXPECT_EQ(run_outcome(), "interrupted");
 }
 

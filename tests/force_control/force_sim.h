@@ -7,6 +7,8 @@
 //   ArxPlant: the thesis's identified force loop, eq. 4.1 (Ts = 0.02 s):
 //     y_k = 1.295 y_{k-1} - 0.003601 y_{k-2} - 0.2912 y_{k-3} + 0.09522 u_{k-2} + 0.04814 u_{k-3}
 // simulate() runs controller and plant in a loop; metrics are taken on the noise-free force.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -149,6 +151,23 @@ inline void print_metrics(const std::string& what, const analysis::StepMetrics& 
       "ts2 %.3f s  ess %.2e N\n",
       what.c_str(), m.rise_time_10_90_s, m.rise_time_5_95_s, m.overshoot_percent,
       m.settling_time_5_s, m.settling_time_2_s, m.steady_state_error);
+}
+
+// The response as measured on these deterministic plants (no noise unless a seed is given, and
+// then a fixed one), to the resolution it is printed: rise time within 1 ms, overshoot within
+// 0.05 %, 2 % settling on the same sample (+- half a control period). A change to a controller
+// that moves one of them by more fails, and must say why in the figure it updates.
+struct PublishedStep {
+  double rise_10_90_s;
+  double overshoot_percent;
+  double settling_2_s;
+};
+
+inline void expect_step_metrics(const analysis::StepMetrics& m, const PublishedStep& want,
+                                double dt_s, const std::string& what) {
+  EXPECT_NEAR(m.rise_time_10_90_s, want.rise_10_90_s, 1e-3) << what << ": rise 10-90";
+  EXPECT_NEAR(m.overshoot_percent, want.overshoot_percent, 0.05) << what << ": overshoot";
+  EXPECT_NEAR(m.settling_time_2_s, want.settling_2_s, 0.5 * dt_s) << what << ": settling 2 %";
 }
 
 // Stable = bounded and settled within 2 % by the end with small steady-state error.

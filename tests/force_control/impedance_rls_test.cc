@@ -16,6 +16,9 @@ double step5(double) { return 5.0; }
 double square_wave(double t) { return std::fmod(t, 2.0) < 1.0 ? 6.0 : 1.0; }  // 0.5 Hz, 1 <-> 6 N
 
 TEST(ImpedanceRls, StepOnSeriesContact) {
+  // Pole placement makes the response the same at both rates (w 10 rad/s, zeta 1).
+  const test::PublishedStep want[2] = {{0.350, 0.36, 0.580}, {0.347, 0.21, 0.588}};
+  int i = 0;
   for (double rate : {50.0, 250.0}) {
     ImpedanceRls ctrl({});
     ContactPlant plant({}, 1.0 / rate);
@@ -23,7 +26,7 @@ TEST(ImpedanceRls, StepOnSeriesContact) {
     const analysis::StepMetrics m = test::step_metrics(tr, 0.0, 5.0);
     test::print_metrics("Impedance+RLS w 10, Ke 1818, " + std::to_string(int(rate)) + " Hz", m);
     EXPECT_TRUE(test::settled(m, 1.5));
-    EXPECT_LT(m.overshoot_percent, 10.0);
+    test::expect_step_metrics(m, want[i++], 1.0 / rate, std::to_string(int(rate)) + " Hz");
     std::printf("[metrics]   Ke_hat %.1f N/m  De_hat %.2f N s/m\n", ctrl.stiffness_estimate_N_m(),
                 ctrl.damping_estimate_N_s_m());
   }
@@ -45,9 +48,22 @@ TEST(ImpedanceRls, ThesisSimulationPlantK150D5PolesAtMinus5) {
   const test::Trace tr = test::simulate(ctrl, plant, step5, 5.0, 0.02);
   const analysis::StepMetrics m = test::step_metrics(tr, 0.0, 5.0);
   test::print_metrics("Impedance w 5 on K150 D5 (thesis sim plant)", m);
-  // Critically damped double pole at -5 with the zero at -Ke/De = -30: rise ~ 3.36/5 = 0.67 s.
-  EXPECT_NEAR(m.rise_time_10_90_s, 0.65, 0.1);
-  EXPECT_LT(m.overshoot_percent, 2.0);
+  // Critically damped double pole at -5 with the zero at -Ke/De = -30:
+  //   F(t)/F_r = 1 - exp(-5 t) (1 + 25/6 t),
+  // whose 10-90 % rise is 0.666 s and 2 % settling 1.131 s (bisection below); the thesis has
+  // 0.65 s and 1.15 s. The 50 Hz loop lags it by about 10 % (0.736 s, 1.24 s): held there.
+  const auto continuous = [](double t) {
+    return 1.0 - std::exp(-5.0 * t) * (1.0 + 25.0 / 6.0 * t);
+  };
+  const auto crossing = [&](double level) {
+    double lo = 0.0, hi = 5.0;
+    for (int k = 0; k < 60; ++k) (continuous(0.5 * (lo + hi)) < level ? lo : hi) = 0.5 * (lo + hi);
+    return lo;
+  };
+  const double rise_continuous_s = crossing(0.9) - crossing(0.1);
+  EXPECT_NEAR(rise_continuous_s, 0.666, 1e-3);
+  EXPECT_NEAR(m.rise_time_10_90_s, rise_continuous_s, 0.12 * rise_continuous_s);
+  test::expect_step_metrics(m, {0.736, 0.0, 1.240}, 0.02, "impedance on K150 D5");
 }
 
 TEST(ImpedanceRls, EstimatesConvergeWithPersistentExcitation) {
@@ -71,10 +87,13 @@ TEST(ImpedanceRls, EstimatesConvergeWithPersistentExcitation) {
           "c_hat %.3f N\n",
           rate, lambda, ctrl.stiffness_estimate_N_m(), 100 * ke_err, ctrl.damping_estimate_N_s_m(),
           100 * de_err, ctrl.offset_estimate_N());
-      if (rate == 250.0) {
-        EXPECT_LT(std::abs(ke_err), 0.05);
-        EXPECT_LT(std::abs(de_err), 0.05);
-      }
+      // README ("Parts"): Ke and De within 0.3 % under the thesis's noise; with forgetting
+      // (lambda 0.9995, a memory of 2000 samples) the damping estimate at 250 Hz is 0.9 % off.
+      EXPECT_LT(std::abs(ke_err), 0.003);
+      if (lambda == 1.0 || rate == 50.0)
+        EXPECT_LT(std::abs(de_err), 0.003);
+      else
+        EXPECT_LT(std::abs(de_err), 0.01);
     }
   }
 }

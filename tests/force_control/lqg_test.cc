@@ -40,8 +40,9 @@ TEST(Lqg, DareResidualsAreTiny) {
         d.kalman.residual, d.kalman.relative_residual);
     EXPECT_TRUE(d.lqr.converged);
     EXPECT_TRUE(d.kalman.converged);
-    EXPECT_LT(d.lqr.relative_residual, 1e-9);
-    EXPECT_LT(d.kalman.relative_residual, 1e-9);
+    // README ("Parts"): relative residual 1e-16 (1.5e-16 and 5e-18 measured).
+    EXPECT_LT(d.lqr.relative_residual, 1e-14);
+    EXPECT_LT(d.kalman.relative_residual, 1e-14);
   }
 }
 
@@ -65,6 +66,8 @@ TEST(Lqg, DoublingMatchesPlainRiccatiRecursion) {
 }
 
 TEST(Lqg, StepOnSeriesContact) {
+  const test::PublishedStep want[2] = {{0.163, 6.85, 2.380}, {0.169, 5.58, 2.092}};
+  int i = 0;
   for (double rate : {50.0, 250.0}) {
     Lqg lqg = design_lqg(nominal_model(rate), si_weights());
     ContactPlant plant({}, 1.0 / rate);
@@ -72,12 +75,14 @@ TEST(Lqg, StepOnSeriesContact) {
     const analysis::StepMetrics m = test::step_metrics(tr, 0.0, 5.0);
     test::print_metrics("LQG, Ke 1818, " + std::to_string(int(rate)) + " Hz", m);
     EXPECT_TRUE(test::settled(m, 3.0));
-    EXPECT_LT(m.overshoot_percent, 10.0);
+    test::expect_step_metrics(m, want[i++], 1.0 / rate, std::to_string(int(rate)) + " Hz");
   }
 }
 
 TEST(Lqg, OnThesisArxModel) {
-  // Table 3.1 (retuned LQG on the identified model): rise 0.07 s, OS 9 %, ts2 0.3 s.
+  // Table 3.1 (retuned LQG on the identified model): rise 0.07 s, OS 9 %, ts2 0.3 s. These
+  // weights (the thesis's are not printed) give its overshoot within 0.7 %, but a slower rise
+  // (0.103 s) and a long 2 % tail (1.74 s): a slow integral mode. Held at what they give.
   const DiscreteModel arx =
       make_arx_model({-1.295, 0.003601, 0.2912}, {0.0, 0.09522, 0.04814}, 0.02);
   LqgWeights w;
@@ -92,6 +97,8 @@ TEST(Lqg, OnThesisArxModel) {
   const analysis::StepMetrics m = test::step_metrics(tr, 0.0, 5.0);
   test::print_metrics("LQG on ARX eq4.1 (50 Hz)", m);
   EXPECT_TRUE(test::settled(m, 3.0));
+  test::expect_step_metrics(m, {0.103, 9.65, 1.740}, 0.02, "LQG on ARX eq. 4.1");
+  EXPECT_NEAR(m.overshoot_percent, 9.0, 1.0);  // the thesis's 9 %
 }
 
 }  // namespace

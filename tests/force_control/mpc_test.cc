@@ -32,6 +32,8 @@ DiscreteModel nominal_model(double rate) {
 }
 
 TEST(Mpc, StepOnSeriesContact) {
+  const test::PublishedStep want[2] = {{0.104, 3.75, 0.300}, {0.071, 1.91, 0.124}};
+  int i = 0;
   for (double rate : {50.0, 250.0}) {
     Mpc mpc(nominal_model(rate), si_params());
     ContactPlant plant({}, 1.0 / rate);
@@ -39,7 +41,7 @@ TEST(Mpc, StepOnSeriesContact) {
     const analysis::StepMetrics m = test::step_metrics(tr, 0.0, 5.0);
     test::print_metrics("MPC Np 20 Nc 10, Ke 1818, " + std::to_string(int(rate)) + " Hz", m);
     EXPECT_TRUE(test::settled(m, 1.5));
-    EXPECT_LT(m.overshoot_percent, 10.0);
+    test::expect_step_metrics(m, want[i++], 1.0 / rate, std::to_string(int(rate)) + " Hz");
   }
 }
 

@@ -60,15 +60,26 @@ TEST(Pid, ThesisNAt50HzIsClampedToTheDeadbeatFilter) {
 
 TEST(Pid, ThesisSimulationGainsOnThesisArxModel) {
   // Table 3.1 (simulation on the identified model, 50 Hz): rise 0.07 s, OS < 2 %, ts2 0.15 s.
+  // The printed gains do not give that on the printed model (README, "As the thesis
+  // simulated"): noise-free here, rise 0.123 s and ts2 0.26 s with the filter clamped to
+  // 1/dt; the cell's linear-model run with the thesis's noise gives 0.133 s / 0.22 s
+  // (ForceStudy pins those). Held at what they are, and apart from the thesis's.
   struct Variant {
     const char* name;
     FilterDiscretisation filter;
     double n;
+    test::PublishedStep want;
   };
   for (const Variant& v :
-       {Variant{"forward Euler, N 106 -> 1/dt", FilterDiscretisation::kForwardEuler, 106.0},
-        Variant{"backward Euler, N 106", FilterDiscretisation::kBackwardEuler, 106.0},
-        Variant{"no D term", FilterDiscretisation::kForwardEuler, 0.0}}) {
+       {Variant{"forward Euler, N 106 -> 1/dt",
+                FilterDiscretisation::kForwardEuler,
+                106.0,
+                {0.123, 1.17, 0.26}},
+        Variant{"backward Euler, N 106",
+                FilterDiscretisation::kBackwardEuler,
+                106.0,
+                {0.109, 1.16, 0.30}},
+        Variant{"no D term", FilterDiscretisation::kForwardEuler, 0.0, {0.077, 37.56, 0.70}}}) {
     PidParams p;
     p.gains = PidGains::thesis_simulation();
     p.gains.n_rad_s = v.n;
@@ -81,8 +92,10 @@ TEST(Pid, ThesisSimulationGainsOnThesisArxModel) {
     const analysis::StepMetrics m = test::step_metrics(tr, 0.0, 5.0);
     test::print_metrics(std::string("PID thesis sim gains, ARX eq4.1, ") + v.name, m);
     EXPECT_TRUE(test::settled(m, 1.0)) << v.name;
-    EXPECT_GT(m.rise_time_10_90_s, 0.03) << v.name;
-    EXPECT_LT(m.rise_time_10_90_s, 0.15) << v.name;
+    test::expect_step_metrics(m, v.want, 0.02, v.name);
+    // The thesis's 0.15 s is missed by at least two samples (0.26 s or more), with or without
+    // the D term: what the README reports as "not met".
+    EXPECT_GE(m.settling_time_2_s, 0.15 + 2 * 0.02) << v.name;
   }
 }
 
@@ -114,6 +127,9 @@ TEST(Pid, ThesisSimulationGainsOnK150D5PlantDoNotSettle) {
 }
 
 TEST(Pid, SiGainsStepOnSeriesContact) {
+  // The slow SI gains (I 0.002) on the test plant: the integrator's pole sets a 2.7 s tail.
+  const test::PublishedStep want[2] = {{0.171, 6.05, 2.680}, {0.220, 5.46, 2.704}};
+  int i = 0;
   for (double rate : {50.0, 250.0}) {
     Pid pid(si_params());
     ContactPlant plant({}, 1.0 / rate);
@@ -121,7 +137,7 @@ TEST(Pid, SiGainsStepOnSeriesContact) {
     const analysis::StepMetrics m = test::step_metrics(tr, 0.0, 5.0);
     test::print_metrics("PID SI gains, Ke 1818, " + std::to_string(int(rate)) + " Hz", m);
     EXPECT_TRUE(test::settled(m, 3.0));
-    EXPECT_LT(m.overshoot_percent, 10.0);
+    test::expect_step_metrics(m, want[i++], 1.0 / rate, std::to_string(int(rate)) + " Hz");
   }
 }
 
@@ -142,9 +158,11 @@ TEST(Pid, AntiWindupRecoversWithoutBigOvershoot) {
     test::print_metrics("PID anti-windup " + std::to_string(i) + " (0 none,1 clamp,2 backcalc)", m);
     overshoot[i++] = m.overshoot_percent;
   }
-  EXPECT_GT(overshoot[0], 10.0);
-  EXPECT_LT(overshoot[1], 5.0);
-  EXPECT_LT(overshoot[2], 10.0);
+  // Without anti-windup the integrator winds up over the 1.1 s saturated approach and the force
+  // overshoots by 95 %; clamping and back-calculation cut it to under 6 %.
+  EXPECT_NEAR(overshoot[0], 95.09, 0.05);
+  EXPECT_NEAR(overshoot[1], 3.82, 0.05);
+  EXPECT_NEAR(overshoot[2], 5.83, 0.05);
 }
 
 TEST(Pid, InvalidInputHoldsTheCommand) {

@@ -1,7 +1,7 @@
 // The HAL on a real-time clock: packet-paced ticks, missed-packet accounting, the watchdog, the
 // latest-value hand-over, and the rig's lifecycle when a device fails or goes quiet. Timing is
-// never asserted tightly (CI shares a noisy machine): counts have firm lower bounds (every
-// dropped packet is counted) and loose upper ones.
+// never asserted tightly (CI shares a noisy machine): counts have lower bounds that hold on any
+// machine (packets sent by hand, gaps made by sleeps that never end early) and loose upper ones.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -59,13 +59,56 @@ TEST(RealTimeClock, TicksOnPacketsAndCountsEveryDroppedOne) {
   for (; ticks < 100; ++ticks) ASSERT_TRUE(r.clock->wait_for_tick()) << ticks;
   const long dropped = r.arm->packets_dropped() - dropped_before;
   EXPECT_GE(dropped, 19);
-  // Every drop is a gap of two periods, counted; a drop before the first tick or after the last
-  // falls outside the measured window.
-  EXPECT_GE(r.clock->missed_ticks(), dropped - 2);
+  // Every drop is a gap of two periods, but measured on the wall clock: the mock sends on
+  // absolute deadlines, so a state before a drop that came a quarter period late (a loaded
+  // machine) closes the gap below the 1.75 periods counted as a miss. The count per gap is held
+  // where the packets are sent by hand (CountsAtLeastEveryGapAndEveryOvertakenPacket); here the
+  // drops need only be seen.
+  EXPECT_GE(r.clock->missed_ticks(), 1);
   EXPECT_LE(r.clock->missed_ticks(), dropped + 50);  // scheduling noise may add late ones
   EXPECT_GT(r.clock->dt_s(), 0.0);
   EXPECT_GT(r.clock->time_s(), 0.4);  // 100 states at 200 Hz with 20 % lost: > 0.5 s
   ASSERT_TRUE(r.arm->cleanup());
+}
+
+// The same accounting with the packets sent by hand from this thread, so each count has a bound
+// that holds on any machine. A "drop" is two periods of sleep before the next packet: sleep_for
+// never returns early and the tick is stamped after the packet, so the gap the clock sees is at
+// least two periods and it counts at least one missed (floor(2 + 0.25) - 1 = 1). Two packets
+// before one wait are one overtaken, counted as such whatever the gap. Upper bound: a stall
+// adds missed ticks, never more than the run's length in periods.
+TEST(RealTimeClock, CountsAtLeastEveryGapAndEveryOvertakenPacket) {
+  const double period_s = 0.004;
+  auto signal = std::make_shared<PacketSignal>();
+  RealTimeClock clock(RealTimeClockOptions{period_s, 1.0, "hand", signal});
+  const auto sleep_periods = [&](int n) {
+    std::this_thread::sleep_for(std::chrono::duration<double>(n * period_s));
+  };
+  signal->notify();
+  ASSERT_TRUE(clock.wait_for_tick());  // the first tick: no gap measured yet
+  const auto start = SteadyClock::now();
+  int gaps = 0, overtaken = 0;
+  for (int k = 1; k <= 60; ++k) {
+    if (k % 10 == 0) {
+      sleep_periods(2);  // the packet of the period between never came
+      ++gaps;
+    } else {
+      sleep_periods(1);
+    }
+    signal->notify();
+    if (k % 15 == 0) {
+      signal->notify();  // two states arrived before the loop looked: the older is overtaken
+      ++overtaken;
+    }
+    ASSERT_TRUE(clock.wait_for_tick()) << k;
+  }
+  const double elapsed_periods =
+      std::chrono::duration<double>(SteadyClock::now() - start).count() / period_s;
+  ASSERT_EQ(gaps, 6);
+  ASSERT_EQ(overtaken, 4);
+  // A gap and an overtaken packet in the same interval count once (the larger): k = 30 and 60.
+  EXPECT_GE(clock.missed_ticks(), gaps + overtaken - 2);
+  EXPECT_LE(clock.missed_ticks(), static_cast<long>(elapsed_periods) + overtaken);
 }
 
 TEST(RealTimeClock, WatchdogNamesTheSilentSourceAfterItsLimit) {

@@ -13,4 +13,4 @@ add_test(NAME SlurmSweep.ArrayJobTableEqualsTheLocalOne
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep_test.sh $<TARGET_FILE:testbed>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(SlurmSweep.ArrayJobTableEqualsTheLocalOne PROPERTIES
-                     SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+                     SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE LABELS realtime)

@@ -124,6 +124,65 @@ TEST(ControlLoop, StepOnDemandRigGivesThePeriodAsDtAndCountsEveryCycle) {
   EXPECT_EQ(m.arm->state(), hal::LifecycleState::inactive);  // the safe stop ran
 }
 
+// A real-time clock whose intervals are scripted, not measured: the loop's accounting (missed,
+// late and stalled cycles, dt) checked exactly, on any machine. Tick n comes 2 periods after
+// the one before when n % 10 == 0 (one state missed) and 4 periods after at n == 55 (a stall:
+// three missed); else one period.
+class ScriptedRealTimeClock : public hal::Clock {
+ public:
+  explicit ScriptedRealTimeClock(double period_s) : period_s_(period_s) {}
+  hal::Result wait_for_tick() override {
+    ++ticks;
+    const int periods = ticks == 55 ? 4 : (ticks % 10 == 0 ? 2 : 1);
+    dt_s_ = periods * period_s_;
+    time_s_ += dt_s_;
+    missed_ += periods - 1;
+    return hal::Result::ok();
+  }
+  double time_s() const override { return time_s_; }
+  double period_s() const override { return period_s_; }
+  double dt_s() const override { return dt_s_; }
+  long missed_ticks() const override { return missed_; }
+  bool real_time() const override { return true; }
+  long ticks = 0;
+
+ private:
+  double period_s_, dt_s_ = 0.0, time_s_ = 0.0;
+  long missed_ = 0;
+};
+
+TEST(ControlLoop, CountsExactlyTheGapsItsClockReports) {
+  const double period_s = 0.004;
+  auto m = hal::mock::make_mock_rig(ur5_info(), home(), period_s);
+  m.arm->set_tool_pose_source([spec = kinematics::ur5_spec()](const Eigen::VectorXd& q) {
+    return spec.chain.flange_pose(q);
+  });
+  auto clock = std::make_shared<ScriptedRealTimeClock>(period_s);
+  hal::Rig rig(clock, m.arm, nullptr);
+  ControlLoop loop(rig, kinematics::ur5_spec(), Eigen::Isometry3d::Identity(), permissive_safety());
+  HoldPlan plan(100);
+  RunOptions options;
+  options.watchdog_s = 10.0;  // the devices' age is wall time; not under test here
+  const RunOutcome o = loop.run(plan, options);
+  ASSERT_EQ(o.status, RunStatus::completed) << o.message;
+  ASSERT_EQ(clock->ticks, 101);  // the safe stop waits one more tick for its hold (one period)
+  const LoopStats& st = loop.stats();
+  EXPECT_TRUE(st.real_time);
+  EXPECT_EQ(st.cycles, 100);
+  // Ticks 10, 20, ..., 100 (one missed each) and 55 (three): 13 missed; 11 intervals over 1.25
+  // periods; one over kStallPeriods (3).
+  EXPECT_EQ(st.missed_cycles, 13);
+  EXPECT_EQ(st.late_cycles, 11);
+  EXPECT_EQ(st.stalled_cycles, 1);
+  EXPECT_DOUBLE_EQ(st.dt_max_s, 4 * period_s);
+  // 89 intervals of one period, 10 of two, one of four: 113 periods over 100 cycles.
+  EXPECT_NEAR(st.dt_mean_s, 1.13 * period_s, 1e-15);
+  ASSERT_EQ(plan.dts.size(), 100u);
+  EXPECT_DOUBLE_EQ(plan.dts[9], 2 * period_s);  // the plan sees the measured dt
+  EXPECT_DOUBLE_EQ(plan.dts[54], 4 * period_s);
+  EXPECT_NEAR(plan.t_end_s, 113 * period_s, 1e-12);
+}
+
 TEST(ControlLoop, RealTimeRigMeasuresDtAndCountsDroppedStates) {
   hal::mock::StreamFaults faults;
   faults.drop_every_n = 10;
@@ -139,10 +198,18 @@ TEST(ControlLoop, RealTimeRigMeasuresDtAndCountsDroppedStates) {
   const LoopStats& st = loop.stats();
   EXPECT_TRUE(st.real_time);
   EXPECT_EQ(st.cycles, 100);
-  // 100 states at 250 Hz with one in ten dropped: about 11 drops, each a 2-period gap.
-  EXPECT_GE(st.missed_cycles, 9);
+  // 100 states at 250 Hz with one in ten dropped. The mock's thread sends on absolute
+  // deadlines, so it sent at least 100 states and dropped one in ten of its periods: at least
+  // 11 (packets_dropped counts them). Each drop is a two-period gap, but a gap is measured on
+  // the wall clock: a state before it that came late by a quarter period (a loaded CI machine)
+  // closes it to under 1.75 periods, and it is not counted. So the exact count is held where
+  // time is scripted (CountsExactlyTheGapsItsClockReports) and where packets are sent by hand
+  // (tests/hal/realtime_test.cc); here the counts only need to see the drops at all: all 11
+  // gaps closed by lateness would take 11 late states in a row of 11 drops.
+  EXPECT_GE(r.arm->packets_dropped(), 11);
+  EXPECT_GE(st.missed_cycles, 1);
   EXPECT_LE(st.missed_cycles, 60);  // loose: a loaded CI machine stalls the loop too
-  EXPECT_GE(st.late_cycles, 9);
+  EXPECT_GE(st.late_cycles, 1);
   EXPECT_GE(st.dt_max_s, 1.75 * 0.004);  // a gap of two periods was seen as such
   EXPECT_GT(st.dt_mean_s, 0.004);
   EXPECT_EQ(lines_in(options.log_csv), 101);  // the writer thread kept every row

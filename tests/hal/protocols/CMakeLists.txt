@@ -21,3 +21,7 @@ endforeach()
 # digest authentication against RFC 2617's example.
 testbed_add_test(NAME protocol_egm_test SOURCES egm_test.cc LIBS testbed_protocol_egm)
 testbed_add_test(NAME protocol_rws_test SOURCES rws_test.cc LIBS testbed_protocol_rws)
+# The ur backend's URScript control program against the URScript manual's functions and
+# registers (its text, not a round trip through its parser).
+testbed_add_test(NAME protocol_urscript_test SOURCES urscript_test.cc
+                 LIBS testbed_protocol_urscript)

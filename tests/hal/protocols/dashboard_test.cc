@@ -35,6 +35,60 @@ TEST(DashboardModes, EveryNameRoundTrips) {
   EXPECT_EQ(robot_mode_from_string(""), std::nullopt);
 }
 
+// Every mode with its number and the word the Dashboard Server prints, written out from UR's
+// RTDE guide (robot_mode, safety_status) and the Dashboard Server articles, not from our
+// tables: each line is parsed, and each value printed, against them.
+TEST(DashboardModes, EveryModeAsTheManualsPrintIt) {
+  const std::pair<int, const char*> robot_modes[] = {
+      {-1, "NO_CONTROLLER"}, {0, "DISCONNECTED"}, {1, "CONFIRM_SAFETY"},
+      {2, "BOOTING"},        {3, "POWER_OFF"},    {4, "POWER_ON"},
+      {5, "IDLE"},           {6, "BACKDRIVE"},    {7, "RUNNING"}};
+  for (const auto& [number, word] : robot_modes) {
+    const std::string line = std::string("Robotmode: ") + word;
+    const auto parsed = parse_robotmode_reply(line);
+    ASSERT_TRUE(parsed.has_value()) << line;
+    EXPECT_EQ(static_cast<int>(*parsed), number) << line;
+    EXPECT_EQ(robotmode_reply(static_cast<RobotMode>(number)), line);
+  }
+  const std::pair<int, const char*> safety[] = {{1, "NORMAL"},
+                                                {2, "REDUCED"},
+                                                {3, "PROTECTIVE_STOP"},
+                                                {4, "RECOVERY"},
+                                                {5, "SAFEGUARD_STOP"},
+                                                {6, "SYSTEM_EMERGENCY_STOP"},
+                                                {7, "ROBOT_EMERGENCY_STOP"},
+                                                {8, "VIOLATION"},
+                                                {9, "FAULT"},
+                                                {10, "AUTOMATIC_MODE_SAFEGUARD_STOP"},
+                                                {11, "SYSTEM_THREE_POSITION_ENABLING_STOP"}};
+  for (const auto& [number, word] : safety) {
+    const std::string status_line = std::string("Safetystatus: ") + word;
+    const auto status = parse_safetystatus_reply(status_line);
+    ASSERT_TRUE(status.has_value()) << status_line;
+    EXPECT_EQ(static_cast<int>(*status), number) << status_line;
+    EXPECT_EQ(safetystatus_reply(static_cast<SafetyStatus>(number)), status_line);
+  }
+  // The older `safetymode` (CB3, e-Series before 5.4) has the first nine.
+  for (int i = 0; i < 9; ++i) {
+    const std::string line = std::string("Safetymode: ") + safety[i].second;
+    const auto mode = parse_safetymode_reply(line);
+    ASSERT_TRUE(mode.has_value()) << line;
+    EXPECT_EQ(static_cast<int>(*mode), safety[i].first) << line;
+  }
+  // `programState`: the state word, a space, the loaded program's file name.
+  const std::pair<ProgramState, const char*> program[] = {{ProgramState::STOPPED, "STOPPED"},
+                                                          {ProgramState::PLAYING, "PLAYING"},
+                                                          {ProgramState::PAUSED, "PAUSED"}};
+  for (const auto& [state, word] : program) {
+    const std::string line = std::string(word) + " /programs/draw.urp";
+    const auto parsed = parse_program_state_reply(line);
+    ASSERT_TRUE(parsed.has_value()) << line;
+    EXPECT_EQ(parsed->state, state) << line;
+    EXPECT_EQ(parsed->program_name, "/programs/draw.urp");
+    EXPECT_EQ(program_state_reply(state, "/programs/draw.urp"), line);
+  }
+}
+
 TEST(DashboardReplies, FormattersPrintTheManualsLines) {
   EXPECT_EQ(kWelcomeLine, "Connected: Universal Robots Dashboard Server");
   EXPECT_EQ(robotmode_reply(RobotMode::RUNNING), "Robotmode: RUNNING");

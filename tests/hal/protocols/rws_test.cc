@@ -149,6 +149,53 @@ TEST(RwsReplies, ParsesRws10JsonReplies) {
   EXPECT_EQ(parse_error_message("<html>no</html>"), "");
 }
 
+// Every state as an RWS 1.0 controller sends it, the bodies written out by hand from ABB's
+// Robot Web Services reference (GET /rw/panel/ctrlstate, /rw/panel/opmode, /rw/rapid/execution
+// with ?json=1), not from controller_state_reply.
+TEST(RwsReplies, EveryStateAsTheReferenceWritesIt) {
+  const auto ctrlstate_body = [](const std::string& word) {
+    return R"({"_links":{"base":{"href":"http://127.0.0.1/rw/panel/"}},"_embedded":{"_state":[)"
+           R"({"_type":"pnl-ctrlstate","_title":"ctrlstate","ctrlstate":")" +
+           word + R"("}]}})";
+  };
+  const std::pair<const char*, ControllerState> ctrl[] = {
+      {"init", ControllerState::init},
+      {"motoron", ControllerState::motoron},
+      {"motoroff", ControllerState::motoroff},
+      {"guardstop", ControllerState::guardstop},
+      {"emergencystop", ControllerState::emergencystop},
+      {"emergencystopreset", ControllerState::emergencystopreset},
+      {"sysfail", ControllerState::sysfail}};
+  for (const auto& [word, state] : ctrl) {
+    EXPECT_EQ(parse_controller_state(ctrlstate_body(word)), state) << word;
+    EXPECT_STREQ(to_string(state), word);
+    // What the virtual controller writes carries the same word in the same place.
+    const std::string field = std::string("\"ctrlstate\":\"") + word + "\"";
+    EXPECT_NE(controller_state_reply(state).find(field), std::string::npos) << word;
+  }
+  const std::pair<const char*, OperationMode> opmodes[] = {
+      {"INIT", OperationMode::init},
+      {"AUTO_CH", OperationMode::auto_change_request},
+      {"MANR", OperationMode::manual_reduced},
+      {"MANF", OperationMode::manual_full},
+      {"AUTO", OperationMode::automatic}};
+  for (const auto& [word, mode] : opmodes) {
+    const std::string body =
+        R"({"_links":{"base":{"href":"http://127.0.0.1/rw/panel/"}},"_embedded":{"_state":[)"
+        R"({"_type":"pnl-opmode","_title":"opmode","opmode":")" +
+        std::string(word) + R"("}]}})";
+    EXPECT_EQ(parse_operation_mode(body), mode) << word;
+  }
+  for (const auto& [word, state] : {std::pair{"running", ExecutionState::running},
+                                    std::pair{"stopped", ExecutionState::stopped}}) {
+    const std::string body =
+        R"({"_links":{"base":{"href":"http://127.0.0.1/rw/rapid/"}},"_embedded":{"_state":[)"
+        R"({"_type":"rap-execution","_title":"execution","ctrlexecstate":")" +
+        std::string(word) + R"(","cycle":"forever"}]}})";
+    EXPECT_EQ(parse_execution_state(body), state) << word;
+  }
+}
+
 TEST(RwsReplies, RefusesMalformedAndUnboundedReplies) {
   const auto refused = [](const std::string& body, const std::string& words) {
     try {
