@@ -1,5 +1,7 @@
 #include "console/console_server.h"
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 #include <httplib.h>
 #include <signal.h>
@@ -477,7 +479,14 @@ void ConsoleServer::stop() {
 const std::string& ConsoleServer::token() const { return impl_->token; }
 
 std::string ConsoleServer::url() const {
-  return fmt::format("http://{}:{}/?token={}", impl_->options.host, impl_->port, impl_->token);
+  // Bound on every address (--allow-remote --host 0.0.0.0): the machine's name, the address an
+  // operator elsewhere opens; 0.0.0.0 is not one.
+  std::string host = impl_->options.host;
+  if (host == "0.0.0.0" || host == "::" || host == "[::]") {
+    char name[256] = {};
+    if (::gethostname(name, sizeof name - 1) == 0 && name[0] != '\0') host = name;
+  }
+  return fmt::format("http://{}:{}/?token={}", host, impl_->port, impl_->token);
 }
 
 int run_console(ConsoleOptions options) {

@@ -2,6 +2,7 @@
 testbed_add_test(NAME app_test SOURCES run_test.cc bad_input_test.cc render_test.cc lines_test.cc
                  force_run_test.cc force_study_test.cc hil_test.cc draw_image_test.cc
                  fingerprint_program_test.cc physics_fidelity_test.cc io_error_test.cc
+                 report_command_test.cc
                  LIBS nlohmann_json::nlohmann_json opencv_imgproc testbed_media_io testbed_sim)
 target_compile_definitions(app_test PRIVATE TESTBED_BINARY="$<TARGET_FILE:testbed>")
 add_dependencies(app_test testbed)

@@ -1,7 +1,7 @@
 # The console's server over loopback (in-process server; runs are the testbed binary's children).
 pkg_check_modules(CONSOLE_TEST_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 testbed_add_test(NAME console_test SOURCES console_server_test.cc console_parts_test.cc console_drip_test.cc
-                 console_signal_test.cc
+                 console_signal_test.cc console_command_test.cc
                  LIBS testbed_console PkgConfig::CONSOLE_TEST_HTTPLIB nlohmann_json::nlohmann_json)
 target_compile_definitions(console_test PRIVATE TESTBED_BINARY="$<TARGET_FILE:testbed>")
 add_dependencies(console_test testbed)
