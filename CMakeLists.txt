@@ -60,8 +60,9 @@ set(TESTBED_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
 # files, so the Eigen, fmt, JSON and YAML headers are parsed once a batch instead of once a file
 # (testbed_app: 105 -> 46 CPU-seconds; the libraries were 60 % of a cold build). A file
 # whose file-local names clash with a neighbour's is kept out of the batches in its folder's
-# CMakeLists.txt (tests/ batches its test files the same way). The ASan and fuzz builds of
-# `make check`, and `make tidy`'s tree, compile file by file: every file still compiles on its own.
+# CMakeLists.txt (tests/ batches its test files the same way). The fuzz build compiles file by
+# file; `make check-standalone` checks that every file compiles on its own (and is `make tidy`'s
+# tree); the ASan build of `make check` asks for batches itself.
 if(TESTBED_SANITIZE OR TESTBED_FUZZ)
   set(testbed_unity_default OFF)  # also for a tree configured before this option existed
 else()

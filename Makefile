@@ -18,6 +18,7 @@ ABB_BENCH_SECONDS ?= 20
 export FUZZ_SECONDS
 
 .PHONY: all deps deps-test configure configure-test build demo force-study test test-unit check \
+	check-standalone \
 	test-asan fuzz format format-check tidy bench bench-build results clean
 
 all: build
@@ -69,23 +70,30 @@ test-unit: build
 
 # What CI adds: the same tests under AddressSanitizer + UndefinedBehaviorSanitizer, and a
 # bounded run of every fuzz target.
-check: test-asan fuzz bench-build
+check: test-asan check-standalone fuzz bench-build
 
 # The tests labelled `realtime` (end-to-end runs paced by the wall clock against virtual peers,
 # tests/CMakeLists.txt) run once, in `make test`, not again here.
 # A second build with the sanitizers: tests only (no benchmarks), -O1 to keep it quick, -g1
-# (function names and line tables: what a sanitizer report's stack trace needs), and file by file
-# (no unity batches), so that every file is also compiled on its own.
+# (function names and line tables: what a sanitizer report's stack trace needs), in unity
+# batches as the main build (a file-by-file sanitizer build was 18 of a CI run's 32 minutes);
+# that every file compiles on its own is check-standalone's job.
 $(ASAN_BUILD)/build.ninja: | deps-test
 	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS=-O1 \
 	  -DCMAKE_CXX_FLAGS_DEBUG=-g1 -DTESTBED_SANITIZE=ON -DTESTBED_BUILD_BENCH=OFF \
-	  -DTESTBED_UNITY_BUILD=OFF
+	  -DTESTBED_UNITY_BUILD=ON
 
 test-asan: deps-test $(ASAN_BUILD)/build.ninja
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan.supp UBSAN_OPTIONS=print_stacktrace=1 \
 	  TESTBED_MODEL_CACHE=$(CURDIR)/$(ASAN_BUILD)/model_cache \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) -LE realtime
+
+# Every file compiles on its own (g++ -fsyntax-only with its own command, from build-files/, a
+# tree configured file by file): the files changed within 6 h of the newest commit and those that
+# include them (STANDALONE_ALL=1: every file).
+check-standalone: deps-test
+	bash tools/check-standalone.sh build-files $(JOBS)
 
 fuzz: deps-test
 	bash tools/run-fuzzers.sh
@@ -98,9 +106,9 @@ format-check: deps-test
 
 # clang-tidy (.clang-tidy: bugprone, performance) over our sources, from the ASan tree's compile
 # commands: it is built file by file, where build/ lists unity batches (TESTBED_UNITY_BUILD).
-tidy: deps-test $(ASAN_BUILD)/build.ninja
-	cmake --build $(ASAN_BUILD) -j $(JOBS)
-	run-clang-tidy -p $(ASAN_BUILD) -quiet \
+tidy: deps-test
+	STANDALONE_ALL=1 bash tools/check-standalone.sh build-files $(JOBS)
+	run-clang-tidy -p build-files -quiet \
 	  '$(CURDIR)/(app|controllers|hal|kinematics|outputs|render|scenario|sim|sysid|tasks)/.*\.cc$$'
 
 # Each program prints its figures and ratios; all of them also land in
