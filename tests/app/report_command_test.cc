@@ -58,8 +58,15 @@ TEST(ReportCommand, RewritesTheReportAndPlotsOfARunFolderFromItsFiles) {
 
   const RunResult report = run_testbed("report " + dir.string());
   ASSERT_EQ(report.exit_code, 0) << report.output;
-  // It prints the page's path, alone on its line.
-  EXPECT_EQ(report.output, (dir / "report.html").string() + "\n");
+  // It prints the page's path, alone on its last line (a sanitizer build's LeakSanitizer may
+  // print its suppression counts to stderr before it).
+  const std::string path_line = (dir / "report.html").string() + "\n";
+  ASSERT_GE(report.output.size(), path_line.size()) << report.output;
+  EXPECT_EQ(report.output.substr(report.output.size() - path_line.size()), path_line)
+      << report.output;
+  EXPECT_TRUE(report.output.size() == path_line.size() ||
+              report.output[report.output.size() - path_line.size() - 1] == '\n')
+      << report.output;
   ASSERT_TRUE(fs::exists(dir / "report.html"));
   const std::string html = read_file(dir / "report.html");
   const json metrics = read_json(dir / "metrics.json");
