@@ -18,8 +18,6 @@
 #include "sweep/run_record.h"
 #include "tests/sweep/sweep_test_helpers.h"
 
-extern char** environ;
-
 namespace testbed::sweep_test {
 namespace {
 
@@ -30,24 +28,6 @@ struct Exit {
   int code = -1;
   std::string output;
 };
-
-// Starts the testbed binary with `args`, stdout and stderr into `log`.
-pid_t start_testbed(const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<std::string> all{TESTBED_BINARY};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid = -1;
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
 
 // Waits at most `timeout` for `pid`; kills it (and fails the test) past that.
 int wait_for(pid_t pid, std::chrono::seconds timeout) {

@@ -18,32 +18,12 @@
 #include "tests/child_process/process_watch.h"
 #include "tests/sweep/sweep_test_helpers.h"
 
-extern char** environ;
-
 namespace testbed::sweep_test {
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using std::chrono::seconds;
-
-// `testbed args...` with stdout and stderr into `log`.
-pid_t launch_testbed(const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<std::string> all{TESTBED_BINARY};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid = -1;
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
 
 using process_watch::exit_of;
 
@@ -68,7 +48,7 @@ TEST(SweepChildren, RunsEndWhenTheSweepIsKilled) {
   const fs::path dir = fresh_dir("killed");
   const fs::path file = write_hold_sweep(dir, 120.0, 2);
   const pid_t sweep =
-      launch_testbed({"sweep", "run", file.string(), "--jobs", "2"}, dir / "sweep_output.txt");
+      start_testbed({"sweep", "run", file.string(), "--jobs", "2"}, dir / "sweep_output.txt");
   ASSERT_GT(sweep, 0);
   const std::vector<pid_t> runs = process_watch::wait_for_children(sweep, 2, seconds(60));
   ASSERT_EQ(runs.size(), 2u) << read_text(dir / "sweep_output.txt");
@@ -103,7 +83,7 @@ TEST(SweepChildren, ARerunWaitsForARunFolderThatALiveProcessHolds) {
   ASSERT_TRUE(lock);
   lock->record_holder(getpid());
   const fs::path output = dir / "sweep_output.txt";
-  const pid_t sweep = launch_testbed({"sweep", "run", file.string(), "--jobs", "2"}, output);
+  const pid_t sweep = start_testbed({"sweep", "run", file.string(), "--jobs", "2"}, output);
   ASSERT_GT(sweep, 0);
   // The sweep says the folder is held as soon as it comes to run 1 (at its start, with two
   // jobs); the lock is let go right after, well inside the sweep's 30 s wait for a held
