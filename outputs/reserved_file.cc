@@ -42,6 +42,9 @@ std::string write_file_atomically(const std::filesystem::path& file, const std::
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (fd < 0) return fmt::format("{}: write failed: {}", file.string(), std::strerror(errno));
   std::string error = write_all_at(fd, text, 0);
+  // The data on the disk before the rename: after a power cut the file is the old text or the
+  // new one, never a new name with no blocks behind it.
+  if (error.empty() && ::fdatasync(fd) != 0) error = std::strerror(errno);
   if (::close(fd) != 0 && error.empty()) error = std::strerror(errno);
   if (error.empty() && ::rename(temporary.c_str(), file.c_str()) != 0) error = std::strerror(errno);
   if (error.empty()) return {};
