@@ -17,15 +17,17 @@ int backends_command() {
   for (const auto& b : testbed::hal::backends::registry()) {
     fmt::print("\n{}\n  {}\n", b.name, b.summary);
     std::string devices;
-    if (b.provides_arm) devices += "arm";
-    if (b.provides_force_sensors) devices += devices.empty() ? "force sensors" : ", force sensors";
+    if (b.provides_arm()) devices += "arm";
+    if (b.provides_force_sensors()) devices += devices.empty() ? "force sensors" : ", force sensors";
     fmt::print("  devices: {}\n", devices);
-    if (!b.section_yaml) {
-      fmt::print("  section: none (configured by world: and physics:)\n");
+    const std::string section = b.section_yaml();
+    if (section.empty()) {
+      fmt::print("  section: none{}\n",
+                 b.simulated_world ? " (configured by world: and physics:)" : "");
       continue;
     }
     fmt::print("  section devices.<device>.{}: (defaults)\n", b.name);
-    std::istringstream lines(b.section_yaml());
+    std::istringstream lines(section);
     for (std::string line; std::getline(lines, line);) {
       if (!line.empty()) fmt::print("    {}\n", line);
     }

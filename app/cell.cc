@@ -81,7 +81,7 @@ Cell make_cell(const scenario::LoadedScenario& loaded) {
   spec.arm_joints = cell.robot.joint_names;
   spec.tool_force_body = s.cell == "irb120_fingerprint" ? "probe_tip" : "pen";
   spec.timestep_s = s.physics.timestep_s;
-  spec.control_period_s = 1.0 / s.control.rate_hz;
+  spec.control_period_s = s.control.period_s();
   if (s.cell == "irb120_fingerprint") {
     spec.plate_load_cell_joint = "plate_load_cell";
     spec.wrist_force_sensor = "wrist_force";

@@ -122,7 +122,7 @@ void check_force_task(const PreparedRun& run) {
     throw ScenarioError(src.where("task.force.reference"), "task.force.reference", e.what());
   }
   try {
-    tasks::make_force_controller(s.force_controller, 1.0 / s.control.rate_hz);
+    tasks::make_force_controller(s.force_controller, s.control.period_s());
     if (f.plant == "linear_model") tasks::make_force_model(s.force_controller.plant, 1.0);
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(src.where("force_controller"), "force_controller", e.what());
@@ -188,7 +188,7 @@ std::vector<BeliefDifference> compare_tool_with_world(const PreparedRun& run,
 // nothing, so giving one is an error rather than a key that silently does nothing.
 void check_sim_only_keys(const PreparedRun& run) {
   const auto& s = run.scenario();
-  if (s.devices.arm.backend == "sim") return;
+  if (hal::backends::backend_of(s.devices.arm).simulated_world) return;
   for (const char* section : {"world", "physics"}) {
     if (const auto key = run.loaded.sources.given_key_under(section)) {
       throw ScenarioError(run.loaded.sources.where(*key), *key,
@@ -240,15 +240,15 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
   // Without renders the sim compiles the model for physics alone (the same physics, fewer
   // geoms to move each step). An arm off the sim loads the whole model for its keyframe.
   const bool renders = render && s.outputs.render.enabled;
-  run.cell.sim_spec.model_use = renders || s.devices.arm.backend != "sim"
-                                    ? sim::ModelUse::kFull
-                                    : sim::ModelUse::kPhysicsOnly;
+  const bool simulated_arm = hal::backends::backend_of(s.devices.arm).simulated_world;
+  run.cell.sim_spec.model_use =
+      renders || !simulated_arm ? sim::ModelUse::kFull : sim::ModelUse::kPhysicsOnly;
 
   hal::backends::CellContext context;
   context.cell = s.cell;
   context.arm_info = {run.cell.robot.joint_names, run.cell.robot.q_min_rad,
                       run.cell.robot.q_max_rad, run.cell.robot.max_joint_speed_rad_s};
-  context.control_period_s = 1.0 / s.control.rate_hz;
+  context.control_period_s = s.control.period_s();
   context.watchdog_s = s.control.watchdog_limit_s();
   context.flange_pose = [chain = run.cell.robot.chain](const Eigen::VectorXd& q) {
     return chain.flange_pose(q);
@@ -271,7 +271,7 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
   std::unique_ptr<sim::World> model_only;
   hal::backends::AssembledRig assembled;
   try {
-    if (s.devices.arm.backend == "sim") {
+    if (simulated_arm) {
       assembled = hal::backends::assemble_rig(s.devices, context);
       run.sim = assembled.sim;
     } else {

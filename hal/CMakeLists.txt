@@ -16,8 +16,13 @@ add_library(testbed_hal_sim STATIC sim/sim_backend.cc sim/sim_devices.cc sim/sim
                                     sim/sim_fingerprint_sensor.cc)
 target_link_libraries(testbed_hal_sim PUBLIC testbed_hal testbed_sim testbed_sensing PRIVATE fmt::fmt testbed_warnings)
 
-# The backend registry: scenario device names -> backends, one rig from devices of several.
-add_library(testbed_hal_backends STATIC backends/backend_registry.cc)
+# The backend registry: one row per backend (checks a device's section, builds the device),
+# one rig from devices of several. Each backend's section type is header-only in its folder
+# (hal/<backend>/<backend>_config.h), so testbed_scenario includes them without linking a backend.
+add_library(testbed_hal_backends STATIC backends/backend_registry.cc backends/rig_assembly.cc
+                                        backends/sim_row.cc backends/mock_rows.cc
+                                        backends/ur_row.cc backends/abb_row.cc
+                                        backends/command_row.cc backends/serial_row.cc)
 target_link_libraries(testbed_hal_backends PUBLIC testbed_hal testbed_hal_sim testbed_hal_mock testbed_hal_ur
                                                   testbed_hal_abb
                                                   testbed_scenario PRIVATE fmt::fmt testbed_warnings)

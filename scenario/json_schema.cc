@@ -69,6 +69,24 @@ class JsonSchemaWriter {
     }
   }
 
+  // The name (its choices) and every alternative's section, each optional; a section of
+  // another alternative than the name's is invalid (dependentSchemas: the section requires the
+  // name to be its own).
+  template <class Variant>
+  void choice(const char* key, std::string& name, Variant&) {
+    using C = Choices<Variant>;
+    field(key, name, checks::one_of(C::names()));
+    C::for_each([&]<class S>(std::type_identity<S>) {
+      if (!has_section<S>()) return;
+      S section;
+      JsonSchemaWriter child(object_["properties"][S::kName]);
+      section.visit(child);
+      object_["dependentSchemas"][S::kName] = {
+          {"required", json::array({key})},
+          {"properties", {{key, {{"const", S::kName}}}}}};
+    });
+  }
+
  private:
   // A section; with a shorthand (`move_to: jig`) also its shorthand field's value alone, and
   // for an optional section (a program step) also no value (`approach:`).

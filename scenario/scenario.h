@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "scenario/checks.h"
+#include "scenario/devices_config.h"
 #include "scenario/fingerprint_program.h"
 
 namespace testbed::scenario {
@@ -28,6 +29,9 @@ struct ControlConfig {
   // "The watchdog's default"): three periods (24 ms at 125 Hz) failed real runs at random.
   double watchdog_s = 0.1;
   int watchdog_periods = 0;  // > 0: the limit is this many control periods instead of watchdog_s
+  // The loop's period: what the backends, the sim and the controllers are given (each derives
+  // what its protocol needs from it).
+  double period_s() const { return 1.0 / rate_hz; }
   double watchdog_limit_s() const {
     return watchdog_periods > 0 ? watchdog_periods / rate_hz : watchdog_s;
   }
@@ -36,185 +40,6 @@ struct ControlConfig {
     v.field("rate_hz", rate_hz, checks::in_range(1.0, 2000.0));
     v.field("watchdog_s", watchdog_s, checks::in_range(0.001, 10.0));
     v.field("watchdog_periods", watchdog_periods, checks::int_in_range(0, 1000));
-  }
-};
-
-// Backend `mock`: the device steps on demand with the loop (no physics; a sensor reads force_N).
-struct MockBackendConfig {
-  std::vector<double> force_N = {0.0, 0.0, 0.0};  // what a mock force sensor reads
-  template <class V>
-  void visit(V& v) {
-    v.field("force_N", force_N, checks::size_is(3));
-  }
-};
-
-// Backend `mock_rt`: the device streams on its own thread at its own rate, as a networked
-// controller or sensor does, and paces the loop in real time (the arm); faults on purpose.
-struct MockRtBackendConfig {
-  double rate_hz = 0.0;  // 0: the control rate
-  std::vector<double> force_N = {0.0, 0.0, 0.0};
-  int drop_every_n = 0;         // every n-th packet is never sent (0: none)
-  int delay_every_n = 0;        // every n-th packet is late (0: none) ...
-  double delay_s = 0.0;         // ... by this much
-  double silent_after_s = 0.0;  // the device goes quiet after this time (0: never)
-  template <class V>
-  void visit(V& v) {
-    v.field("rate_hz", rate_hz, checks::in_range(0.0, 10000.0));
-    v.field("force_N", force_N, checks::size_is(3));
-    v.field("drop_every_n", drop_every_n, checks::at_least(0));
-    v.field("delay_every_n", delay_every_n, checks::at_least(0));
-    v.field("delay_s", delay_s, checks::in_range(0.0, 10.0));
-    v.field("silent_after_s", silent_after_s, checks::in_range(0.0, 86400.0));
-  }
-};
-
-// Backend `ur`: a Universal Robots controller (CB3 or e-Series) over RTDE, the dashboard and the
-// script port; or `testbed virtual ur`. The arm's section; `devices.tool_force.backend: ur`
-// reads the same controller's TCP force.
-struct UrBackendConfig {
-  std::string host;  // the robot's address (empty: not set; required)
-  int rtde_port = 30004;
-  int dashboard_port = 29999;
-  int script_port = 30002;  // secondary interface: where the control program is sent
-  double servoj_lookahead_s = 0.1;
-  double servoj_gain = 300.0;
-  // The control program on the robot stops the arm when the PC is silent this long.
-  double robot_watchdog_s = 0.1;
-  double connect_timeout_s = 2.0;
-  // Power on and release the brakes from the dashboard when the arm is not RUNNING (else the
-  // run stops before motion and says so).
-  bool power_on = false;
-  template <class V>
-  void visit(V& v) {
-    v.field("host", host);
-    v.field("rtde_port", rtde_port, checks::int_in_range(1, 65535));
-    v.field("dashboard_port", dashboard_port, checks::int_in_range(1, 65535));
-    v.field("script_port", script_port, checks::int_in_range(1, 65535));
-    v.field("servoj_lookahead_s", servoj_lookahead_s, checks::in_range(0.03, 0.2));
-    v.field("servoj_gain", servoj_gain, checks::in_range(100.0, 2000.0));
-    v.field("robot_watchdog_s", robot_watchdog_s, checks::in_range(0.004, 10.0));
-    v.field("connect_timeout_s", connect_timeout_s, checks::in_range(0.05, 60.0));
-    v.field("power_on", power_on);
-  }
-};
-
-// Backend `abb`: an ABB IRC5 (RobotWare 6) with an IRB120 over Robot Web Services 1.0 and EGM
-// in joint mode, running the project's RAPID module (hal/abb/rapid/TestbedEGM.mod); or `testbed
-// virtual abb`. The arm's section; `devices.tool_force.backend: abb` (or wrist) reads the robot's
-// force sensor through EGM's measuredForce (needs the Force Control option).
-struct AbbBackendConfig {
-  std::string host;     // the controller's address (empty: not set; required)
-  int rws_port = 80;    // Robot Web Services (HTTP)
-  int egm_port = 6510;  // this PC's UDP port: the UdpUc device's remote port on the controller
-  std::string user = "Default User";
-  std::string password = "robotics";
-  std::string rapid_task = "T_ROB1";
-  std::string rapid_module = "TestbedEGM";
-  double connect_timeout_s = 5.0;  // each RWS call, and the first EgmRobot after RAPID starts
-  double egm_watchdog_s = 0.5;     // no EgmRobot this long while running: stop (exit 4)
-  // The robot's side (EGMSetupUC \CommTimeout): no EgmSensor this long and RAPID stops.
-  double comm_timeout_s = 1.0;
-  template <class V>
-  void visit(V& v) {
-    v.field("host", host);
-    v.field("rws_port", rws_port, checks::int_in_range(1, 65535));
-    v.field("egm_port", egm_port, checks::int_in_range(1, 65535));
-    v.field("user", user);
-    v.field("password", password);
-    v.field("rapid_task", rapid_task);
-    v.field("rapid_module", rapid_module);
-    v.field("connect_timeout_s", connect_timeout_s, checks::in_range(0.05, 60.0));
-    v.field("egm_watchdog_s", egm_watchdog_s, checks::in_range(0.004, 60.0));
-    v.field("comm_timeout_s", comm_timeout_s, checks::in_range(0.01, 60.0));
-  }
-};
-
-// Backend `command` (fingerprint sensors): a vendor capture tool run as an external program,
-// `program args... --sensor <id> --out <file.png|pgm>`, which exits 0 once it wrote the image.
-struct CommandBackendConfig {
-  std::string program;  // absolute, or found on PATH
-  std::vector<std::string> args;
-  double timeout_s = 10.0;
-  template <class V>
-  void visit(V& v) {
-    v.field("program", program);
-    v.field("args", args);
-    v.field("timeout_s", timeout_s, checks::in_range(0.01, 3600.0));
-  }
-};
-
-// Backend `serial` (force sensors): a sensor on a serial port (or `testbed virtual sensor`'s
-// pty). arduino: seed 2's strain-gauge Arduino, polled with 't', one axis (the frame's z);
-// optoforce: an OptoForce/OnRobot OMD 3-axis DAQ streaming binary frames.
-struct SerialBackendConfig {
-  std::string port;                  // /dev/ttyACM0, /dev/ttyUSB0, /dev/pts/7 (required)
-  std::string protocol = "arduino";  // arduino | optoforce
-  int baud = 0;                      // 0: the protocol's (arduino 115200, optoforce 1000000)
-  double request_rate_hz = 100.0;    // arduino: 't' requests per second
-  double rate_hz = 1000.0;           // optoforce: the DAQ's rate (1000, 333, 100, 30 or 10 Hz)
-  double filter_hz = 150.0;          // optoforce: the DAQ's low-pass (0 none, 500, 150, 50, 15,
-                                     // 5, 1.5 Hz)
-  bool zero = true;                  // optoforce: tare the DAQ when the run starts
-  // optoforce: counts per newton per axis, from the sensor's calibration sheet (required).
-  std::vector<double> sensitivity_counts_per_N;
-  double axis_sign = 1.0;  // +1 or -1: the sensor's z as mounted against the device frame's z
-  double timeout_s = 0.5;  // no good frame for this long (or none at start) is a device fault
-  int max_bad_frames_in_row = 10;  // that many bad frames in a row is a device fault
-  template <class V>
-  void visit(V& v) {
-    v.field("port", port);
-    v.field("protocol", protocol, checks::one_of({"arduino", "optoforce"}));
-    v.field("baud", baud, checks::int_in_range(0, 4000000));
-    v.field("request_rate_hz", request_rate_hz, checks::in_range(0.1, 2000.0));
-    v.field("rate_hz", rate_hz, checks::in_range(10.0, 1000.0));
-    v.field("filter_hz", filter_hz, checks::in_range(0.0, 500.0));
-    v.field("zero", zero);
-    v.field("sensitivity_counts_per_N", sensitivity_counts_per_N);
-    v.field("axis_sign", axis_sign, checks::in_range(-1.0, 1.0));
-    v.field("timeout_s", timeout_s, checks::in_range(0.01, 60.0));
-    v.field("max_bad_frames_in_row", max_bad_frames_in_row, checks::int_in_range(1, 100000));
-  }
-};
-
-// One device of the rig and the backend that serves it. Each backend has its own section
-// (devices.<name>.<backend>: ...), read only when that backend is chosen; the names are those of
-// hal/backends (`testbed backends` lists them with their keys).
-struct DeviceConfig {
-  std::string backend = "sim";
-  MockBackendConfig mock;
-  MockRtBackendConfig mock_rt;
-  UrBackendConfig ur;
-  AbbBackendConfig abb;
-  CommandBackendConfig command;
-  SerialBackendConfig serial;
-  template <class V>
-  void visit(V& v) {
-    v.field("backend", backend,
-            checks::one_of({"sim", "mock", "mock_rt", "ur", "abb", "command", "serial"}));
-    v.field("mock", mock);
-    v.field("mock_rt", mock_rt);
-    v.field("ur", ur);
-    v.field("abb", abb);
-    v.field("command", command);
-    v.field("serial", serial);
-  }
-};
-
-// Devices may use different backends: a real arm with the sim's sensors is refused (the sim's
-// sensors measure the sim's arm), a sim arm with a real sensor is hardware in the loop.
-struct DevicesConfig {
-  DeviceConfig arm;
-  DeviceConfig tool_force;   // pen (UR5 cell) or probe (IRB120 cell) contact force
-  DeviceConfig plate;        // IRB120 cell: the load cell under the sensor plate
-  DeviceConfig wrist;        // IRB120 cell: the sensor between flange and probe
-  DeviceConfig fingerprint;  // IRB120 cell: the fingerprint sensors under test (sim | command)
-  template <class V>
-  void visit(V& v) {
-    v.field("arm", arm);
-    v.field("tool_force", tool_force);
-    v.field("plate", plate);
-    v.field("wrist", wrist);
-    v.field("fingerprint", fingerprint);
   }
 };
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "scenario/checks.h"
+#include "scenario/choice.h"
 #include "scenario/scenario_error.h"
 
 namespace testbed::scenario {
@@ -87,6 +88,13 @@ struct KeyLister {
   void field(const char* key, T&, checks::Check<T> = {}) {
     keys.emplace_back(key);
   }
+  template <class Variant>
+  void choice(const char* key, std::string&, Variant&) {
+    keys.emplace_back(key);
+    Choices<Variant>::for_each([&]<class S>(std::type_identity<S>) {
+      if (has_section<S>()) keys.emplace_back(S::kName);
+    });
+  }
 };
 
 class YamlReader {
@@ -95,6 +103,10 @@ class YamlReader {
 
   template <class T>
   void field(const char* key, T& value, checks::Check<T> check = {});
+  // The name at `key` (read first, wherever it is in the map), then the chosen alternative's
+  // section; a section of another alternative is an error naming both keys.
+  template <class Variant>
+  void choice(const char* key, std::string& name, Variant& sections);
 
   // Throws for the first key of the map that no field() asked for.
   void finish() const;
@@ -205,6 +217,37 @@ void YamlReader::field(const char* key, T& value, checks::Check<T> check) {
       if (!problem.empty()) fail(key_path, node, problem);
     }
   }
+}
+
+template <class Variant>
+void YamlReader::choice(const char* key, std::string& name, Variant& sections) {
+  using C = Choices<Variant>;
+  field(key, name, checks::one_of(C::names()));
+  C::select(sections, name);
+  const std::string name_path = child_path(key);
+  C::for_each([&]<class S>(std::type_identity<S>) {
+    if (!has_section<S>()) return;
+    asked_.insert(S::kName);
+    const YAML::Node& const_map = map_;
+    const YAML::Node node = const_map[S::kName];
+    if (!node.IsDefined()) return;
+    const std::string path = child_path(S::kName);
+    if (name != S::kName) {
+      const YAML::Node& given = const_map[key];
+      // A section made by --set (a.b.ur.host=...) has no place in the file: name the override.
+      const auto inside = sources_.given_key_under(path);
+      const std::string where = node.Mark().is_null() && inside ? sources_.where(*inside)
+                                                                : sources_.where(path, node.Mark());
+      throw ScenarioError(where, path,
+           fmt::format("a section for {} '{}', but {} is '{}' ({}): remove the section, or set "
+                       "{}: {}",
+                       key, S::kName, name_path, name,
+                       given.IsDefined() ? sources_.where(name_path, given.Mark()) : "the default",
+                       name_path, S::kName));
+    }
+    sources_.remember(path, node.Mark());
+    read_section(path, node, std::get<S>(sections));
+  });
 }
 
 }  // namespace testbed::scenario

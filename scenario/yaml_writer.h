@@ -12,6 +12,8 @@
 
 #include <cstdint>
 #include <string>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "scenario/checks.h"
@@ -38,6 +40,20 @@ class YamlWriter {
       begin_key(key);
       write_value(value);
     }
+  }
+
+  // The name, then the chosen alternative's section (none for one without keys).
+  template <class Variant>
+  void choice(const char* key, std::string& name, Variant& sections) {
+    field(key, name);
+    std::visit(
+        [&](auto& section) {
+          using S = std::decay_t<decltype(section)>;
+          if (!has_section<S>()) return;
+          begin_key(S::kName);
+          write_map(section);
+        },
+        sections);
   }
 
   // A top level with nothing in it reads "{}", as the emitter writes it.

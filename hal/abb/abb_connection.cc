@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 
+#include "hal/abb/egm_sample_period.h"
 #include "hal/protocols/egm/testbed_rapid.h"
 
 namespace testbed::hal::abb {
@@ -66,14 +67,11 @@ void AbbConnection::set_fault(std::string message) {
 Result AbbConnection::open() {
   if (open_) return Result::ok();
   try {
-    const double ms_per_sample = 1000.0 / options_.control_rate_hz;
-    const long sample_ms = std::lround(ms_per_sample);
-    if (std::abs(ms_per_sample - static_cast<double>(sample_ms)) > 1e-6 ||
-        sample_ms % egm::kMotionCycleMs != 0 || sample_ms <= 0) {
+    if (!egm_sample_ms(options_.control_period_s)) {
       throw AbbError(fmt::format(
           "control.rate_hz {} Hz is not an EGM sample rate (1000 / rate ms must be a multiple "
           "of {} ms: 250, 125, 83.33, 62.5, 50 Hz ...)",
-          options_.control_rate_hz, egm::kMotionCycleMs));
+          1.0 / options_.control_period_s, egm::kMotionCycleMs));
     }
     try {
       robot_address_ = net::resolve_udp(options_.host, options_.egm_port);
@@ -142,7 +140,7 @@ void AbbConnection::check_ready() {
     rws_->call(rws::set_rapid_variable(options_.rapid_task, options_.rapid_module, variable, value),
                204);
   };
-  set(egm::kSampleRateVariable, fmt::format("{}", std::lround(1000.0 / options_.control_rate_hz)));
+  set(egm::kSampleRateVariable, fmt::format("{}", egm_sample_ms(options_.control_period_s).value_or(0)));
   set(egm::kCommTimeoutVariable, fmt::format("{}", options_.comm_timeout_s));
 }
 

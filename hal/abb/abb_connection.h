@@ -26,6 +26,7 @@
 #include <string>
 #include <thread>
 
+#include "hal/abb/abb_config.h"
 #include "hal/abb/rws_client.h"
 #include "hal/latest_value.h"
 #include "hal/net/udp.h"
@@ -35,18 +36,10 @@
 
 namespace testbed::hal::abb {
 
-struct AbbOptions {
-  std::string host;  // the controller (RWS, and where EgmRobot comes from)
-  std::uint16_t rws_port = 80;
-  std::uint16_t egm_port = 6510;  // this PC's UDP port (the UdpUc device's remote port)
-  std::string user = "Default User";
-  std::string password = "robotics";
-  std::string rapid_task = "T_ROB1";
-  std::string rapid_module = "TestbedEGM";
-  double control_rate_hz = 250.0;  // EGM's sample rate: 1000 / rate ms, a multiple of 4
-  double connect_timeout_s = 5.0;
-  double egm_watchdog_s = 0.5;  // no EgmRobot this long while running: a fault
-  double comm_timeout_s = 1.0;  // the robot's own: no EgmSensor this long, it stops
+// The connection's options: the scenario's section (devices.arm.abb), the loop's period (EGM's
+// sample period, hal/abb/egm_sample_period.h) and the arm's kinematics.
+struct AbbOptions : AbbConfig {
+  double control_period_s = 0.004;
   // Flange pose from the joints, when the robot sends no Cartesian feedback.
   std::function<Eigen::Isometry3d(const Eigen::VectorXd&)> flange_pose;
 };

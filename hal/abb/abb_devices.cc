@@ -52,7 +52,7 @@ Result AbbArm::read(ArmState& out) {
 Result AbbArm::write(const ArmCommand& command) {
   if (Result r = refuse_unless_active("write"); !r) return r;
   if (Result r = fault_if_any(); !r) return r;
-  const double period = 1.0 / connection_->options().control_rate_hz;
+  const double period = connection_->options().control_period_s;
   if (Result r = check_command(command, previous_target_rad_, period); !r) return enter_fault(r);
   previous_target_rad_ = command.q_rad;
   const Eigen::VectorXd qd =

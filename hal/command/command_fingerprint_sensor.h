@@ -10,15 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "hal/command/command_config.h"
 #include "hal/fingerprint_sensor.h"
 
 namespace testbed::hal::command {
 
-struct CommandFingerprintConfig {
-  std::string program;
-  std::vector<std::string> args;
+// The sensor's configuration: its scenario section, and what the bench adds.
+struct CommandFingerprintConfig : CommandConfig {
   std::vector<std::string> sensor_ids;
-  double timeout_s = 10.0;
   std::string work_dir = "/tmp";  // where the tool writes its images
 };
 

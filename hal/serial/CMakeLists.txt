@@ -4,6 +4,3 @@ target_link_libraries(testbed_hal_serial PUBLIC testbed_hal testbed_net testbed_
                                                 testbed_protocol_optoforce
                                          PRIVATE fmt::fmt testbed_warnings)
 target_link_libraries(testbed_hal_backends PUBLIC testbed_hal_serial)
-# The registry's reading of `devices.<device>.serial` (it belongs to the registry, which sits
-# above this backend; listed here so the registry's own target line stays as it is).
-target_sources(testbed_hal_backends PRIVATE ${PROJECT_SOURCE_DIR}/hal/backends/serial_section.cc)

@@ -25,16 +25,42 @@ Milliseconds ms(double s) { return Milliseconds(static_cast<long>(std::max(0.0, 
 
 }  // namespace
 
+SerialProtocol protocol_of(const SerialConfig& c) {
+  return c.protocol == "optoforce" ? SerialProtocol::optoforce : SerialProtocol::arduino;
+}
+
+int baud_of(const SerialConfig& c) {
+  if (c.baud > 0) return c.baud;
+  return protocol_of(c) == SerialProtocol::optoforce ? optoforce::kDefaultBaud
+                                                      : arduino::kDefaultBaud;
+}
+
+std::optional<optoforce::Config> daq_config_of(const SerialConfig& c) {
+  const auto speed = optoforce::speed_for_rate_hz(c.rate_hz);
+  const auto filter = optoforce::filter_for_cutoff_hz(c.filter_hz);
+  if (!speed || !filter) return std::nullopt;
+  return optoforce::Config{*speed, *filter, c.zero};
+}
+
 SerialForceSensor::SerialForceSensor(std::string name, SerialSensorOptions options)
-    : ForceSensor(std::move(name)), options_(std::move(options)) {
+    : ForceSensor(std::move(name)),
+      options_(std::move(options)),
+      protocol_(protocol_of(options_)),
+      baud_(baud_of(options_)) {
+  if (protocol_ == SerialProtocol::optoforce) {
+    daq_ = daq_config_of(options_).value_or(
+        optoforce::Config{optoforce::Speed::hz1000, optoforce::Filter::none, options_.zero});
+    const auto& s = options_.sensitivity_counts_per_N;
+    if (s.size() == 3) sensitivity_counts_per_N_ = {s[0], s[1], s[2]};
+  }
   info_.frame = options_.frame;
-  info_.axes = options_.protocol == SerialProtocol::arduino ? 1 : 3;
+  info_.axes = protocol_ == SerialProtocol::arduino ? 1 : 3;
   // How old a reading is: arduino, half a request period on average (the line answers the last
   // request; the sketch's moving average adds its own group delay, which depends on its loop
   // rate and is not known here); optoforce, one DAQ frame.
-  info_.latency_s = options_.protocol == SerialProtocol::arduino
+  info_.latency_s = protocol_ == SerialProtocol::arduino
                         ? 0.5 / options_.request_rate_hz
-                        : 1.0 / std::max(1.0, protocols::optoforce::rate_hz(options_.daq.speed));
+                        : 1.0 / std::max(1.0, protocols::optoforce::rate_hz(daq_.speed));
 }
 
 SerialForceSensor::~SerialForceSensor() { stop_thread(); }
@@ -45,7 +71,7 @@ std::string SerialForceSensor::where() const {
 
 Result SerialForceSensor::on_configure() {
   try {
-    port_ = net::SerialPort::open(options_.port, options_.baud);
+    port_ = net::SerialPort::open(options_.port, baud_);
   } catch (const net::SerialError& e) {
     return Result::error(ErrorKind::connection, fmt::format("{}: {}", where(), e.what()));
   }
@@ -57,7 +83,7 @@ Result SerialForceSensor::on_configure() {
   started_ = SteadyClock::now();
   last_good_ = started_;
   thread_ = std::thread([this] {
-    if (options_.protocol == SerialProtocol::arduino) {
+    if (protocol_ == SerialProtocol::arduino) {
       run_arduino();
     } else {
       run_optoforce();
@@ -74,10 +100,10 @@ Result SerialForceSensor::on_configure() {
   port_.close();
   if (cause.empty() || cause.find("no good frame") != std::string::npos) {
     cause = bytes_received_ == 0
-                ? fmt::format("no answer at {} baud (nothing received in {:g} s)", options_.baud,
+                ? fmt::format("no answer at {} baud (nothing received in {:g} s)", baud_,
                               options_.timeout_s)
                 : fmt::format("no answer at {} baud (no good frame in {:g} s: {} bad)",
-                              options_.baud, options_.timeout_s, bad_frames_.load());
+                              baud_, options_.timeout_s, bad_frames_.load());
     cause = fmt::format("{}: {}", where(), cause);
   }
   return Result::error(ErrorKind::connection, cause);
@@ -188,12 +214,12 @@ void SerialForceSensor::run_arduino() {
 }
 
 void SerialForceSensor::run_optoforce() {
-  const optoforce::Bytes config = optoforce::encode_config(options_.daq);
+  const optoforce::Bytes config = optoforce::encode_config(daq_);
   if (port_.write_all(config.data(), config.size(), Milliseconds(200)) != IoStatus::ok) {
     return set_fault("the configuration frame could not be sent");
   }
   optoforce::FrameScanner frames(optoforce::kDataHeader, optoforce::kDataFrameBytes);
-  const Eigen::Vector3d sensitivity = options_.sensitivity_counts_per_N;
+  const Eigen::Vector3d sensitivity = sensitivity_counts_per_N_;
   std::uint8_t buf[256];
   for (long chunk = 0; !stop_ && chunk < (1L << 40); ++chunk) {
     std::size_t got = 0;

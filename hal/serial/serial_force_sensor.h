@@ -13,6 +13,7 @@
 #include <atomic>
 #include <cstdint>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -20,23 +21,24 @@
 #include "hal/latest_value.h"
 #include "hal/net/serial_port.h"
 #include "hal/protocols/optoforce/daq.h"
+#include "hal/serial/serial_config.h"
 
 namespace testbed::hal::serial {
 
 enum class SerialProtocol { arduino, optoforce };
 
-struct SerialSensorOptions {
-  std::string port;
-  SerialProtocol protocol = SerialProtocol::arduino;
-  int baud = 115200;
-  double request_rate_hz = 100.0;    // arduino
-  protocols::optoforce::Config daq;  // optoforce: speed, filter, zero
-  Eigen::Vector3d sensitivity_counts_per_N = Eigen::Vector3d::Ones();  // optoforce
-  double axis_sign = 1.0;
-  double timeout_s = 0.5;
-  int max_bad_frames_in_row = 10;
-  std::string frame = "plate";  // the reading's frame (ForceSensorInfo::frame)
+// The sensor's options: its scenario section, and the frame its readings are in.
+struct SerialSensorOptions : SerialConfig {
+  std::string frame = "plate";  // ForceSensorInfo::frame
 };
+
+// What the section's values mean on the wire, the one place that says it (the sensor runs with
+// these; the registry's check refuses a section for which one is missing).
+SerialProtocol protocol_of(const SerialConfig& c);
+int baud_of(const SerialConfig& c);  // baud, or the protocol's default when 0
+// optoforce: the DAQ's configuration frame (nothing when rate_hz or filter_hz is not one the
+// DAQ has).
+std::optional<protocols::optoforce::Config> daq_config_of(const SerialConfig& c);
 
 class SerialForceSensor : public ForceSensor {
  public:
@@ -67,6 +69,10 @@ class SerialForceSensor : public ForceSensor {
   void stop_thread();
 
   SerialSensorOptions options_;
+  SerialProtocol protocol_;
+  int baud_;
+  protocols::optoforce::Config daq_;
+  Eigen::Vector3d sensitivity_counts_per_N_ = Eigen::Vector3d::Ones();  // optoforce
   ForceSensorInfo info_;
   net::SerialPort port_;
   std::thread thread_;

@@ -121,18 +121,17 @@ Result UrConnection::open() {
   if (open_) return Result::ok();
   const milliseconds timeout(static_cast<long>(options_.connect_timeout_s * 1000));
   try {
-    rtde_.connect(options_.host, options_.rtde_port, timeout);
+    rtde_.connect(options_.host, static_cast<std::uint16_t>(options_.rtde_port), timeout);
     version_ = rtde_.controller_version();
     const double max_hz = e_series() ? 500.0 : 125.0;
-    if (options_.control_rate_hz > max_hz + 1e-9) {
+    if (rate_hz() > max_hz + 1e-9) {
       throw UrError(fmt::format(
           "control.rate_hz {} Hz is above this controller's maximum RTDE rate {} Hz ({} {}.{})",
-          options_.control_rate_hz, max_hz, e_series() ? "e-Series" : "CB3", version_.major,
-          version_.minor));
+          rate_hz(), max_hz, e_series() ? "e-Series" : "CB3", version_.major, version_.minor));
     }
-    dashboard_.connect(options_.host, options_.dashboard_port, timeout);
+    dashboard_.connect(options_.host, static_cast<std::uint16_t>(options_.dashboard_port), timeout);
     check_ready();
-    outputs_ = rtde_.setup_outputs(output_names(), options_.control_rate_hz);
+    outputs_ = rtde_.setup_outputs(output_names(), rate_hz());
     inputs_ = rtde_.setup_inputs(input_names());
     rtde_.start();
     receiving_ = true;
@@ -210,7 +209,7 @@ void UrConnection::start_program() {
   const std::string script = urs::control_program({options_.robot_watchdog_s, 4.0});
   try {
     net::TcpStream port =
-        net::TcpStream::connect(options_.host, options_.script_port,
+        net::TcpStream::connect(options_.host, static_cast<std::uint16_t>(options_.script_port),
                                 milliseconds(static_cast<long>(options_.connect_timeout_s * 1000)));
     if (port.write_all(script, milliseconds(1000)) != net::IoStatus::ok) {
       throw UrError("could not send the control program");
@@ -292,8 +291,7 @@ bool UrConnection::send_command(urs::Command command, const Eigen::VectorXd& joi
   v.emplace_back(static_cast<std::int32_t>(command));
   v.emplace_back(counter_.fetch_add(1) + 1);
   for (int i = 0; i < 6; ++i) v.emplace_back(i < joints.size() ? joints[i] : 0.0);
-  const double period = 1.0 / options_.control_rate_hz;
-  v.emplace_back(command == urs::Command::servoj ? period : arg6);
+  v.emplace_back(command == urs::Command::servoj ? options_.control_period_s : arg6);
   v.emplace_back(options_.servoj_lookahead_s);
   v.emplace_back(options_.servoj_gain);
   return rtde_.send_inputs(inputs_, v);

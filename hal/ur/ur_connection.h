@@ -23,19 +23,15 @@
 #include "hal/realtime_clock.h"
 #include "hal/result.h"
 #include "hal/ur/dashboard_client.h"
+#include "hal/ur/ur_config.h"
 #include "hal/ur/rtde_client.h"
 
 namespace testbed::hal::ur {
 
-struct UrOptions {
-  std::string host;
-  std::uint16_t rtde_port = 30004, dashboard_port = 29999, script_port = 30002;
-  double control_rate_hz = 125.0;   // the output recipe's rate: the loop's
-  double servoj_lookahead_s = 0.1;  // 0.03-0.2
-  double servoj_gain = 300.0;       // 100-2000
-  double robot_watchdog_s = 0.1;    // the control program stops the arm after this silence
-  double connect_timeout_s = 2.0;
-  bool power_on = false;  // power on and release the brakes from the dashboard if needed
+// The connection's options: the scenario's section (devices.arm.ur), and the loop's period
+// (the output recipe's rate and servoj's time are derived from it, in ur_connection.cc).
+struct UrOptions : UrConfig {
+  double control_period_s = 0.008;
 };
 
 // The controller's state as the output recipe brings it (joints rad, TCP pose as UR's pose
@@ -72,6 +68,8 @@ class UrConnection {
   const protocols::rtde::ControllerVersion& version() const { return version_; }
   bool e_series() const { return version_.major >= 5; }
   const UrOptions& options() const { return options_; }
+  // RTDE's output frequency: the loop's rate.
+  double rate_hz() const { return 1.0 / options_.control_period_s; }
 
  private:
   void check_ready();  // throws UrError

@@ -56,7 +56,7 @@ Result UrArm::write(const ArmCommand& command) {
     connection_->send_command(urs::Command::teach_on, command.q_rad);
     return Result::ok();
   }
-  const double period = 1.0 / connection_->options().control_rate_hz;
+  const double period = connection_->options().control_period_s;
   if (Result r = check_command(command, previous_target_rad_, period); !r) return enter_fault(r);
   previous_target_rad_ = command.q_rad;
   if (!connection_->send_command(urs::Command::servoj, command.q_rad)) {

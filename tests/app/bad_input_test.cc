@@ -28,6 +28,25 @@ TEST(BadInput, WrongType) {
                    out_dir("wrong_type"));
 }
 
+// Only the chosen backend's section is read: one of another backend is bad input naming both
+// keys, in validate as in run.
+TEST(BadInput, ASectionOfABackendNotChosenNamesBothKeys) {
+  const auto f = write_scenario("unchosen_section",
+                                "name: x\ndevices:\n  arm:\n    ur: {host: 10.0.0.1}\n"
+                                "    backend: sim\n");
+  const RunResult v = run_testbed("validate " + f.string());
+  EXPECT_EQ(v.exit_code, 2) << v.output;
+  EXPECT_NE(v.output.find(f.string() + ":4:9: devices.arm.ur: a section for backend 'ur', but "
+                                       "devices.arm.backend is 'sim' (" +
+                          f.string() + ":5:14)"),
+            std::string::npos)
+      << v.output;
+  expect_bad_input("run " + scenario("demo.yaml") + " --set devices.arm.ur.host=10.0.0.1",
+                   "--set devices.arm.ur.host=10.0.0.1: devices.arm.ur: a section for backend "
+                   "'ur', but devices.arm.backend is 'sim'",
+                   out_dir("unchosen_section"));
+}
+
 TEST(BadInput, MissingScenarioFile) {
   const RunResult r = run_testbed("run /nonexistent/scenario.yaml");
   EXPECT_EQ(r.exit_code, 2);

@@ -19,13 +19,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using hal::serial::SerialForceSensor;
-using hal::serial::SerialProtocol;
 using hal::serial::SerialSensorOptions;
 
 SerialSensorOptions arduino_options(const std::string& port) {
   SerialSensorOptions o;
   o.port = port;
-  o.protocol = SerialProtocol::arduino;
+  o.protocol = "arduino";
   o.baud = 115200;
   o.request_rate_hz = 200.0;
   o.timeout_s = 5.0;  // a loaded CI machine; the timing is a benchmark figure
@@ -35,9 +34,11 @@ SerialSensorOptions arduino_options(const std::string& port) {
 SerialSensorOptions optoforce_options(const std::string& port, bool zero) {
   SerialSensorOptions o;
   o.port = port;
-  o.protocol = SerialProtocol::optoforce;
+  o.protocol = "optoforce";
   o.baud = 1000000;
-  o.daq = {hal::protocols::optoforce::Speed::hz1000, hal::protocols::optoforce::Filter::none, zero};
+  o.rate_hz = 1000.0;
+  o.filter_hz = 0.0;  // none
+  o.zero = zero;
   o.sensitivity_counts_per_N = {50.0, 50.0, 40.0};
   o.timeout_s = 5.0;
   return o;

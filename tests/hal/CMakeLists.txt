@@ -6,3 +6,5 @@ add_subdirectory(protocols)
 testbed_add_test(NAME hal_ur_test SOURCES ur/ur_clients_test.cc LIBS testbed_hal_ur testbed_net)
 # Not in a unity batch (TESTBED_UNITY_BUILD): file-local helpers named as a neighbour's.
 set_source_files_properties(realtime_test.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+testbed_add_test(NAME hal_backends_test SOURCES backend_registry_test.cc
+                 LIBS testbed_hal_backends testbed_kinematics)

@@ -1,4 +1,5 @@
 testbed_add_test(NAME scenario_test SOURCES scenario_test.cc yaml_writer_test.cc fuzz_regression_test.cc
+                 devices_config_test.cc
                  LIBS testbed_scenario)
 
 # `testbed schema` is a valid JSON Schema that accepts every shipped scenario and rejects bad

@@ -47,6 +47,19 @@ class EmitterWriter {
       }
     }
   }
+  template <class Variant>
+  void choice(const char* key, std::string& name, Variant& sections) {
+    field(key, name);
+    std::visit(
+        [&](auto& section) {
+          using S = std::decay_t<decltype(section)>;
+          if (!has_section<S>()) return;
+          out_ << YAML::Key << S::kName << YAML::Value << YAML::BeginMap;
+          section.visit(*this);
+          out_ << YAML::EndMap;
+        },
+        sections);
+  }
 
  private:
   void write(double v) { out_ << fmt::format("{}", v); }

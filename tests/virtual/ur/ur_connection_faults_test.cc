@@ -109,7 +109,7 @@ TEST(UrConnectionFaults, AMalformedPackageIsNamedAndWakesTheLoop) {
   o.rtde_port = proxy.port();
   o.dashboard_port = robot.ports().dashboard;
   o.script_port = robot.ports().secondary;
-  o.control_rate_hz = 125.0;
+  o.control_period_s = 0.008;
   o.robot_watchdog_s = 2.0;  // a slow (sanitized) build must not trip it first
   o.connect_timeout_s = 5.0;
   auto signal = std::make_shared<hal::PacketSignal>();

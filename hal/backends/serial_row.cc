@@ -1,39 +1,32 @@
-#include "hal/backends/serial_section.h"
-
 #include <fmt/format.h>
 
-#include "hal/backends/backend_registry.h"
+#include "hal/backends/rows.h"
 #include "hal/net/serial_port.h"
-#include "hal/protocols/arduino/force_line.h"
+#include "hal/serial/serial_force_sensor.h"
 
 namespace testbed::hal::backends {
 
-namespace optoforce = protocols::optoforce;
-
 namespace {
 
-int baud_of(const scenario::SerialBackendConfig& c) {
-  if (c.baud > 0) return c.baud;
-  return c.protocol == "optoforce" ? optoforce::kDefaultBaud : protocols::arduino::kDefaultBaud;
-}
+namespace optoforce = protocols::optoforce;
 
-}  // namespace
-
-void check_serial_config(const scenario::SerialBackendConfig& c, const std::string& device) {
-  const auto key = [&](const char* k) { return fmt::format("devices.{}.serial.{}", device, k); };
+// The section against what the port and the protocol accept (devices.<device>.serial.<key>).
+void check_serial(const DeviceUse& use) {
+  const auto& c = use.section<serial::SerialConfig>();
+  const auto key = [&](const char* k) { return use.key(fmt::format("serial.{}", k)); };
   if (c.port.empty()) {
     throw BackendConfigError(key("port"),
                              "the serial backend needs the sensor's port (/dev/ttyACM0"
                              ", or the path testbed virtual sensor prints)");
   }
-  if (!net::is_standard_baud(baud_of(c))) {
+  if (!net::is_standard_baud(serial::baud_of(c))) {
     throw BackendConfigError(
         key("baud"), fmt::format("{} baud is not a standard speed (115200, 1000000, ...)", c.baud));
   }
   if (c.axis_sign != 1.0 && c.axis_sign != -1.0) {
     throw BackendConfigError(key("axis_sign"), fmt::format("{}: +1 or -1", c.axis_sign));
   }
-  if (c.protocol != "optoforce") return;
+  if (serial::protocol_of(c) != serial::SerialProtocol::optoforce) return;
   if (!optoforce::speed_for_rate_hz(c.rate_hz)) {
     throw BackendConfigError(key("rate_hz"), fmt::format("{} Hz: the DAQ runs at 1000, 333, 100, "
                                                          "30 or 10 Hz",
@@ -57,26 +50,25 @@ void check_serial_config(const scenario::SerialBackendConfig& c, const std::stri
   }
 }
 
-serial::SerialSensorOptions serial_options(const scenario::SerialBackendConfig& c,
-                                           const std::string& frame) {
-  serial::SerialSensorOptions o;
-  o.port = c.port;
-  o.protocol = c.protocol == "optoforce" ? serial::SerialProtocol::optoforce
-                                         : serial::SerialProtocol::arduino;
-  o.baud = baud_of(c);
-  o.request_rate_hz = c.request_rate_hz;
-  if (o.protocol == serial::SerialProtocol::optoforce) {
-    o.daq.speed = optoforce::speed_for_rate_hz(c.rate_hz).value_or(optoforce::Speed::hz1000);
-    o.daq.filter = optoforce::filter_for_cutoff_hz(c.filter_hz).value_or(optoforce::Filter::none);
-    o.daq.zero = c.zero;
-    const auto& s = c.sensitivity_counts_per_N;
-    if (s.size() == 3) o.sensitivity_counts_per_N = {s[0], s[1], s[2]};
-  }
-  o.axis_sign = c.axis_sign;
-  o.timeout_s = c.timeout_s;
-  o.max_bad_frames_in_row = c.max_bad_frames_in_row;
-  o.frame = frame;
-  return o;
+}  // namespace
+
+Backend serial_row() {
+  Backend b;
+  b.name = serial::SerialConfig::kName;
+  b.summary =
+      "Force sensors on a serial port (tool_force, plate, wrist; with any arm: a sim arm with a "
+      "serial plate sensor is hardware in the loop): seed 2's Arduino strain gauge (protocol "
+      "arduino, 't' polled, one axis) or an OptoForce/OnRobot OMD DAQ (optoforce, 3 axes); or "
+      "`testbed virtual sensor`'s pty.";
+  b.check = check_serial;
+  b.make_force_sensor = [](const DeviceUse& use,
+                           const BuiltArm&) -> std::shared_ptr<ForceSensor> {
+    serial::SerialSensorOptions options;
+    static_cast<serial::SerialConfig&>(options) = use.section<serial::SerialConfig>();
+    options.frame = use.device == "plate" ? "plate" : "tool0";
+    return std::make_shared<serial::SerialForceSensor>(use.device, options);
+  };
+  return b;
 }
 
 }  // namespace testbed::hal::backends
