@@ -18,7 +18,8 @@ int backends_command() {
     fmt::print("\n{}\n  {}\n", b.name, b.summary);
     std::string devices;
     if (b.provides_arm()) devices += "arm";
-    if (b.provides_force_sensors()) devices += devices.empty() ? "force sensors" : ", force sensors";
+    if (b.provides_force_sensors())
+      devices += devices.empty() ? "force sensors" : ", force sensors";
     fmt::print("  devices: {}\n", devices);
     const std::string section = b.section_yaml();
     if (section.empty()) {

@@ -81,9 +81,8 @@ class JsonSchemaWriter {
       S section;
       JsonSchemaWriter child(object_["properties"][S::kName]);
       section.visit(child);
-      object_["dependentSchemas"][S::kName] = {
-          {"required", json::array({key})},
-          {"properties", {{key, {{"const", S::kName}}}}}};
+      object_["dependentSchemas"][S::kName] = {{"required", json::array({key})},
+                                               {"properties", {{key, {{"const", S::kName}}}}}};
     });
   }
 

@@ -238,12 +238,13 @@ void YamlReader::choice(const char* key, std::string& name, Variant& sections) {
       const auto inside = sources_.given_key_under(path);
       const std::string where = node.Mark().is_null() && inside ? sources_.where(*inside)
                                                                 : sources_.where(path, node.Mark());
-      throw ScenarioError(where, path,
-           fmt::format("a section for {} '{}', but {} is '{}' ({}): remove the section, or set "
-                       "{}: {}",
-                       key, S::kName, name_path, name,
-                       given.IsDefined() ? sources_.where(name_path, given.Mark()) : "the default",
-                       name_path, S::kName));
+      throw ScenarioError(
+          where, path,
+          fmt::format("a section for {} '{}', but {} is '{}' ({}): remove the section, or set "
+                      "{}: {}",
+                      key, S::kName, name_path, name,
+                      given.IsDefined() ? sources_.where(name_path, given.Mark()) : "the default",
+                      name_path, S::kName));
     }
     sources_.remember(path, node.Mark());
     read_section(path, node, std::get<S>(sections));

@@ -140,7 +140,8 @@ void AbbConnection::check_ready() {
     rws_->call(rws::set_rapid_variable(options_.rapid_task, options_.rapid_module, variable, value),
                204);
   };
-  set(egm::kSampleRateVariable, fmt::format("{}", egm_sample_ms(options_.control_period_s).value_or(0)));
+  set(egm::kSampleRateVariable,
+      fmt::format("{}", egm_sample_ms(options_.control_period_s).value_or(0)));
   set(egm::kCommTimeoutVariable, fmt::format("{}", options_.comm_timeout_s));
 }
 

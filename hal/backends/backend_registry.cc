@@ -27,9 +27,10 @@ const Backend* find_backend(std::string_view name) {
 
 const Backend& backend_of(const scenario::DeviceConfig& device) {
   if (const Backend* b = find_backend(device.backend)) return *b;
-  throw std::logic_error(fmt::format("backend '{}' has a section type (hal/backends/"
-                                     "device_settings.h) but no registry row",
-                                     device.backend));
+  throw std::logic_error(
+      fmt::format("backend '{}' has a section type (hal/backends/"
+                  "device_settings.h) but no registry row",
+                  device.backend));
 }
 
 std::string DeviceUse::key(std::string_view k) const {

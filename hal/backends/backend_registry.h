@@ -93,8 +93,7 @@ struct Backend {
   // Factories, empty when the backend does not serve that kind of device. Called after
   // check_devices(); a sensor's after the arm's, with what the arm's built.
   std::function<BuiltArm(const DeviceUse&)> make_arm;
-  std::function<std::shared_ptr<ForceSensor>(const DeviceUse&, const BuiltArm&)>
-      make_force_sensor;
+  std::function<std::shared_ptr<ForceSensor>(const DeviceUse&, const BuiltArm&)> make_force_sensor;
   std::function<std::shared_ptr<FingerprintSensor>(const DeviceUse&, const BuiltArm&)>
       make_fingerprint_sensor;
 

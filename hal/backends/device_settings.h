@@ -15,8 +15,8 @@
 
 namespace testbed::hal::backends {
 
-using DeviceSettings = std::variant<sim::SimConfig, mock::MockConfig, mock::MockRtConfig,
-                                    ur::UrConfig, abb::AbbConfig, command::CommandConfig,
-                                    serial::SerialConfig>;
+using DeviceSettings =
+    std::variant<sim::SimConfig, mock::MockConfig, mock::MockRtConfig, ur::UrConfig, abb::AbbConfig,
+                 command::CommandConfig, serial::SerialConfig>;
 
 }  // namespace testbed::hal::backends

@@ -42,8 +42,8 @@ Backend mock_row() {
   };
   b.make_force_sensor = [](const DeviceUse& use,
                            const BuiltArm& arm) -> std::shared_ptr<ForceSensor> {
-    auto s =
-        std::make_shared<mock::MockForceSensor>(use.device, mock_sensor_info(use.device), arm.clock);
+    auto s = std::make_shared<mock::MockForceSensor>(use.device, mock_sensor_info(use.device),
+                                                     arm.clock);
     s->set_force(vec3(use.section<mock::MockConfig>().force_N));
     return s;
   };
@@ -72,14 +72,13 @@ Backend mock_rt_row() {
     const auto& c = use.section<mock::MockRtConfig>();
     auto signal = std::make_shared<PacketSignal>();
     auto arm = std::make_shared<mock::StreamingMockArm>("arm", cell.arm_info, cell.q_initial_rad,
-                                                        stream_rate_hz(c, cell), faults(c),
-                                                        signal, cell.flange_pose);
+                                                        stream_rate_hz(c, cell), faults(c), signal,
+                                                        cell.flange_pose);
     auto clock = std::make_shared<RealTimeClock>(
         RealTimeClockOptions{cell.control_period_s, cell.watchdog_s, "arm (mock_rt)", signal});
     return BuiltArm{clock, arm, nullptr, nullptr};
   };
-  b.make_force_sensor = [](const DeviceUse& use,
-                           const BuiltArm&) -> std::shared_ptr<ForceSensor> {
+  b.make_force_sensor = [](const DeviceUse& use, const BuiltArm&) -> std::shared_ptr<ForceSensor> {
     const auto& c = use.section<mock::MockRtConfig>();
     return std::make_shared<mock::StreamingMockForceSensor>(
         use.device, mock_sensor_info(use.device), vec3(c.force_N), stream_rate_hz(c, use.cell),

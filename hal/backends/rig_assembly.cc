@@ -62,7 +62,8 @@ void check_devices(const scenario::DevicesConfig& devices, const CellContext& ce
 }
 
 AssembledRig assemble_rig(const scenario::DevicesConfig& devices, const CellContext& cell) {
-  const BuiltArm arm = backend_of(devices.arm).make_arm(DeviceUse{"arm", devices.arm, devices, cell});
+  const BuiltArm arm =
+      backend_of(devices.arm).make_arm(DeviceUse{"arm", devices.arm, devices, cell});
   // What a device's factory is given: the arm's parts, its session only for the same backend.
   const auto use_arm = [&](const scenario::DeviceConfig& c) {
     BuiltArm shared = arm;

@@ -61,8 +61,7 @@ Backend serial_row() {
       "arduino, 't' polled, one axis) or an OptoForce/OnRobot OMD DAQ (optoforce, 3 axes); or "
       "`testbed virtual sensor`'s pty.";
   b.check = check_serial;
-  b.make_force_sensor = [](const DeviceUse& use,
-                           const BuiltArm&) -> std::shared_ptr<ForceSensor> {
+  b.make_force_sensor = [](const DeviceUse& use, const BuiltArm&) -> std::shared_ptr<ForceSensor> {
     serial::SerialSensorOptions options;
     static_cast<serial::SerialConfig&>(options) = use.section<serial::SerialConfig>();
     options.frame = use.device == "plate" ? "plate" : "tool0";

@@ -57,8 +57,8 @@ Backend ur_row() {
   };
   b.make_force_sensor = [](const DeviceUse& use,
                            const BuiltArm& arm) -> std::shared_ptr<ForceSensor> {
-    return std::make_shared<ur::UrToolForce>(use.device,
-                                             std::static_pointer_cast<ur::UrConnection>(arm.session));
+    return std::make_shared<ur::UrToolForce>(
+        use.device, std::static_pointer_cast<ur::UrConnection>(arm.session));
   };
   return b;
 }

@@ -32,7 +32,7 @@ SerialProtocol protocol_of(const SerialConfig& c) {
 int baud_of(const SerialConfig& c) {
   if (c.baud > 0) return c.baud;
   return protocol_of(c) == SerialProtocol::optoforce ? optoforce::kDefaultBaud
-                                                      : arduino::kDefaultBaud;
+                                                     : arduino::kDefaultBaud;
 }
 
 std::optional<optoforce::Config> daq_config_of(const SerialConfig& c) {
@@ -102,8 +102,8 @@ Result SerialForceSensor::on_configure() {
     cause = bytes_received_ == 0
                 ? fmt::format("no answer at {} baud (nothing received in {:g} s)", baud_,
                               options_.timeout_s)
-                : fmt::format("no answer at {} baud (no good frame in {:g} s: {} bad)",
-                              baud_, options_.timeout_s, bad_frames_.load());
+                : fmt::format("no answer at {} baud (no good frame in {:g} s: {} bad)", baud_,
+                              options_.timeout_s, bad_frames_.load());
     cause = fmt::format("{}: {}", where(), cause);
   }
   return Result::error(ErrorKind::connection, cause);

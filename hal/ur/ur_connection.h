@@ -23,8 +23,8 @@
 #include "hal/realtime_clock.h"
 #include "hal/result.h"
 #include "hal/ur/dashboard_client.h"
-#include "hal/ur/ur_config.h"
 #include "hal/ur/rtde_client.h"
+#include "hal/ur/ur_config.h"
 
 namespace testbed::hal::ur {
 

@@ -36,8 +36,9 @@ TEST(BadInput, ASectionOfABackendNotChosenNamesBothKeys) {
                                 "    backend: sim\n");
   const RunResult v = run_testbed("validate " + f.string());
   EXPECT_EQ(v.exit_code, 2) << v.output;
-  EXPECT_NE(v.output.find(f.string() + ":4:9: devices.arm.ur: a section for backend 'ur', but "
-                                       "devices.arm.backend is 'sim' (" +
+  EXPECT_NE(v.output.find(f.string() +
+                          ":4:9: devices.arm.ur: a section for backend 'ur', but "
+                          "devices.arm.backend is 'sim' (" +
                           f.string() + ":5:14)"),
             std::string::npos)
       << v.output;

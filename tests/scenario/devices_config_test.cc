@@ -16,7 +16,8 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-std::string device_error_of(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
+std::string device_error_of(const std::string& yaml,
+                            const std::vector<std::string>& overrides = {}) {
   try {
     parse_scenario(yaml, "s.yaml", overrides);
   } catch (const ScenarioError& e) {
@@ -31,9 +32,10 @@ TEST(DevicesConfig, ASectionOfABackendNotChosenNamesBothKeys) {
             "s.yaml:3:9: devices.arm.ur: a section for backend 'ur', but devices.arm.backend is "
             "'sim' (the default): remove the section, or set devices.arm.backend: ur");
   // Given after the section: still known before the section is read.
-  EXPECT_THAT(device_error_of("devices:\n  plate:\n    serial: {port: /dev/ttyACM0}\n    backend: mock\n"),
-              HasSubstr("s.yaml:3:13: devices.plate.serial: a section for backend 'serial', but "
-                        "devices.plate.backend is 'mock' (s.yaml:4:14)"));
+  EXPECT_THAT(
+      device_error_of("devices:\n  plate:\n    serial: {port: /dev/ttyACM0}\n    backend: mock\n"),
+      HasSubstr("s.yaml:3:13: devices.plate.serial: a section for backend 'serial', but "
+                "devices.plate.backend is 'mock' (s.yaml:4:14)"));
   // A section alone, without keys, is one too.
   EXPECT_THAT(device_error_of("devices:\n  arm:\n    backend: mock\n    abb:\n"),
               HasSubstr("devices.arm.abb: a section for backend 'abb', but devices.arm.backend is "
@@ -46,8 +48,9 @@ TEST(DevicesConfig, ASectionOfABackendNotChosenNamesBothKeys) {
 
 TEST(DevicesConfig, TheChosenSectionIsReadAndCheckedWhereverTheBackendIs) {
   const Scenario s =
-      parse_scenario("devices:\n  arm:\n    ur: {host: 10.0.0.1, rtde_port: 30010}\n    backend: ur\n",
-                     "s.yaml")
+      parse_scenario(
+          "devices:\n  arm:\n    ur: {host: 10.0.0.1, rtde_port: 30010}\n    backend: ur\n",
+          "s.yaml")
           .scenario;
   ASSERT_EQ(s.devices.arm.backend, "ur");
   EXPECT_EQ(s.devices.arm.section<hal::ur::UrConfig>().host, "10.0.0.1");
@@ -89,7 +92,8 @@ TEST(DevicesConfig, TheResolvedFileHoldsTheChosenSectionAloneAndReadsBack) {
                          .scenario;
   const std::string resolved = to_yaml(s.devices);
   EXPECT_THAT(resolved, HasSubstr("arm:\n  backend: \"ur\"\n  ur:\n    host: \"10.0.0.1\"\n"));
-  EXPECT_THAT(resolved, HasSubstr("plate:\n  backend: \"mock\"\n  mock:\n    force_N: [0, 0, 2]\n"));
+  EXPECT_THAT(resolved,
+              HasSubstr("plate:\n  backend: \"mock\"\n  mock:\n    force_N: [0, 0, 2]\n"));
   // The simulated devices: no section at all.
   EXPECT_THAT(resolved, HasSubstr("tool_force:\n  backend: \"sim\"\nplate:"));
   EXPECT_THAT(resolved, Not(HasSubstr("mock_rt")));
