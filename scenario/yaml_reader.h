@@ -233,7 +233,7 @@ void YamlReader::choice(const char* key, std::string& name, Variant& sections) {
     if (!node.IsDefined()) return;
     const std::string path = child_path(S::kName);
     if (name != S::kName) {
-      const YAML::Node& given = const_map[key];
+      const YAML::Node given = const_map[key];
       // A section made by --set (a.b.ur.host=...) has no place in the file: name the override.
       const auto inside = sources_.given_key_under(path);
       const std::string where = node.Mark().is_null() && inside ? sources_.where(*inside)

@@ -62,10 +62,8 @@ Backend abb_row() {
   };
   b.make_arm = [](const DeviceUse& use) {
     const CellContext& cell = use.cell;
-    abb::AbbOptions options;
-    static_cast<abb::AbbConfig&>(options) = use.section<abb::AbbConfig>();
-    options.control_period_s = cell.control_period_s;
-    options.flange_pose = cell.flange_pose;
+    const abb::AbbOptions options{use.section<abb::AbbConfig>(), cell.control_period_s,
+                                  cell.flange_pose};
     auto signal = std::make_shared<PacketSignal>();
     auto connection = std::make_shared<abb::AbbConnection>("arm", options, signal);
     auto arm = std::make_shared<abb::AbbArm>("arm", cell.arm_info, connection);

@@ -12,11 +12,10 @@ Backend command_row() {
       "PGM).";
   b.make_fingerprint_sensor = [](const DeviceUse& use,
                                  const BuiltArm&) -> std::shared_ptr<FingerprintSensor> {
-    command::CommandFingerprintConfig config;
-    static_cast<command::CommandConfig&>(config) = use.section<command::CommandConfig>();
-    config.sensor_ids = use.cell.fingerprint_sensor_ids;
-    config.work_dir = use.cell.fingerprint_work_dir;
-    return std::make_shared<command::CommandFingerprintSensor>("fingerprint", config);
+    return std::make_shared<command::CommandFingerprintSensor>(
+        "fingerprint", command::CommandFingerprintConfig{use.section<command::CommandConfig>(),
+                                                         use.cell.fingerprint_sensor_ids,
+                                                         use.cell.fingerprint_work_dir});
   };
   return b;
 }

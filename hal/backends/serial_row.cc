@@ -62,10 +62,9 @@ Backend serial_row() {
       "`testbed virtual sensor`'s pty.";
   b.check = check_serial;
   b.make_force_sensor = [](const DeviceUse& use, const BuiltArm&) -> std::shared_ptr<ForceSensor> {
-    serial::SerialSensorOptions options;
-    static_cast<serial::SerialConfig&>(options) = use.section<serial::SerialConfig>();
-    options.frame = use.device == "plate" ? "plate" : "tool0";
-    return std::make_shared<serial::SerialForceSensor>(use.device, options);
+    return std::make_shared<serial::SerialForceSensor>(
+        use.device, serial::SerialSensorOptions{use.section<serial::SerialConfig>(),
+                                                use.device == "plate" ? "plate" : "tool0"});
   };
   return b;
 }

@@ -44,9 +44,7 @@ Backend ur_row() {
   };
   b.make_arm = [](const DeviceUse& use) {
     const CellContext& cell = use.cell;
-    ur::UrOptions options;
-    static_cast<ur::UrConfig&>(options) = use.section<ur::UrConfig>();
-    options.control_period_s = cell.control_period_s;
+    const ur::UrOptions options{use.section<ur::UrConfig>(), cell.control_period_s};
     auto signal = std::make_shared<PacketSignal>();
     auto connection = std::make_shared<ur::UrConnection>("arm", options, signal);
     auto arm = std::make_shared<ur::UrArm>("arm", cell.arm_info, connection);
