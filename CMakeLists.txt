@@ -5,7 +5,7 @@ project(testbed VERSION 0.1.0 LANGUAGES C CXX)
 #   kinematics  <- controllers
 #   sim         <- render, hal_sim
 #   hal         <- hal_mock, hal_sim
-#   scenario    (YAML schema; no robot code)
+#   scenario    (YAML schema; no robot code: a device section is its backend's header-only struct)
 #   media_io    (image and video files, thinning: OpenCV's codecs in a plugin loaded on use)
 #   outputs     (CSV logs, paper image; no robot code) <- media_io
 #   tasks       <- controllers, hal, scenario, outputs (joins controllers to the HAL)
