@@ -88,3 +88,9 @@ add_executable(image_header_fuzzer image_header_fuzzer.cc
 target_include_directories(image_header_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(image_header_fuzzer PRIVATE ${fuzz_flags})
 target_link_options(image_header_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+# A log.csv to replay (hal/replay/replay_log.cc): a recording from any disk.
+add_executable(replay_log_fuzzer replay_log_fuzzer.cc ${PROJECT_SOURCE_DIR}/hal/replay/replay_log.cc)
+target_include_directories(replay_log_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(replay_log_fuzzer PRIVATE ${fuzz_flags})
+target_link_options(replay_log_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(replay_log_fuzzer PRIVATE fmt::fmt)

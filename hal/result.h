@@ -11,6 +11,9 @@ enum class ErrorKind {
   bad_command,  // NaN, outside the joint limits, over the speed limit
   fault,        // the device or the simulation failed (protective stop, unstable sim)
   connection,   // lost link to the hardware
+  // The device's source has no more states: a replayed recording's last row was played. Not a
+  // failure: the loop ends the run as completed.
+  end_of_recording,
 };
 
 struct Result {

@@ -63,7 +63,9 @@ Result Rig::stop() {
     if (arm_->read(s)) {
       ArmCommand hold{s.q_rad, Eigen::VectorXd::Zero(s.q_rad.size())};
       if (Result r = arm_->write(hold); !r) first_error = r;
-      if (Result r = clock_->wait_for_tick(); !r && first_error) {
+      // A recording that has ended holds nothing: there is no hold to confirm.
+      if (Result r = clock_->wait_for_tick();
+          !r && r.kind != ErrorKind::end_of_recording && first_error) {
         first_error =
             Result::error(r.kind, fmt::format("the hold command was not confirmed: {}", r.message));
       }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "hal/replay/replay_config.h"
 #include "scenario/checks.h"
 #include "scenario/fingerprint_program.h"
 
@@ -187,16 +188,18 @@ struct DeviceConfig {
   AbbBackendConfig abb;
   CommandBackendConfig command;
   SerialBackendConfig serial;
+  hal::replay::ReplayBackendConfig replay;
   template <class V>
   void visit(V& v) {
     v.field("backend", backend,
-            checks::one_of({"sim", "mock", "mock_rt", "ur", "abb", "command", "serial"}));
+            checks::one_of({"sim", "mock", "mock_rt", "ur", "abb", "command", "serial", "replay"}));
     v.field("mock", mock);
     v.field("mock_rt", mock_rt);
     v.field("ur", ur);
     v.field("abb", abb);
     v.field("command", command);
     v.field("serial", serial);
+    v.field("replay", replay);
   }
 };
 

@@ -167,7 +167,13 @@ RunOutcome ControlLoop::run(CyclePlan& plan, const RunOptions& options) {
   std::vector<double> row;
 
   for (;;) {
-    if (hal::Result r = rig_.clock().wait_for_tick(); !r) return finish(fault(r.message));
+    if (hal::Result r = rig_.clock().wait_for_tick(); !r) {
+      // A replayed recording's end is the run's end, not a fault.
+      if (r.kind == hal::ErrorKind::end_of_recording) {
+        return finish({RunStatus::completed, r.message, {}});
+      }
+      return finish(fault(r.message));
+    }
     const auto compute_start = WallClock::now();
     CycleInput in;
     in.cycle = ++stats_.cycles;

@@ -13,7 +13,7 @@ if [[ ! -f "$build/build.ninja" ]]; then
 fi
 targets=(scenario_fuzzer set_override_fuzzer sweep_file_fuzzer primary_fuzzer dashboard_fuzzer
          rtde_fuzzer arduino_fuzzer optoforce_fuzzer console_request_fuzzer egm_fuzzer
-         rws_fuzzer image_header_fuzzer)
+         rws_fuzzer image_header_fuzzer replay_log_fuzzer)
 cmake --build "$build" --target "${targets[@]}"
 mkdir -p fuzz/regressions
 # The full time goes to the targets whose parser changed: a source file of the target (from the

@@ -8,6 +8,7 @@
 #include "hal/mock/mock_backend.h"
 #include "hal/mock/streaming_mock.h"
 #include "hal/realtime_clock.h"
+#include "hal/replay/replay_backend.h"
 #include "hal/ur/ur_devices.h"
 #include "scenario/yaml_writer.h"
 
@@ -32,6 +33,20 @@ mock::StreamFaults faults(const scenario::MockRtBackendConfig& c) {
 
 double stream_rate_hz(const scenario::MockRtBackendConfig& c, const CellContext& cell) {
   return c.rate_hz > 0.0 ? c.rate_hz : 1.0 / cell.control_period_s;
+}
+
+replay::ReplayContext replay_context(const CellContext& cell) {
+  return {cell.arm_info, cell.flange_pose, cell.control_period_s, cell.scenario_dir};
+}
+
+void check_replay(const scenario::DevicesConfig& devices, const std::string& name,
+                  const CellContext& cell) {
+  const replay::ReplayBackendConfig* arm =
+      devices.arm.backend == "replay" ? &devices.arm.replay : nullptr;
+  if (auto problem = replay::check_replay_device(name, device_config(devices, name).replay, arm,
+                                                 replay_context(cell))) {
+    throw BackendConfigError(problem->key, problem->message);
+  }
 }
 
 ForceSensorInfo mock_sensor_info(std::string_view device) {
@@ -84,6 +99,12 @@ const std::vector<Backend>& registry() {
        "`testbed virtual sensor`'s pty.",
        false, true, false, [] { return scenario::to_yaml(scenario::SerialBackendConfig{}); },
        false},
+      {"replay",
+       "A recorded run's log.csv played back (a run on hardware re-analysed, re-reported or "
+       "watched without the robot): the arm's joints and flange pose, the sensors' forces; "
+       "commands are ignored; the run ends with the recording. As fast as the loop runs, or in "
+       "real time by the recording's timestamps.",
+       true, true, false, [] { return scenario::to_yaml(replay::ReplayBackendConfig{}); }, false},
   };
   return backends;
 }
@@ -210,6 +231,7 @@ void check_devices(const scenario::DevicesConfig& devices, const CellContext& ce
       throw BackendConfigError(key, fmt::format("a UR controller has no {} sensor", name));
     }
     if (c.backend == "serial") check_serial_config(c.serial, name);
+    if (c.backend == "replay") check_replay(devices, name, cell);
     if (c.backend == "mock_rt") {
       const double rate_hz = stream_rate_hz(c.mock_rt, cell);
       if (name == "arm" && std::abs(rate_hz * cell.control_period_s - 1.0) > 1e-9) {
@@ -282,6 +304,10 @@ AssembledRig assemble_rig(const scenario::DevicesConfig& devices, const CellCont
     clock = std::make_shared<RealTimeClock>(RealTimeClockOptions{
         cell.control_period_s, cell.watchdog_s,
         fmt::format("arm (abb {}, EGM on UDP {})", c.host, c.egm_port), signal});
+  } else if (arm_config.backend == "replay") {
+    auto parts = replay::make_replay_arm(arm_config.replay, replay_context(cell));
+    clock = parts.clock;
+    arm = parts.arm;
   } else {  // mock_rt
     auto signal = std::make_shared<PacketSignal>();
     arm = std::make_shared<mock::StreamingMockArm>(
@@ -300,6 +326,7 @@ AssembledRig assemble_rig(const scenario::DevicesConfig& devices, const CellCont
           name, serial_options(c.serial, name == "plate" ? "plate" : "tool0"));
     }
     if (c.backend == "abb") return std::make_shared<abb::AbbForceSensor>(name, abb_connection);
+    if (c.backend == "replay") return replay::make_replay_force_sensor(name, c.replay, clock);
     if (c.backend == "mock") {
       auto s = std::make_shared<mock::MockForceSensor>(name, mock_sensor_info(name), clock);
       s->set_force(vec3(c.mock.force_N));

@@ -6,6 +6,7 @@
 // the arm's backend provides the clock that paces the loop. `testbed backends` prints this
 // registry with every key and its default.
 #include <Eigen/Geometry>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -34,6 +35,7 @@ struct CellContext {
   // a capture tool may write its images.
   std::vector<std::string> fingerprint_sensor_ids;
   std::string fingerprint_work_dir = "/tmp";
+  std::filesystem::path scenario_dir;  // where a section's relative file paths start
 };
 
 // A device's configuration is wrong: `key` is the scenario key path at fault.

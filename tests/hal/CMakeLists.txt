@@ -6,3 +6,4 @@ add_subdirectory(protocols)
 testbed_add_test(NAME hal_ur_test SOURCES ur/ur_clients_test.cc LIBS testbed_hal_ur testbed_net)
 # Not in a unity batch (TESTBED_UNITY_BUILD): file-local helpers named as a neighbour's.
 set_source_files_properties(realtime_test.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+add_subdirectory(replay)

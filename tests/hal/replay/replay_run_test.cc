@@ -1,0 +1,168 @@
+// End to end: the demo recorded by `testbed run`, then its log.csv replayed through the replay
+// backend (arm and tool force) with the same task. The task sees the recorded states and
+// forces, so every metric that derives from them is the recording's: the cycles, the phases
+// and their times, the ink's samples, strokes and forces, the pen-down checks exactly; the
+// positions (ink, square, tracking) to 1e-12 relative, because the log holds the flange's
+// rotation as a rotation vector, and the matrix rebuilt from it differs from the simulation's
+// in the last bit (the tip 120 mm out moves by ~1e-16 m).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/app/run_helpers.h"
+
+namespace testbed::app_test {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const fs::path& work_dir() {
+  static const fs::path dir = fs::temp_directory_path() / "testbed_replay_run_test";
+  return dir;
+}
+
+std::string replay_args(const fs::path& log, const fs::path& out) {
+  return scenario("demo.yaml") + " --no-render --out " + out.string() +
+         " --set devices.arm.backend=replay --set devices.arm.replay.log=" + log.string() +
+         " --set devices.tool_force.backend=replay";
+}
+
+class ReplayRun : public ::testing::Test {
+ protected:
+  // The recording: the demo in sim, once for the suite.
+  static void SetUpTestSuite() {
+    fs::remove_all(work_dir());
+    const RunResult r =
+        run_testbed("run " + scenario("demo.yaml") + " --no-render --out " + recorded().string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  static fs::path recorded() { return work_dir() / "recorded"; }
+};
+
+std::vector<std::vector<std::string>> read_csv(const fs::path& file) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> fields;
+    std::stringstream ss(line);
+    for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+TEST_F(ReplayRun, TheDemoReplayedGivesTheRecordingsMetrics) {
+  const fs::path out = work_dir() / "replayed";
+  const RunResult r = run_testbed("run " + replay_args(recorded() / "log.csv", out));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("demo: completed after 24.57 s sim time (3071 cycles"));
+  const auto rec = read_json(recorded() / "metrics.json");
+  const auto rep = read_json(out / "metrics.json");
+  EXPECT_EQ(rep["backends"]["arm"], "replay");
+  EXPECT_EQ(rep["backends"]["tool_force"], "replay");
+  EXPECT_FALSE(rep.contains("physics"));  // no simulation ran
+
+  // What comes from the recorded times and forces: the same, bit for bit.
+  EXPECT_EQ(rep["outcome"], rec["outcome"]);
+  EXPECT_EQ(rep["run"]["cycles"], 3071);
+  EXPECT_EQ(rep["run"]["cycles"], rec["run"]["cycles"]);
+  EXPECT_EQ(rep["run"]["phases"], rec["run"]["phases"]);
+  EXPECT_EQ(rep["run"]["missed_cycles"], 0);
+  EXPECT_EQ(rep["force"], rec["force"]);
+  for (const char* k :
+       {"samples", "strokes", "single_sample_dropouts", "force_max_N", "force_mean_N"}) {
+    EXPECT_EQ(rep["ink"][k], rec["ink"][k]) << k;
+  }
+  EXPECT_EQ(rep["ink"]["samples"], 2429);
+  EXPECT_EQ(rep["tracking"]["pen_downs_checked"], rec["tracking"]["pen_downs_checked"]);
+  EXPECT_NEAR(rep["force"]["tool_force_mean_drawing_N"].get<double>(), 2.116, 0.01);
+
+  // What comes from the recorded flange pose: the same to the rotation vector's rounding.
+  const auto near = [](const nlohmann::json& a, const nlohmann::json& b, const std::string& k) {
+    EXPECT_NEAR(a.get<double>(), b.get<double>(), 1e-12 * (1.0 + std::abs(b.get<double>()))) << k;
+  };
+  for (const char* k : {"length_mm", "extent_x_mm", "extent_y_mm", "z_mean_base_mm"}) {
+    near(rep["ink"][k], rec["ink"][k], std::string("ink.") + k);
+  }
+  for (const auto& [k, v] : rec["square"].items()) near(rep["square"][k], v, "square." + k);
+  for (const auto& [k, v] : rec["tracking"].items()) near(rep["tracking"][k], v, "tracking." + k);
+  // A real square: 50 mm sides, drawn by the recorded arm.
+  EXPECT_NEAR(rep["square"]["side_x_mm"].get<double>(), 50.0, 0.05);
+  EXPECT_NEAR(rep["square"]["perimeter_mm"].get<double>(), 200.05, 0.01);
+
+  // The task saw the recorded states at the recorded times: its commands are the recording's.
+  const auto rec_log = read_csv(recorded() / "log.csv");
+  const auto rep_log = read_csv(out / "log.csv");
+  ASSERT_EQ(rep_log.size(), rec_log.size());
+  ASSERT_EQ(rep_log[0], rec_log[0]);
+  for (size_t c = 0; c < rec_log[0].size(); ++c) {
+    if (rec_log[0][c].rfind("q_cmd_", 0) != 0 && rec_log[0][c] != "t_s") continue;
+    for (size_t row = 1; row < rec_log.size(); ++row) {
+      ASSERT_EQ(rep_log[row][c], rec_log[row][c]) << rec_log[0][c] << " line " << row + 1;
+    }
+  }
+}
+
+TEST_F(ReplayRun, ARecordingCutShortEndsTheRunCleanlyAtItsLastRow) {
+  // The first 1000 cycles (8 s of 24.6): the task is mid-square when the recording ends.
+  const fs::path cut = work_dir() / "first_1000_rows.csv";
+  {
+    std::ifstream in(recorded() / "log.csv");
+    std::ofstream o(cut);
+    std::string line;
+    for (int i = 0; i < 1001 && std::getline(in, line); ++i) o << line << '\n';
+  }
+  const fs::path out = work_dir() / "cut";
+  const RunResult r = run_testbed("run " + replay_args(cut, out));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("demo: completed after 8.00 s sim time (1000 cycles"));
+  const auto m = read_json(out / "metrics.json");
+  EXPECT_EQ(m["outcome"]["status"], "completed");
+  EXPECT_THAT(
+      m["outcome"]["message"].get<std::string>(),
+      HasSubstr("end of the recording: " + cut.string() + " ends at t = 8.000 s (1000 rows)"));
+  EXPECT_EQ(m["run"]["cycles"], 1000);
+}
+
+TEST_F(ReplayRun, ADamagedRecordingIsBadInputNamingItsFileAndLine) {
+  // Line 500 loses its last field, as a log cut by a full disk or a bad copy would.
+  const fs::path damaged = work_dir() / "damaged.csv";
+  {
+    std::ifstream in(recorded() / "log.csv");
+    std::ofstream o(damaged);
+    int n = 0;
+    for (std::string line; std::getline(in, line);) {
+      if (++n == 500) line = line.substr(0, line.rfind(','));
+      o << line << '\n';
+    }
+  }
+  const RunResult r = run_testbed("run " + replay_args(damaged, work_dir() / "damaged"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("devices.arm.replay.log: " + damaged.string() +
+                                  ":500: 42 fields, the header has 43 columns"));
+}
+
+TEST_F(ReplayRun, AReplayedSensorNeedsTheReplayedArm) {
+  const RunResult r =
+      run_testbed("validate " + scenario("demo.yaml") + " --set devices.tool_force.backend=replay");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("devices.tool_force.backend: a replayed tool_force reads the "
+                                  "arm's recording: it needs devices.arm.backend: replay"));
+}
+
+TEST_F(ReplayRun, BackendsListsReplayWithItsKeys) {
+  const RunResult r = run_testbed("backends");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("\nreplay\n  A recorded run's log.csv played back"));
+  EXPECT_THAT(r.output, HasSubstr("  section devices.<device>.replay: (defaults)\n"
+                                  "    log: \"\"\n    real_time: false\n    column: \"\"\n"));
+}
+
+}  // namespace
+}  // namespace testbed::app_test
