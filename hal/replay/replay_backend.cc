@@ -89,8 +89,11 @@ std::optional<ReplayProblem> check_replay_device(std::string_view device,
                          fmt::format("the tasks log no {} column: name the one to read", device)};
   }
   if (arm->log.empty()) return std::nullopt;  // the arm's check says so
+  // The header only (the arm's check reads the whole file): a column missing is bad input here,
+  // a NaN in it the sensor's configure error.
   try {
-    bind_force_column(ReplayLog::read(resolve(arm->log, cell.scenario_dir)), column);
+    const ReplayLog header = ReplayLog::read_header(resolve(arm->log, cell.scenario_dir));
+    if (!header.column(column)) bind_force_column(header, column);
   } catch (const ReplayLogError& e) {
     return ReplayProblem{
         section + ".column",

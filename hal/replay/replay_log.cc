@@ -67,6 +67,36 @@ void ReplayLog::require_finite(std::size_t column) const {
   }
 }
 
+void ReplayLog::parse_header(std::string_view line) {
+  const auto fail = [this](std::string_view message) {
+    return ReplayLogError(fmt::format("{}:1: {}", source_, message));
+  };
+  if (line.empty()) throw fail("no header: a log.csv starts with its column names (t_s,...)");
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = line.find(',', start);
+    const std::string_view name = line.substr(start, comma - start);
+    if (name.empty() || name.size() > kMaxColumnNameBytes) {
+      throw fail(fmt::format("column {} has {} name", columns_.size() + 1,
+                             name.empty() ? "an empty" : "too long a"));
+    }
+    for (char c : name) {
+      if (!name_char(c)) {
+        throw fail(fmt::format("column name '{}' is not a log column's (letters, digits, _)",
+                               shown(name)));
+      }
+    }
+    if (column(name)) throw fail(fmt::format("column {} appears twice", name));
+    if (columns_.size() == kMaxColumns)
+      throw fail(fmt::format("more than {} columns", kMaxColumns));
+    columns_.emplace_back(name);
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  const auto t = column("t_s");
+  if (!t) throw fail("no t_s column: the replay needs each row's time");
+  t_column_ = *t;
+}
+
 ReplayLog ReplayLog::parse(std::string_view text, std::string source) {
   ReplayLog log;
   log.source_ = std::move(source);
@@ -75,33 +105,8 @@ ReplayLog ReplayLog::parse(std::string_view text, std::string source) {
   };
   std::size_t pos = 0;
   std::string_view line;
-  if (!next_line(text, pos, line) || line.empty()) {
-    throw fail(1, "no header: a log.csv starts with its column names (t_s,...)");
-  }
-  for (std::size_t start = 0;;) {
-    const std::size_t comma = line.find(',', start);
-    const std::string_view name = line.substr(start, comma - start);
-    if (name.empty() || name.size() > kMaxColumnNameBytes) {
-      throw fail(1, fmt::format("column {} has {} name", log.columns_.size() + 1,
-                                name.empty() ? "an empty" : "too long a"));
-    }
-    for (char c : name) {
-      if (!name_char(c)) {
-        throw fail(1, fmt::format("column name '{}' is not a log column's (letters, digits, _)",
-                                  shown(name)));
-      }
-    }
-    if (log.column(name)) throw fail(1, fmt::format("column {} appears twice", name));
-    if (log.columns_.size() == kMaxColumns) {
-      throw fail(1, fmt::format("more than {} columns", kMaxColumns));
-    }
-    log.columns_.emplace_back(name);
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  const auto t = log.column("t_s");
-  if (!t) throw fail(1, "no t_s column: the replay needs each row's time");
-  log.t_column_ = *t;
+  next_line(text, pos, line);
+  log.parse_header(line);
 
   const std::size_t n = log.columns_.size();
   for (std::size_t line_no = 2; next_line(text, pos, line); ++line_no) {
@@ -156,6 +161,26 @@ ReplayLog ReplayLog::read(const std::filesystem::path& file) {
     throw ReplayLogError(fmt::format("{}: cannot read it", file.string()));
   }
   return parse(text, file.string());
+}
+
+ReplayLog ReplayLog::read_header(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ReplayLogError(fmt::format("{}: cannot read it", file.string()));
+  // At most the longest header there can be; the rest of the file is not read.
+  std::string text(kMaxColumns * (kMaxColumnNameBytes + 1) + 2, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  const bool filled = static_cast<std::size_t>(in.gcount()) == text.size();
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  ReplayLog log;
+  log.source_ = file.string();
+  if (filled && text.find('\n') == std::string::npos) {
+    throw ReplayLogError(fmt::format("{}:1: the header is longer than any log's", log.source_));
+  }
+  std::size_t pos = 0;
+  std::string_view line;
+  next_line(text, pos, line);
+  log.parse_header(line);
+  return log;
 }
 
 }  // namespace testbed::hal::replay

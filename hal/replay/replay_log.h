@@ -28,6 +28,8 @@ class ReplayLog {
   static ReplayLog parse(std::string_view text, std::string source);
   // Reads and parses a file (at most kMaxFileBytes).
   static ReplayLog read(const std::filesystem::path& file);
+  // The header alone (no rows): which columns a file has, without reading all of it.
+  static ReplayLog read_header(const std::filesystem::path& file);
   static constexpr std::size_t kMaxFileBytes = std::size_t{1} << 30;
   static constexpr std::size_t kMaxColumns = 4096;
 
@@ -48,6 +50,9 @@ class ReplayLog {
   void require_finite(std::size_t column) const;
 
  private:
+  // Parses the header line into columns_ and t_column_.
+  void parse_header(std::string_view line);
+
   std::string source_;
   std::vector<std::string> columns_;
   std::vector<double> values_;  // row major

@@ -88,6 +88,16 @@ TEST(ReplayLog, AFileThatIsNotThereSaysSo) {
   }
 }
 
+TEST(ReplayLog, TheHeaderAloneIsReadWithoutTheRows) {
+  const auto file = std::filesystem::temp_directory_path() / "testbed_replay_header_test.csv";
+  std::ofstream(file) << "t_s,q_a_rad,plate_force_N\n1,2,3\n1,not a row\n";
+  const ReplayLog header = ReplayLog::read_header(file);
+  EXPECT_EQ(header.columns(), (std::vector<std::string>{"t_s", "q_a_rad", "plate_force_N"}));
+  EXPECT_EQ(header.rows(), 0u);
+  std::ofstream(file) << "t_s,t_s\n";
+  EXPECT_THROW(ReplayLog::read_header(file), ReplayLogError);
+}
+
 TEST(ReplayColumns, TheArmNeedsEveryJointAndAllOrNoneOfAGroup) {
   const std::vector<std::string> joints{"a", "b"};
   const ReplayLog full =
