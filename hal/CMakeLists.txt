@@ -41,5 +41,6 @@ add_subdirectory(protocols/rws)
 add_subdirectory(ur)
 add_subdirectory(serial)
 add_subdirectory(abb)
+# A recorded run's log.csv played back as the devices' states (no hardware, no physics).
 add_subdirectory(replay)
 target_link_libraries(testbed_hal_backends PUBLIC testbed_hal_replay)

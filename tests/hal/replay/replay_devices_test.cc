@@ -21,8 +21,11 @@ namespace {
 
 using ::testing::HasSubstr;
 
+// In a folder of the test's own (ctest runs the cases in parallel processes).
 std::filesystem::path write_log(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "testbed_replay_devices_test";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   (std::string("testbed_replay_devices_test_") +
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::filesystem::create_directories(dir);
   std::ofstream(dir / name) << text;
   return dir / name;

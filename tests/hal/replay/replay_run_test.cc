@@ -22,27 +22,28 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-const fs::path& work_dir() {
-  static const fs::path dir = fs::temp_directory_path() / "testbed_replay_run_test";
-  return dir;
-}
-
 std::string replay_args(const fs::path& log, const fs::path& out) {
   return scenario("demo.yaml") + " --no-render --out " + out.string() +
          " --set devices.arm.backend=replay --set devices.arm.replay.log=" + log.string() +
          " --set devices.tool_force.backend=replay";
 }
 
+// Each case its own folder (ctest runs the cases of this binary in parallel processes), and in
+// it the recording: the demo in sim.
 class ReplayRun : public ::testing::Test {
  protected:
-  // The recording: the demo in sim, once for the suite.
-  static void SetUpTestSuite() {
-    fs::remove_all(work_dir());
+  void SetUp() override {
+    dir_ = out_dir(std::string("replay_") +
+                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
     const RunResult r =
         run_testbed("run " + scenario("demo.yaml") + " --no-render --out " + recorded().string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
-  static fs::path recorded() { return work_dir() / "recorded"; }
+  fs::path work_dir() const { return dir_; }
+  fs::path recorded() const { return dir_ / "recorded"; }
+
+ private:
+  fs::path dir_;
 };
 
 std::vector<std::vector<std::string>> read_csv(const fs::path& file) {
@@ -148,7 +149,7 @@ TEST_F(ReplayRun, ADamagedRecordingIsBadInputNamingItsFileAndLine) {
                                   ":500: 42 fields, the header has 43 columns"));
 }
 
-TEST_F(ReplayRun, AReplayedSensorNeedsTheReplayedArm) {
+TEST(ReplayCommandLine, AReplayedSensorNeedsTheReplayedArm) {
   const RunResult r =
       run_testbed("validate " + scenario("demo.yaml") + " --set devices.tool_force.backend=replay");
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -156,7 +157,7 @@ TEST_F(ReplayRun, AReplayedSensorNeedsTheReplayedArm) {
                                   "arm's recording: it needs devices.arm.backend: replay"));
 }
 
-TEST_F(ReplayRun, BackendsListsReplayWithItsKeys) {
+TEST(ReplayCommandLine, BackendsListsReplayWithItsKeys) {
   const RunResult r = run_testbed("backends");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("\nreplay\n  A recorded run's log.csv played back"));
