@@ -4,7 +4,8 @@
 // and their times, the ink's samples, strokes and forces, the pen-down checks exactly; the
 // positions (ink, square, tracking) to 1e-12 relative, because the log holds the flange's
 // rotation as a rotation vector, and the matrix rebuilt from it differs from the simulation's
-// in the last bit (the tip 120 mm out moves by ~1e-16 m).
+// in the last bit (the tip 120 mm out moves by ~1e-16 m). A force task replayed gets the
+// recorded phases, measured forces and commands; what came from the sim's truth it cannot.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -147,6 +148,79 @@ TEST_F(ReplayRun, ADamagedRecordingIsBadInputNamingItsFileAndLine) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_THAT(r.output, HasSubstr("devices.arm.replay.log: " + damaged.string() +
                                   ":500: 42 fields, the header has 43 columns"));
+}
+
+// The scenario without its world: section (sim only: an error with a replayed arm).
+fs::path without_world(const std::string& scenario_file, const fs::path& out) {
+  std::ifstream in(scenario_file);
+  std::ofstream o(out);
+  bool in_world = false;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] != ' ' && line[0] != '#') in_world = line.rfind("world:", 0) == 0;
+    if (!in_world) o << line << '\n';
+  }
+  return out;
+}
+
+TEST_F(ReplayRun, AForceTaskReplayedGetsTheRecordedPhasesForcesAndCommands) {
+  // The IRB120's force step recorded in sim; replayed with the plate (its loop sensor) and the
+  // wrist from the recording, the tool force on mock (the force tasks log none).
+  const fs::path rec = work_dir() / "force_recorded";
+  RunResult r = run_testbed("run " + scenario("irb120_force_step.yaml") + " --no-render --out " +
+                            rec.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const fs::path file = without_world(scenario("irb120_force_step.yaml"),
+                                      work_dir() / "irb120_force_step_replayed.yaml");
+  const fs::path out = work_dir() / "force_replayed";
+  r = run_testbed("run " + file.string() + " --no-render --out " + out.string() +
+                  " --set devices.arm.backend=replay --set devices.arm.replay.log=" +
+                  (rec / "log.csv").string() +
+                  " --set devices.plate.backend=replay --set devices.wrist.backend=replay"
+                  " --set devices.tool_force.backend=mock");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto a = read_json(rec / "metrics.json");
+  const auto b = read_json(out / "metrics.json");
+  // The force task's last cycle ends the run before its row is logged: the replay ends at the
+  // recording's last row, one cycle earlier.
+  EXPECT_EQ(b["run"]["cycles"].get<long>(), a["run"]["cycles"].get<long>() - 1);
+  EXPECT_THAT(b["outcome"]["message"].get<std::string>(), HasSubstr("end of the recording"));
+  ASSERT_EQ(b["run"]["phases"].size(), 5u);
+  for (size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(b["run"]["phases"][i]["name"], a["run"]["phases"][i]["name"]);
+    EXPECT_NEAR(b["run"]["phases"][i]["t_start_s"].get<double>(),
+                a["run"]["phases"][i]["t_start_s"].get<double>(), 1e-12);
+  }
+  const auto& fa = a["force_control"];
+  const auto& fb = b["force_control"];
+  for (const char* k : {"force_max_measured_N", "t_contact_s", "t_control_start_s", "tare_offset_N",
+                        "approach_travel_mm"}) {
+    EXPECT_EQ(fb[k], fa[k]) << k;
+  }
+  EXPECT_NEAR(fb["force_max_measured_N"].get<double>(), 5.24, 0.1);  // a 5 N step
+  for (const char* k :
+       {"overshoot_percent", "peak_force_N", "rise_time_10_90_s", "steady_state_error_N"}) {
+    EXPECT_EQ(fb["step_measured"][k], fa["step_measured"][k]) << k;
+  }
+  EXPECT_FALSE(fb.contains("force_max_true_N") && !fb["force_max_true_N"].is_null());
+  // The log: the measured forces bit for bit, the commands to the last bits of the flange
+  // pose, which the force log does not hold (the cell's kinematics of the recorded joints).
+  const auto la = read_csv(rec / "log.csv");
+  const auto lb = read_csv(out / "log.csv");
+  ASSERT_EQ(lb.size(), la.size());
+  for (size_t c = 0; c < la[0].size(); ++c) {
+    const std::string& name = la[0][c];
+    const bool exact = name == "t_s" || name == "phase" || name == "force_measured_N" ||
+                       name == "plate_force_N" || name == "force_ref_N";
+    if (!exact && name.rfind("q_cmd_", 0) != 0) continue;
+    for (size_t row = 1; row < la.size(); ++row) {
+      if (exact) {
+        ASSERT_EQ(lb[row][c], la[row][c]) << name << " line " << row + 1;
+      } else {
+        ASSERT_NEAR(std::stod(lb[row][c]), std::stod(la[row][c]), 1e-12)
+            << name << " line " << row + 1;
+      }
+    }
+  }
 }
 
 TEST(ReplayCommandLine, AReplayedSensorNeedsTheReplayedArm) {
