@@ -22,7 +22,8 @@ target_link_libraries(testbed_hal_sim PUBLIC testbed_hal testbed_sim testbed_sen
 add_library(testbed_hal_backends STATIC backends/backend_registry.cc backends/rig_assembly.cc
                                         backends/sim_row.cc backends/mock_rows.cc
                                         backends/ur_row.cc backends/abb_row.cc
-                                        backends/command_row.cc backends/serial_row.cc)
+                                        backends/command_row.cc backends/serial_row.cc
+                                        backends/replay_row.cc)
 target_link_libraries(testbed_hal_backends PUBLIC testbed_hal testbed_hal_sim testbed_hal_mock testbed_hal_ur
                                                   testbed_hal_abb
                                                   testbed_scenario PRIVATE fmt::fmt testbed_warnings)
@@ -46,3 +47,6 @@ add_subdirectory(protocols/rws)
 add_subdirectory(ur)
 add_subdirectory(serial)
 add_subdirectory(abb)
+# A recorded run's log.csv played back as the devices' states (no hardware, no physics).
+add_subdirectory(replay)
+target_link_libraries(testbed_hal_backends PUBLIC testbed_hal_replay)

@@ -13,7 +13,8 @@ const std::vector<Backend>& registry() {
   // One row per backend, in `testbed backends`' order; each row's file is
   // hal/backends/<backend>_row.cc, its section type is in hal/backends/device_settings.h.
   static const std::vector<Backend> backends = {
-      sim_row(), mock_row(), mock_rt_row(), ur_row(), abb_row(), command_row(), serial_row(),
+      sim_row(), mock_row(),    mock_rt_row(), ur_row(),
+      abb_row(), command_row(), serial_row(),  replay_row(),
   };
   return backends;
 }

@@ -8,6 +8,7 @@
 // check_devices() and assemble_rig() loop over the rows; `testbed backends` prints them with
 // every key and its default.
 #include <Eigen/Geometry>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -38,6 +39,7 @@ struct CellContext {
   // a capture tool may write its images.
   std::vector<std::string> fingerprint_sensor_ids;
   std::string fingerprint_work_dir = "/tmp";
+  std::filesystem::path scenario_dir;  // where a section's relative file paths start
 };
 
 // A device's configuration is wrong: `key` is the scenario key path at fault.

@@ -9,6 +9,7 @@
 #include "hal/abb/abb_config.h"
 #include "hal/command/command_config.h"
 #include "hal/mock/mock_config.h"
+#include "hal/replay/replay_config.h"
 #include "hal/serial/serial_config.h"
 #include "hal/sim/sim_config.h"
 #include "hal/ur/ur_config.h"
@@ -17,6 +18,6 @@ namespace testbed::hal::backends {
 
 using DeviceSettings =
     std::variant<sim::SimConfig, mock::MockConfig, mock::MockRtConfig, ur::UrConfig, abb::AbbConfig,
-                 command::CommandConfig, serial::SerialConfig>;
+                 command::CommandConfig, serial::SerialConfig, replay::ReplayBackendConfig>;
 
 }  // namespace testbed::hal::backends

@@ -12,5 +12,6 @@ Backend ur_row();
 Backend abb_row();
 Backend command_row();
 Backend serial_row();
+Backend replay_row();
 
 }  // namespace testbed::hal::backends

@@ -8,3 +8,4 @@ testbed_add_test(NAME hal_ur_test SOURCES ur/ur_clients_test.cc LIBS testbed_hal
 set_source_files_properties(realtime_test.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 testbed_add_test(NAME hal_backends_test SOURCES backend_registry_test.cc
                  LIBS testbed_hal_backends testbed_kinematics)
+add_subdirectory(replay)
