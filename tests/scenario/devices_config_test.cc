@@ -107,8 +107,8 @@ TEST(DevicesConfig, TheSchemaDescribesEveryBackendsSectionEachForItsBackendOnly)
   const YAML::Node schema = YAML::Load(scenario_json_schema());
   const YAML::Node arm = schema["properties"]["devices"]["properties"]["arm"];
   EXPECT_EQ(arm["properties"]["backend"]["default"].as<std::string>(), "sim");
-  EXPECT_EQ(arm["properties"]["backend"]["enum"].size(), 7u);
-  for (const char* backend : {"mock", "mock_rt", "ur", "abb", "command", "serial"}) {
+  EXPECT_EQ(arm["properties"]["backend"]["enum"].size(), 8u);
+  for (const char* backend : {"mock", "mock_rt", "ur", "abb", "command", "serial", "replay"}) {
     SCOPED_TRACE(backend);
     EXPECT_EQ(arm["properties"][backend]["type"].as<std::string>(), "object");
     EXPECT_EQ(arm["dependentSchemas"][backend]["properties"]["backend"]["const"].as<std::string>(),
