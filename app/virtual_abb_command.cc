@@ -7,7 +7,7 @@
 #include "app/cell.h"
 #include "app/peer_run_loop.h"
 #include "app/run_command.h"
-#include "hal/net/tcp.h"
+#include "net/tcp.h"
 #include "scenario/scenario_error.h"
 #include "virtual/abb/virtual_abb_controller.h"
 
@@ -58,7 +58,7 @@ int virtual_abb_command(const VirtualAbbRequest& request) {
                request.sample_rate_ms);
     return kExitBadInput;
   }
-  if (!hal::net::is_loopback(request.host)) {
+  if (!net::is_loopback(request.host)) {
     fmt::print(stderr,
                "warning: serving on {} (not loopback): anyone on that network can move the "
                "simulated arm\n",

@@ -8,7 +8,7 @@
 #include "app/peer_run_loop.h"
 #include "app/render_observer.h"
 #include "app/run_command.h"
-#include "hal/net/tcp.h"
+#include "net/tcp.h"
 #include "scenario/scenario_error.h"
 #include "virtual/ur/virtual_ur_controller.h"
 
@@ -47,7 +47,7 @@ int virtual_ur_command(const VirtualUrRequest& request) {
     fmt::print(stderr, "error: --version {}: e-series or cb3\n", request.version);
     return kExitBadInput;
   }
-  if (!hal::net::is_loopback(request.host)) {
+  if (!net::is_loopback(request.host)) {
     fmt::print(stderr,
                "warning: serving on {} (not loopback): anyone on that network can move the "
                "simulated arm\n",

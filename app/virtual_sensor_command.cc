@@ -6,7 +6,7 @@
 
 #include "app/run_command.h"
 #include "app/stop_on_signal.h"
-#include "hal/net/serial_port.h"
+#include "net/serial_port.h"
 #include "virtual/sensor/virtual_sensor.h"
 
 namespace testbed::app {
@@ -18,7 +18,7 @@ int virtual_sensor_command(const VirtualSensorRequest& request) {
       throw std::invalid_argument(
           fmt::format("--protocol {}: arduino or optoforce", request.protocol));
     }
-    if (request.baud != 0 && !hal::net::is_standard_baud(request.baud)) {
+    if (request.baud != 0 && !net::is_standard_baud(request.baud)) {
       throw std::invalid_argument(fmt::format("--baud {}: not a standard speed", request.baud));
     }
     if (request.sensitivity_counts_per_N.size() != 3 ||

@@ -14,16 +14,16 @@
 #include <thread>
 #include <vector>
 
-#include "hal/net/serial_port.h"
-#include "hal/protocols/arduino/force_line.h"
-#include "hal/protocols/optoforce/daq.h"
+#include "net/serial_port.h"
+#include "protocols/arduino/force_line.h"
+#include "protocols/optoforce/daq.h"
 #include "virtual/sensor/virtual_sensor.h"
 
 namespace {
 
 using namespace testbed;
 using Clock = std::chrono::steady_clock;
-using hal::net::Milliseconds;
+using net::Milliseconds;
 
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
@@ -53,8 +53,8 @@ struct Device {
 
 void bench_arduino(double seconds) {
   Device device("arduino");
-  hal::net::SerialPort port = hal::net::SerialPort::open(device.sensor.port(), 115200);
-  hal::protocols::arduino::LineSplitter lines;
+  net::SerialPort port = net::SerialPort::open(device.sensor.port(), 115200);
+  protocols::arduino::LineSplitter lines;
   std::vector<double> latency_s;
   long timeouts = 0;
   const auto end = Clock::now() + std::chrono::duration<double>(seconds);
@@ -66,7 +66,7 @@ void bench_arduino(double seconds) {
     bool done = false;
     for (int k = 0; k < 100 && !done; ++k) {
       std::size_t got = 0;
-      if (port.read_some(buf, sizeof buf, got, Milliseconds(100)) != hal::net::IoStatus::ok) break;
+      if (port.read_some(buf, sizeof buf, got, Milliseconds(100)) != net::IoStatus::ok) break;
       for (std::size_t i = 0; i < got; ++i) done = lines.push(buf[i]).has_value() || done;
     }
     if (done) {
@@ -86,9 +86,9 @@ void bench_arduino(double seconds) {
 }
 
 void bench_optoforce(double seconds) {
-  namespace optoforce = hal::protocols::optoforce;
+  namespace optoforce = protocols::optoforce;
   Device device("optoforce");
-  hal::net::SerialPort port = hal::net::SerialPort::open(device.sensor.port(), 1000000);
+  net::SerialPort port = net::SerialPort::open(device.sensor.port(), 1000000);
   const optoforce::Bytes config =
       optoforce::encode_config({optoforce::Speed::hz1000, optoforce::Filter::none, false});
   port.write_all(config.data(), config.size(), Milliseconds(100));
@@ -101,7 +101,7 @@ void bench_optoforce(double seconds) {
   long count = 0;
   while (Clock::now() < end) {
     std::size_t got = 0;
-    if (port.read_some(buf, sizeof buf, got, Milliseconds(100)) != hal::net::IoStatus::ok) continue;
+    if (port.read_some(buf, sizeof buf, got, Milliseconds(100)) != net::IoStatus::ok) continue;
     const auto now = Clock::now();
     for (std::size_t i = 0; i < got; ++i) {
       if (!frames.push(buf[i])) continue;

@@ -18,33 +18,33 @@ target_include_directories(sweep_file_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(sweep_file_fuzzer PRIVATE ${fuzz_flags})
 target_link_options(sweep_file_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(sweep_file_fuzzer PRIVATE yaml-cpp fmt::fmt)
-# The UR protocol codecs (hal/protocols/) and the virtual UR dashboard server's logic.
+# The UR protocol codecs (protocols/) and the virtual UR dashboard server's logic.
 add_executable(primary_fuzzer primary_fuzzer.cc
-               ${PROJECT_SOURCE_DIR}/hal/protocols/primary/package.cc
-               ${PROJECT_SOURCE_DIR}/hal/protocols/primary/version_message.cc
-               ${PROJECT_SOURCE_DIR}/hal/protocols/primary/robot_state.cc
-               ${PROJECT_SOURCE_DIR}/hal/protocols/primary/urscript.cc)
+               ${PROJECT_SOURCE_DIR}/protocols/primary/package.cc
+               ${PROJECT_SOURCE_DIR}/protocols/primary/version_message.cc
+               ${PROJECT_SOURCE_DIR}/protocols/primary/robot_state.cc
+               ${PROJECT_SOURCE_DIR}/protocols/primary/urscript.cc)
 add_executable(dashboard_fuzzer dashboard_fuzzer.cc
-               ${PROJECT_SOURCE_DIR}/hal/protocols/dashboard/modes.cc
-               ${PROJECT_SOURCE_DIR}/hal/protocols/dashboard/replies.cc
+               ${PROJECT_SOURCE_DIR}/protocols/dashboard/modes.cc
+               ${PROJECT_SOURCE_DIR}/protocols/dashboard/replies.cc
                ${PROJECT_SOURCE_DIR}/virtual/ur/dashboard_logic.cc)
 foreach(target primary_fuzzer dashboard_fuzzer)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${target} PRIVATE ${fuzz_flags})
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()
-# RTDE packages, both protocol versions (hal/protocols/rtde).
-add_executable(rtde_fuzzer rtde_fuzzer.cc ${PROJECT_SOURCE_DIR}/hal/protocols/rtde/rtde_codec.cc
-                           ${PROJECT_SOURCE_DIR}/hal/protocols/rtde/rtde_fields.cc)
+# RTDE packages, both protocol versions (protocols/rtde).
+add_executable(rtde_fuzzer rtde_fuzzer.cc ${PROJECT_SOURCE_DIR}/protocols/rtde/rtde_codec.cc
+                           ${PROJECT_SOURCE_DIR}/protocols/rtde/rtde_fields.cc)
 target_include_directories(rtde_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(rtde_fuzzer PRIVATE ${fuzz_flags})
 target_link_options(rtde_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(rtde_fuzzer PRIVATE fmt::fmt)
-# The serial force sensors' codecs (hal/protocols/arduino, hal/protocols/optoforce).
+# The serial force sensors' codecs (protocols/arduino, protocols/optoforce).
 add_executable(arduino_fuzzer arduino_fuzzer.cc
-               ${PROJECT_SOURCE_DIR}/hal/protocols/arduino/force_line.cc)
+               ${PROJECT_SOURCE_DIR}/protocols/arduino/force_line.cc)
 add_executable(optoforce_fuzzer optoforce_fuzzer.cc
-               ${PROJECT_SOURCE_DIR}/hal/protocols/optoforce/daq.cc)
+               ${PROJECT_SOURCE_DIR}/protocols/optoforce/daq.cc)
 foreach(target arduino_fuzzer optoforce_fuzzer)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${target} PRIVATE ${fuzz_flags})
@@ -66,15 +66,15 @@ target_link_libraries(console_request_fuzzer PRIVATE yaml-cpp fmt::fmt nlohmann_
 # the virtual controller's RWS logic).
 find_package(Protobuf REQUIRED)
 protobuf_generate(LANGUAGE cpp OUT_VAR egm_fuzz_pb APPEND_PATH
-                  PROTOS ${PROJECT_SOURCE_DIR}/hal/protocols/egm/egm.proto
+                  PROTOS ${PROJECT_SOURCE_DIR}/protocols/egm/egm.proto
                   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
-add_executable(egm_fuzzer egm_fuzzer.cc ${PROJECT_SOURCE_DIR}/hal/protocols/egm/egm_codec.cc
+add_executable(egm_fuzzer egm_fuzzer.cc ${PROJECT_SOURCE_DIR}/protocols/egm/egm_codec.cc
                           ${egm_fuzz_pb})
 target_include_directories(egm_fuzzer PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(egm_fuzzer PRIVATE protobuf::libprotobuf-lite fmt::fmt)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
-add_executable(rws_fuzzer rws_fuzzer.cc ${PROJECT_SOURCE_DIR}/hal/protocols/rws/rws_codec.cc
-                          ${PROJECT_SOURCE_DIR}/hal/protocols/rws/digest.cc
+add_executable(rws_fuzzer rws_fuzzer.cc ${PROJECT_SOURCE_DIR}/protocols/rws/rws_codec.cc
+                          ${PROJECT_SOURCE_DIR}/protocols/rws/digest.cc
                           ${PROJECT_SOURCE_DIR}/virtual/abb/rws_logic.cc)
 target_include_directories(rws_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(rws_fuzzer PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto fmt::fmt)

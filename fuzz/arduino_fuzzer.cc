@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <cstdlib>
 
-#include "hal/protocols/arduino/force_line.h"
+#include "protocols/arduino/force_line.h"
 
-namespace arduino = testbed::hal::protocols::arduino;
+namespace arduino = testbed::protocols::arduino;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   arduino::LineSplitter lines;

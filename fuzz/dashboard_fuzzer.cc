@@ -1,4 +1,4 @@
-// libFuzzer target: dashboard text (hal/protocols/dashboard, virtual/ur/dashboard_logic). The
+// libFuzzer target: dashboard text (protocols/dashboard, virtual/ur/dashboard_logic). The
 // input is split into lines; each goes to every reply parser (a client reading it) and to the
 // virtual dashboard server (a client sending it), 0.25 s apart. Lines "!pstop", "!estop",
 // "!release", "!poweroff" inject the controller's faults, "!local" / "!remote" flip the
@@ -12,12 +12,12 @@
 #include <string>
 #include <string_view>
 
-#include "hal/protocols/dashboard/replies.h"
+#include "protocols/dashboard/replies.h"
 #include "virtual/ur/dashboard_logic.h"
 
 namespace {
 
-using namespace testbed::hal::protocols::dashboard;
+using namespace testbed::protocols::dashboard;
 using testbed::virtual_peer::ur::DashboardLogic;
 using testbed::virtual_peer::ur::UrControllerStatus;
 

@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <cstdlib>
 
-#include "hal/protocols/egm/egm_codec.h"
+#include "protocols/egm/egm_codec.h"
 
-namespace egm = testbed::hal::protocols::egm;
+namespace egm = testbed::protocols::egm;
 
 namespace {
 

@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <cstdlib>
 
-#include "hal/protocols/optoforce/daq.h"
+#include "protocols/optoforce/daq.h"
 
-namespace optoforce = testbed::hal::protocols::optoforce;
+namespace optoforce = testbed::protocols::optoforce;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   optoforce::FrameScanner frames(optoforce::kDataHeader, optoforce::kDataFrameBytes);

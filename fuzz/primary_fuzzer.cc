@@ -1,4 +1,4 @@
-// libFuzzer target: bytes as a UR primary/secondary client reads them (hal/protocols/primary).
+// libFuzzer target: bytes as a UR primary/secondary client reads them (protocols/primary).
 // Every package must decode or give an error, never crash or read out of bounds; what decodes
 // must encode back to the same bytes (the version message exactly; a robot state to a fixed
 // point: its known sub-packages, unknown ones dropped). A mismatch traps.
@@ -9,14 +9,14 @@
 #include <string_view>
 #include <vector>
 
-#include "hal/protocols/primary/package.h"
-#include "hal/protocols/primary/robot_state.h"
-#include "hal/protocols/primary/urscript.h"
-#include "hal/protocols/primary/version_message.h"
+#include "protocols/primary/package.h"
+#include "protocols/primary/robot_state.h"
+#include "protocols/primary/urscript.h"
+#include "protocols/primary/version_message.h"
 
 namespace {
 
-using namespace testbed::hal::protocols::primary;
+using namespace testbed::protocols::primary;
 
 void check_version_message(const Package& package, std::span<const std::uint8_t> bytes) {
   const auto version = decode_version_message(package.payload);

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <cstdlib>
 
-#include "hal/protocols/rtde/rtde_codec.h"
+#include "protocols/rtde/rtde_codec.h"
 
-namespace rtde = testbed::hal::protocols::rtde;
+namespace rtde = testbed::protocols::rtde;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const rtde::ByteSpan bytes(data, size);

@@ -9,11 +9,11 @@
 #include <string>
 #include <string_view>
 
-#include "hal/protocols/rws/digest.h"
-#include "hal/protocols/rws/rws_codec.h"
+#include "protocols/rws/digest.h"
+#include "protocols/rws/rws_codec.h"
 #include "virtual/abb/rws_logic.h"
 
-namespace rws = testbed::hal::protocols::rws;
+namespace rws = testbed::protocols::rws;
 namespace vabb = testbed::virtual_peer::abb;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

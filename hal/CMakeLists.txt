@@ -27,17 +27,8 @@ add_library(testbed_hal_command STATIC command/command_fingerprint_sensor.cc)
 target_link_libraries(testbed_hal_command PUBLIC testbed_hal PRIVATE fmt::fmt testbed_warnings)
 target_link_libraries(testbed_hal_backends PUBLIC testbed_hal_command)
 
-# Network transport and the protocol codecs (pure bytes <-> structs), below the network
-# backends and the virtual peers.
-add_subdirectory(net)
-add_subdirectory(protocols/rtde)
-add_subdirectory(protocols/urscript)
-add_subdirectory(protocols/dashboard)
-add_subdirectory(protocols/primary)
-add_subdirectory(protocols/arduino)
-add_subdirectory(protocols/optoforce)
-add_subdirectory(protocols/egm)
-add_subdirectory(protocols/rws)
+# The network backends; their transports (net/) and codecs (protocols/) are layers of their own
+# below hal/ and virtual/.
 add_subdirectory(ur)
 add_subdirectory(serial)
 add_subdirectory(abb)

@@ -13,7 +13,7 @@ if [[ ! -f "$tree/build.ninja" ]]; then
   cmake -S . -B "$tree" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DTESTBED_UNITY_BUILD=OFF \
     -DTESTBED_BUILD_BENCH=ON -DCMAKE_EXPORT_COMPILE_COMMANDS=ON > /dev/null
 fi
-# The headers protoc writes (hal/protocols/egm): the only generated sources.
+# The headers protoc writes (protocols/egm): the only generated sources.
 mapfile -t generated < <(ninja -C "$tree" -t targets all | sed -n 's/^\([^:]*\.pb\.h\): .*/\1/p')
 if ((${#generated[@]})); then ninja -C "$tree" "${generated[@]}" > /dev/null; fi
 # Which files: those that changed in a commit within STANDALONE_RECENT_HOURS (6) of the newest,

@@ -1,5 +1,5 @@
 # The `abb` backend: an ABB IRC5 (RobotWare 6) over Robot Web Services 1.0 (cpp-httplib with
-# digest authentication from hal/protocols/rws) and EGM in joint mode (UDP, protocol buffers).
+# digest authentication from protocols/rws) and EGM in joint mode (UDP, protocol buffers).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_library(testbed_hal_abb STATIC rws_client.cc abb_connection.cc abb_devices.cc)

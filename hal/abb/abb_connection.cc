@@ -5,7 +5,7 @@
 #include <array>
 #include <cmath>
 
-#include "hal/protocols/egm/testbed_rapid.h"
+#include "protocols/egm/testbed_rapid.h"
 
 namespace testbed::hal::abb {
 

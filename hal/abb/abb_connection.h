@@ -28,10 +28,10 @@
 
 #include "hal/abb/rws_client.h"
 #include "hal/latest_value.h"
-#include "hal/net/udp.h"
-#include "hal/protocols/egm/egm_codec.h"
 #include "hal/realtime_clock.h"
 #include "hal/result.h"
+#include "net/udp.h"
+#include "protocols/egm/egm_codec.h"
 
 namespace testbed::hal::abb {
 

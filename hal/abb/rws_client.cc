@@ -6,7 +6,7 @@
 #include <map>
 #include <random>
 
-#include "hal/protocols/rws/digest.h"
+#include "protocols/rws/digest.h"
 
 namespace testbed::hal::abb {
 

@@ -1,9 +1,9 @@
 #pragma once
 // The client end of ABB Robot Web Services 1.0: cpp-httplib's HTTP client, digest
-// authentication (RFC 2617, qop=auth: hal/protocols/rws/digest.h; a refused password is not
+// authentication (RFC 2617, qop=auth: protocols/rws/digest.h; a refused password is not
 // retried), bounded connect/read/write timeouts, and RWS's session cookies
 // kept between calls (RWS 1.0 opens a session for every request that authenticates without
-// one, and a controller keeps at most 70). The requests and replies are hal/protocols/rws's.
+// one, and a controller keeps at most 70). The requests and replies are protocols/rws's.
 // Errors are AbbError with the cause in words: refused credentials, no answer, what the
 // controller said.
 #include <chrono>
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "hal/protocols/rws/rws_codec.h"
+#include "protocols/rws/rws_codec.h"
 
 namespace httplib {
 class Client;

@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include "hal/backends/backend_registry.h"
-#include "hal/net/serial_port.h"
-#include "hal/protocols/arduino/force_line.h"
+#include "net/serial_port.h"
+#include "protocols/arduino/force_line.h"
 
 namespace testbed::hal::backends {
 

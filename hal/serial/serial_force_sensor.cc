@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <chrono>
 
-#include "hal/protocols/arduino/force_line.h"
+#include "protocols/arduino/force_line.h"
 
 namespace testbed::hal::serial {
 

@@ -18,8 +18,8 @@
 
 #include "hal/force_sensor.h"
 #include "hal/latest_value.h"
-#include "hal/net/serial_port.h"
-#include "hal/protocols/optoforce/daq.h"
+#include "net/serial_port.h"
+#include "protocols/optoforce/daq.h"
 
 namespace testbed::hal::serial {
 

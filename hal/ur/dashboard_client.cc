@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include "hal/protocols/dashboard/replies.h"
 #include "hal/ur/rtde_client.h"
+#include "protocols/dashboard/replies.h"
 
 namespace testbed::hal::ur {
 

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "hal/net/tcp.h"
+#include "net/tcp.h"
 
 namespace testbed::hal::ur {
 

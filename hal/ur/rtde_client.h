@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "hal/net/tcp.h"
-#include "hal/protocols/rtde/rtde_codec.h"
+#include "net/tcp.h"
+#include "protocols/rtde/rtde_codec.h"
 
 namespace testbed::hal::ur {
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "hal/protocols/dashboard/modes.h"
-#include "hal/protocols/dashboard/replies.h"
+#include "protocols/dashboard/modes.h"
+#include "protocols/dashboard/replies.h"
 
 namespace testbed::hal::ur {
 

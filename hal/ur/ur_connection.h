@@ -1,7 +1,7 @@
 #pragma once
 // One UR controller as the `ur` backend sees it: the dashboard (readiness, power, brakes), RTDE
 // (state in at the loop's rate, the control program's registers out) and the script port (the
-// control program, hal/protocols/urscript). Shared by the arm and the tool force sensor of a
+// control program, protocols/urscript). Shared by the arm and the tool force sensor of a
 // rig; its receive thread stores each state and notifies the loop's clock.
 //
 // Readiness before anything moves, in the order a person at the pendant would check: the
@@ -18,12 +18,12 @@
 #include <thread>
 
 #include "hal/latest_value.h"
-#include "hal/protocols/rtde/rtde_codec.h"
-#include "hal/protocols/urscript/control_program.h"
 #include "hal/realtime_clock.h"
 #include "hal/result.h"
 #include "hal/ur/dashboard_client.h"
 #include "hal/ur/rtde_client.h"
+#include "protocols/rtde/rtde_codec.h"
+#include "protocols/urscript/control_program.h"
 
 namespace testbed::hal::ur {
 

@@ -222,9 +222,9 @@ TEST(AbbBadInput, AnEgmPeerSendingGarbageIsNamed) {
 TEST(AbbBadInput, NoControllerIsNamed) {
   std::uint16_t port, egm_port;
   {
-    auto l = hal::net::TcpListener::bind("127.0.0.1", 0);
+    auto l = net::TcpListener::bind("127.0.0.1", 0);
     port = l.port();
-    auto u = hal::net::UdpSocket::bind("127.0.0.1", 0);
+    auto u = net::UdpSocket::bind("127.0.0.1", 0);
     egm_port = u.local_port();
   }  // closed: nothing listens there now
   const RunResult r = run_testbed(

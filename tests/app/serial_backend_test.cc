@@ -9,8 +9,8 @@
 #include <set>
 #include <thread>
 
-#include "hal/net/serial_port.h"
 #include "hal/serial/serial_force_sensor.h"
+#include "net/serial_port.h"
 #include "tests/app/run_helpers.h"
 #include "tests/app/virtual_sensor_process.h"
 
@@ -37,7 +37,7 @@ SerialSensorOptions optoforce_options(const std::string& port, bool zero) {
   o.port = port;
   o.protocol = SerialProtocol::optoforce;
   o.baud = 1000000;
-  o.daq = {hal::protocols::optoforce::Speed::hz1000, hal::protocols::optoforce::Filter::none, zero};
+  o.daq = {protocols::optoforce::Speed::hz1000, protocols::optoforce::Filter::none, zero};
   o.sensitivity_counts_per_N = {50.0, 50.0, 40.0};
   o.timeout_s = 5.0;
   return o;
@@ -333,7 +333,7 @@ TEST(SerialBadInput, ABusyPortIsNamed) {
   const fs::path out = out_dir("serial_busy_port");
   VirtualSensorProcess device(out, {"--protocol", "arduino", "--constant", "1"});
   ASSERT_TRUE(device.ready()) << device.output();
-  const hal::net::SerialPort holder = hal::net::SerialPort::open(device.port, 115200);
+  const net::SerialPort holder = net::SerialPort::open(device.port, 115200);
   const RunResult run = run_testbed(mixed_rig_args(device.port, out / "run"));
   EXPECT_EQ(run.exit_code, 4) << run.output;
   EXPECT_NE(run.output.find("plate (serial " + device.port + "): " + device.port + ": busy"),

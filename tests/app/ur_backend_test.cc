@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "hal/net/tcp.h"
 #include "hal/ur/rtde_client.h"
+#include "net/tcp.h"
 #include "scenario/loader.h"
 #include "tasks/ink_recorder.h"
 #include "tasks/line_metrics.h"
@@ -167,7 +167,7 @@ INSTANTIATE_TEST_SUITE_P(Injected, UrFaults,
 TEST(UrBadInput, RefusedPortNamesTheDeviceAndNothingMoves) {
   std::uint16_t port;
   {
-    auto l = hal::net::TcpListener::bind("127.0.0.1", 0);
+    auto l = net::TcpListener::bind("127.0.0.1", 0);
     port = l.port();
   }  // closed: nothing listens there now
   const RunResult r = run_testbed(

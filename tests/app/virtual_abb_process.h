@@ -14,7 +14,7 @@
 
 #include "tests/app/child_process.h"
 
-#include "hal/net/udp.h"
+#include "net/udp.h"
 
 namespace testbed::app_test {
 
@@ -23,7 +23,7 @@ class VirtualAbbProcess {
   // args: extra flags (--fault ..., --scenario ...). out: its run folder.
   VirtualAbbProcess(const std::filesystem::path& out, const std::vector<std::string>& args) {
     {
-      auto probe = hal::net::UdpSocket::bind("127.0.0.1", 0);
+      auto probe = net::UdpSocket::bind("127.0.0.1", 0);
       egm_pc = probe.local_port();
     }
     std::filesystem::create_directories(out);

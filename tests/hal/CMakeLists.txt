@@ -2,7 +2,6 @@ testbed_add_test(NAME hal_test SOURCES lifecycle_test.cc mock_backend_test.cc si
                  realtime_test.cc
                  sim_force_sensors_test.cc
                  LIBS testbed_hal_mock testbed_hal_sim testbed_controllers)
-add_subdirectory(protocols)
 testbed_add_test(NAME hal_ur_test SOURCES ur/ur_clients_test.cc LIBS testbed_hal_ur testbed_net)
 # Not in a unity batch (TESTBED_UNITY_BUILD): file-local helpers named as a neighbour's.
 set_source_files_properties(realtime_test.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

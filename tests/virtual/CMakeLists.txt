@@ -14,9 +14,9 @@ testbed_add_test(NAME virtual_abb_test SOURCES abb/virtual_abb_test.cc
 testbed_add_test(NAME virtual_fault_spec_test SOURCES fault_spec_test.cc
                  LIBS testbed_virtual_fault_spec)
 # The dashboard fuzzer replayed on its seeds and regressions in the ordinary build (its own
-# checks, through tests/hal/protocols' plain main). It loads programs from fuzz/corpus/dashboard
+# checks, through tests/protocols' plain main). It loads programs from fuzz/corpus/dashboard
 # relative to the repository root, as the fuzzer runs there.
-add_executable(dashboard_fuzz_replay ${PROJECT_SOURCE_DIR}/tests/hal/protocols/fuzz_replay_main.cc
+add_executable(dashboard_fuzz_replay ${PROJECT_SOURCE_DIR}/tests/protocols/fuzz_replay_main.cc
                                      ${PROJECT_SOURCE_DIR}/fuzz/dashboard_fuzzer.cc)
 target_include_directories(dashboard_fuzz_replay PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(dashboard_fuzz_replay PRIVATE testbed_virtual_ur_dashboard testbed_warnings)

@@ -1,5 +1,5 @@
 # The virtual IRC5: the MuJoCo IRB120 cell behind Robot Web Services 1.0 (cpp-httplib's server,
-# digest auth from hal/protocols/rws) and EGM (UDP, hal/protocols/egm). Uses sim/ the way the
+# digest auth from protocols/rws) and EGM (UDP, protocols/egm). Uses sim/ the way the
 # sim backend does (through hal/sim). The RWS logic is its own target (no sockets: tests, fuzzer).
 add_library(testbed_virtual_abb_rws STATIC rws_logic.cc)
 target_include_directories(testbed_virtual_abb_rws PUBLIC ${PROJECT_SOURCE_DIR})

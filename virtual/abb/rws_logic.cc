@@ -6,7 +6,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "hal/protocols/rws/digest.h"
+#include "protocols/rws/digest.h"
 
 namespace testbed::virtual_peer::abb {
 

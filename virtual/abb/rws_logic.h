@@ -18,11 +18,11 @@
 #include <utility>
 #include <vector>
 
-#include "hal/protocols/rws/rws_codec.h"
+#include "protocols/rws/rws_codec.h"
 
 namespace testbed::virtual_peer::abb {
 
-namespace rws = hal::protocols::rws;
+namespace rws = protocols::rws;
 
 struct RwsControllerState {
   rws::ControllerState ctrl = rws::ControllerState::motoroff;

@@ -10,13 +10,13 @@
 #include <fstream>
 #include <numbers>
 
-#include "hal/protocols/egm/testbed_rapid.h"
 #include "outputs/async_csv_writer.h"
+#include "protocols/egm/testbed_rapid.h"
 #include "virtual/cycle_pacer.h"
 
 namespace testbed::virtual_peer::abb {
 
-namespace egm = hal::protocols::egm;
+namespace egm = protocols::egm;
 using SteadyClock = std::chrono::steady_clock;
 
 namespace {
@@ -81,8 +81,8 @@ void VirtualAbbController::start() {
   if (hal::Result r = rig_->start(); !r) {
     throw std::runtime_error("virtual ABB: the simulated arm did not start: " + r.message);
   }
-  pc_ = hal::net::resolve_udp(options_.pc_host, options_.pc_port);
-  egm_socket_ = hal::net::UdpSocket::bind(options_.host, options_.egm_port);
+  pc_ = net::resolve_udp(options_.pc_host, options_.pc_port);
+  egm_socket_ = net::UdpSocket::bind(options_.host, options_.egm_port);
   ports_.egm = egm_socket_.local_port();
 
   http_ = std::make_unique<httplib::Server>();
@@ -109,11 +109,11 @@ void VirtualAbbController::start() {
   http_->Post(".*", serve);
   if (options_.rws_port == 0) {
     const int port = http_->bind_to_any_port(options_.host.c_str());
-    if (port <= 0) throw hal::net::NetError(fmt::format("RWS {}: cannot listen", options_.host));
+    if (port <= 0) throw net::NetError(fmt::format("RWS {}: cannot listen", options_.host));
     ports_.rws = static_cast<std::uint16_t>(port);
   } else {
     if (!http_->bind_to_port(options_.host.c_str(), options_.rws_port)) {
-      throw hal::net::NetError(
+      throw net::NetError(
           fmt::format("RWS {}:{}: cannot listen (in use, or a port below "
                       "1024 without root: --rws-port 0 picks a free one)",
                       options_.host, options_.rws_port));
@@ -240,12 +240,12 @@ void VirtualAbbController::egm_receive_loop() {
   long reported = 0;
   while (running_) {
     std::size_t got = 0;
-    hal::net::UdpEndpoint from;
+    net::UdpEndpoint from;
     bool truncated = false;
-    const hal::net::IoStatus s = egm_socket_.receive(buffer.data(), buffer.size(), got, from,
-                                                     std::chrono::milliseconds(100), &truncated);
-    if (s == hal::net::IoStatus::timeout) continue;
-    if (s != hal::net::IoStatus::ok) break;
+    const net::IoStatus s = egm_socket_.receive(buffer.data(), buffer.size(), got, from,
+                                                std::chrono::milliseconds(100), &truncated);
+    if (s == net::IoStatus::timeout) continue;
+    if (s != net::IoStatus::ok) break;
     try {
       if (truncated) throw egm::EgmError("datagram too long");
       egm::SensorMessage m = egm::decode_sensor(egm::ByteSpan(buffer.data(), got));

@@ -3,8 +3,8 @@
 // interfaces, so the `abb` backend (and other EGM/RWS software) can drive the simulation as a
 // robot running the project's RAPID module (hal/abb/rapid/TestbedEGM.mod).
 //
-//   RWS 1.0 (HTTP, digest auth)   hal/protocols/rws, virtual/abb/rws_logic
-//   EGM (UDP, joint mode)         hal/protocols/egm: EgmRobot to the PC's address and port
+//   RWS 1.0 (HTTP, digest auth)   protocols/rws, virtual/abb/rws_logic
+//   EGM (UDP, joint mode)         protocols/egm: EgmRobot to the PC's address and port
 //                                 every sample period, EgmSensor targets back
 //
 // One physics thread owns the cell and runs the controller's 4 ms motion cycle: the state RWS
@@ -27,9 +27,9 @@
 #include <thread>
 #include <vector>
 
-#include "hal/net/udp.h"
-#include "hal/protocols/egm/egm_codec.h"
 #include "hal/sim/sim_backend.h"
+#include "net/udp.h"
+#include "protocols/egm/egm_codec.h"
 #include "virtual/abb/fault_plan.h"
 #include "virtual/abb/rws_logic.h"
 
@@ -67,7 +67,7 @@ class VirtualAbbController {
   VirtualAbbController(VirtualAbbOptions options, hal::sim::SimCellSpec cell);
   ~VirtualAbbController();
 
-  // Binds RWS and the EGM socket and starts the threads (throws hal::net::NetError).
+  // Binds RWS and the EGM socket and starts the threads (throws net::NetError).
   void start();
   // Stops serving, writes the run folder; idempotent.
   void stop();
@@ -100,8 +100,8 @@ class VirtualAbbController {
   std::unique_ptr<hal::sim::SimBackend> sim_;
   std::unique_ptr<hal::Rig> rig_;
   std::unique_ptr<httplib::Server> http_;
-  hal::net::UdpSocket egm_socket_;
-  hal::net::UdpEndpoint pc_;
+  net::UdpSocket egm_socket_;
+  net::UdpEndpoint pc_;
 
   // Controller state, under state_mutex_.
   mutable std::mutex state_mutex_;
@@ -122,7 +122,7 @@ class VirtualAbbController {
 
   // The newest EgmSensor, under target_mutex_.
   mutable std::mutex target_mutex_;
-  std::optional<hal::protocols::egm::SensorMessage> target_;
+  std::optional<protocols::egm::SensorMessage> target_;
   std::uint64_t target_count_ = 0;
   std::chrono::steady_clock::time_point target_at_{};
 

@@ -8,15 +8,15 @@
 #include <optional>
 #include <thread>
 
-#include "hal/protocols/arduino/force_line.h"
+#include "protocols/arduino/force_line.h"
 #include "virtual/fault_spec.h"
 
 namespace testbed::virtual_sensor {
 
-namespace arduino = hal::protocols::arduino;
-namespace optoforce = hal::protocols::optoforce;
-using hal::net::IoStatus;
-using hal::net::Milliseconds;
+namespace arduino = protocols::arduino;
+namespace optoforce = protocols::optoforce;
+using net::IoStatus;
+using net::Milliseconds;
 using SteadyClock = std::chrono::steady_clock;
 
 namespace {
@@ -41,7 +41,7 @@ VirtualSensor::VirtualSensor(VirtualSensorOptions options)
       baud_(options_.baud > 0                  ? options_.baud
             : options_.protocol == "optoforce" ? optoforce::kDefaultBaud
                                                : arduino::kDefaultBaud),
-      pty_(hal::net::Pty::open()),
+      pty_(net::Pty::open()),
       rng_(options_.seed),
       config_frames_(optoforce::kConfigHeader, optoforce::kConfigFrameBytes) {}
 

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "hal/net/pty.h"
-#include "hal/protocols/optoforce/daq.h"
+#include "net/pty.h"
+#include "protocols/optoforce/daq.h"
 #include "virtual/sensor/force_profile.h"
 
 namespace testbed::virtual_sensor {
@@ -43,7 +43,7 @@ struct VirtualSensorOptions {
 
 class VirtualSensor {
  public:
-  // Opens the pty (throws hal::net::NetError).
+  // Opens the pty (throws net::NetError).
   explicit VirtualSensor(VirtualSensorOptions options);
   const std::string& port() const { return pty_.slave_path(); }
   // Answers until `stop`, the duration or an unplug; returns 0.
@@ -62,10 +62,10 @@ class VirtualSensor {
 
   VirtualSensorOptions options_;
   int baud_;
-  hal::net::Pty pty_;
+  net::Pty pty_;
   std::mt19937 rng_;
   std::normal_distribution<double> noise_{0.0, 1.0};
-  hal::protocols::optoforce::FrameScanner config_frames_;
+  protocols::optoforce::FrameScanner config_frames_;
   bool streaming_ = false;
   double frame_period_s_ = 0.0;
   double zero_offset_N_ = 0.0;

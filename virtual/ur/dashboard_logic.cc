@@ -5,7 +5,7 @@
 #include <optional>
 #include <system_error>
 
-#include "hal/protocols/dashboard/replies.h"
+#include "protocols/dashboard/replies.h"
 
 namespace testbed::virtual_peer::ur {
 

@@ -8,11 +8,11 @@
 #include <string_view>
 #include <vector>
 
-#include "hal/protocols/dashboard/modes.h"
+#include "protocols/dashboard/modes.h"
 
 namespace testbed::virtual_peer::ur {
 
-namespace dashboard = hal::protocols::dashboard;
+namespace dashboard = protocols::dashboard;
 
 // Shared with the rest of the virtual controller (RTDE, primary), which reads and writes it
 // under its own mutex.

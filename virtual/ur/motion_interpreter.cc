@@ -7,7 +7,7 @@
 
 namespace testbed::virtual_peer::ur {
 
-namespace urs = hal::protocols::urscript;
+namespace urs = protocols::urscript;
 
 namespace {
 

@@ -1,7 +1,7 @@
 #pragma once
 // What the project's URScript control program does with the registers, executed natively by
 // the virtual controller once per controller cycle (it has no URScript interpreter; it
-// recognises the program by its header, hal/protocols/urscript/control_program.h).
+// recognises the program by its header, protocols/urscript/control_program.h).
 //
 //   servoj(q, t, lookahead, gain): the controller moves its set point from where it is to q
 //     over t seconds (linear interpolation at the controller rate, velocity feed-forward the
@@ -20,7 +20,7 @@
 #include <optional>
 #include <string>
 
-#include "hal/protocols/urscript/control_program.h"
+#include "protocols/urscript/control_program.h"
 
 namespace testbed::virtual_peer::ur {
 
@@ -33,22 +33,22 @@ struct ProgramRegisters {
 struct InterpreterOutput {
   Eigen::VectorXd q_set_rad;  // the joint set point at the end of this cycle
   Eigen::VectorXd qd_set_rad_s;
-  hal::protocols::urscript::Status status = hal::protocols::urscript::Status::ready;
+  protocols::urscript::Status status = protocols::urscript::Status::ready;
   bool teach_mode = false;
   std::optional<std::string> error;  // a fault the robot would raise (bad servoj arguments)
 };
 
 class MotionInterpreter {
  public:
-  MotionInterpreter(hal::protocols::urscript::ControlProgramOptions options,
-                    Eigen::VectorXd q_start_rad, double cycle_s);
+  MotionInterpreter(protocols::urscript::ControlProgramOptions options, Eigen::VectorXd q_start_rad,
+                    double cycle_s);
   // One controller cycle; `speed_scaling` in [0, 1]; `q_measured_rad` for teach mode.
   InterpreterOutput step(const ProgramRegisters& registers, double speed_scaling,
                          const Eigen::VectorXd& q_measured_rad);
   bool finished() const { return finished_; }  // the program ended (watchdog)
 
  private:
-  hal::protocols::urscript::ControlProgramOptions options_;
+  protocols::urscript::ControlProgramOptions options_;
   double cycle_s_;
   Eigen::VectorXd q_set_, qd_set_;
   // servoj segment

@@ -6,7 +6,7 @@
 
 namespace testbed::virtual_peer::ur {
 
-namespace rtde = hal::protocols::rtde;
+namespace rtde = protocols::rtde;
 
 int register_index(std::string_view name, std::string_view prefix) {
   if (name.substr(0, prefix.size()) != prefix) return -1;

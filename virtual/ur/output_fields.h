@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "hal/protocols/rtde/rtde_fields.h"
+#include "protocols/rtde/rtde_fields.h"
 #include "virtual/ur/controller_snapshot.h"
 
 namespace testbed::virtual_peer::ur {
@@ -16,7 +16,7 @@ namespace testbed::virtual_peer::ur {
 // The index of a register field "<prefix><n>" (e.g. prefix "input_int_register_"), or -1.
 int register_index(std::string_view name, std::string_view prefix);
 
-using FieldReader = std::function<hal::protocols::rtde::Value(const ControllerSnapshot&)>;
+using FieldReader = std::function<protocols::rtde::Value(const ControllerSnapshot&)>;
 
 // One reader per name (names must be output fields: check with output_field_type first).
 std::vector<FieldReader> compile_output_recipe(const std::vector<std::string>& names);

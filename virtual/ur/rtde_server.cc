@@ -5,15 +5,15 @@
 #include <cmath>
 #include <system_error>
 
-#include "hal/net/deadline.h"
+#include "net/deadline.h"
 
 #include "virtual/cycle_pacer.h"
 #include "virtual/ur/output_fields.h"
 
 namespace testbed::virtual_peer::ur {
 
-namespace rtde = hal::protocols::rtde;
-using hal::net::IoStatus;
+namespace rtde = protocols::rtde;
+using net::IoStatus;
 using std::chrono::milliseconds;
 
 namespace {
@@ -24,7 +24,7 @@ constexpr milliseconds kWriteTimeout{500};
 constexpr milliseconds kPackageDeadline{1000};
 }  // namespace
 
-RtdeSession::RtdeSession(int id, hal::net::TcpStream stream, RtdeHost& host)
+RtdeSession::RtdeSession(int id, net::TcpStream stream, RtdeHost& host)
     : id_(id), stream_(std::move(stream)), host_(host) {}
 
 void RtdeSession::run() {
@@ -75,7 +75,7 @@ bool RtdeSession::read_package(rtde::Bytes& bytes) {
   const auto deadline = std::chrono::steady_clock::now() + kPackageDeadline;
   // The rest of the package, by the deadline; a client that hangs up mid-package just ends.
   const auto rest = [&](std::uint8_t* data, std::size_t n, const char* what) {
-    const IoStatus s = stream_.read_exact(data, n, milliseconds(hal::net::remaining_ms(deadline)));
+    const IoStatus s = stream_.read_exact(data, n, milliseconds(net::remaining_ms(deadline)));
     if (s == IoStatus::timeout) {
       host_.log(fmt::format("rtde[{}]: {} not complete within {} ms of its first byte; closing",
                             id_, what, kPackageDeadline.count()));

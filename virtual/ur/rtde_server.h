@@ -16,8 +16,8 @@
 #include <thread>
 #include <vector>
 
-#include "hal/net/tcp.h"
-#include "hal/protocols/rtde/rtde_codec.h"
+#include "net/tcp.h"
+#include "protocols/rtde/rtde_codec.h"
 #include "virtual/ur/controller_snapshot.h"
 
 namespace testbed::virtual_peer::ur {
@@ -26,7 +26,7 @@ namespace testbed::virtual_peer::ur {
 class RtdeHost {
  public:
   virtual ~RtdeHost() = default;
-  virtual hal::protocols::rtde::ControllerVersion controller_version() const = 0;
+  virtual protocols::rtde::ControllerVersion controller_version() const = 0;
   virtual double controller_rate_hz() const = 0;  // its cycle: the maximum output rate
   // Blocks until a cycle newer than `seen` (false on timeout or when the controller stops).
   virtual bool wait_cycle(std::uint64_t& seen, ControllerSnapshot& out,
@@ -36,7 +36,7 @@ class RtdeHost {
                                                 const std::vector<std::string>& names) = 0;
   virtual void release_inputs(int session) = 0;
   virtual void write_inputs(const std::vector<std::string>& names,
-                            const std::vector<hal::protocols::rtde::Value>& values) = 0;
+                            const std::vector<protocols::rtde::Value>& values) = 0;
   // Faults that act on the stream: packets to drop, a delay before the next one, a cut.
   virtual bool take_dropped_packet() = 0;
   virtual double take_packet_delay_s() = 0;
@@ -47,7 +47,7 @@ class RtdeHost {
 
 class RtdeSession {
  public:
-  RtdeSession(int id, hal::net::TcpStream stream, RtdeHost& host);
+  RtdeSession(int id, net::TcpStream stream, RtdeHost& host);
   RtdeSession(const RtdeSession&) = delete;
   RtdeSession& operator=(const RtdeSession&) = delete;
   // Serves the client on the calling thread (its output stream on a second one) until the
@@ -56,22 +56,22 @@ class RtdeSession {
 
  private:
   void read_loop();
-  bool read_package(hal::protocols::rtde::Bytes& bytes);  // false: the session ends
+  bool read_package(protocols::rtde::Bytes& bytes);  // false: the session ends
   void stream_loop();
-  void handle(const hal::protocols::rtde::Package& package);
-  void send(const hal::protocols::rtde::Bytes& package);
+  void handle(const protocols::rtde::Package& package);
+  void send(const protocols::rtde::Bytes& package);
   void refuse(const std::string& message);
 
   int id_;
-  hal::net::TcpStream stream_;
+  net::TcpStream stream_;
   RtdeHost& host_;
   std::mutex write_mutex_;
   std::mutex recipe_mutex_;
   int protocol_version_ = 1;
   bool output_configured_ = false;
-  hal::protocols::rtde::Recipe output_recipe_;
+  protocols::rtde::Recipe output_recipe_;
   int output_divisor_ = 1;
-  std::vector<hal::protocols::rtde::Recipe> input_recipes_;  // by id - 1
+  std::vector<protocols::rtde::Recipe> input_recipes_;  // by id - 1
   std::atomic<bool> streaming_{false};
   std::atomic<bool> running_{false};
   std::thread streamer_;

@@ -15,8 +15,8 @@
 
 namespace testbed::virtual_peer::ur {
 
-namespace rtde = hal::protocols::rtde;
-namespace urs = hal::protocols::urscript;
+namespace rtde = protocols::rtde;
+namespace urs = protocols::urscript;
 using dashboard::RobotMode;
 using dashboard::SafetyStatus;
 
@@ -120,7 +120,7 @@ void VirtualUrController::start() {
   qd_set_ = Eigen::VectorXd::Zero(q_set_.size());
 
   const auto listen = [this](std::uint16_t port) {
-    listeners_.push_back(hal::net::TcpListener::bind(options_.host, port));
+    listeners_.push_back(net::TcpListener::bind(options_.host, port));
     return listeners_.back().port();
   };
   ports_.rtde = listen(options_.rtde_port);

@@ -2,8 +2,8 @@
 // The virtual UR controller: the MuJoCo UR5 cell run in real time behind the robot's network
 // interfaces, so the `ur` backend (and other UR software) can drive the simulation as a robot.
 //
-//   RTDE 30004        hal/protocols/rtde, virtual/ur/rtde_server
-//   dashboard 29999   hal/protocols/dashboard, virtual/ur/dashboard_logic
+//   RTDE 30004        protocols/rtde, virtual/ur/rtde_server
+//   dashboard 29999   protocols/dashboard, virtual/ur/dashboard_logic
 //   primary 30001, secondary 30002   version message, robot state at 10 Hz, URScript in
 //
 // Each port's connections are served by its own bounded pool of handler threads
@@ -30,9 +30,9 @@
 #include <thread>
 #include <vector>
 
-#include "hal/net/tcp.h"
-#include "hal/protocols/urscript/control_program.h"
 #include "hal/sim/sim_backend.h"
+#include "net/tcp.h"
+#include "protocols/urscript/control_program.h"
 #include "scenario/scenario.h"
 #include "tasks/tool_model.h"
 #include "virtual/ur/connection_pool.h"
@@ -83,7 +83,7 @@ class VirtualUrController : public RtdeHost {
   ~VirtualUrController() override;
 
   // Loads the cell (throws sim::SimError). start() binds the ports and starts the threads
-  // (throws hal::net::NetError).
+  // (throws net::NetError).
   void start();
   // Stops serving, writes the run folder's files; idempotent.
   void stop();
@@ -108,7 +108,7 @@ class VirtualUrController : public RtdeHost {
   std::string status_line() const;
 
   // RtdeHost
-  hal::protocols::rtde::ControllerVersion controller_version() const override;
+  protocols::rtde::ControllerVersion controller_version() const override;
   double controller_rate_hz() const override { return 1.0 / cycle_s_; }
   bool wait_cycle(std::uint64_t& seen, ControllerSnapshot& out,
                   std::chrono::milliseconds timeout) override;
@@ -116,7 +116,7 @@ class VirtualUrController : public RtdeHost {
                                         const std::vector<std::string>& names) override;
   void release_inputs(int session) override;
   void write_inputs(const std::vector<std::string>& names,
-                    const std::vector<hal::protocols::rtde::Value>& values) override;
+                    const std::vector<protocols::rtde::Value>& values) override;
   bool take_dropped_packet() override;
   double take_packet_delay_s() override;
   bool serving() const override { return running_.load() && !disconnected_.load(); }
@@ -125,8 +125,8 @@ class VirtualUrController : public RtdeHost {
  private:
   void physics_loop();
   void accept_loop();
-  void serve_dashboard(hal::net::TcpStream stream);
-  void serve_script_port(hal::net::TcpStream stream, bool primary);
+  void serve_dashboard(net::TcpStream stream);
+  void serve_script_port(net::TcpStream stream, bool primary);
   void run_script(const std::string& script);
   void apply_fault(const FaultEvent& f);  // state_mutex_ held
   void poll_control_file();
@@ -144,7 +144,7 @@ class VirtualUrController : public RtdeHost {
   VirtualUrPorts ports_;
   std::unique_ptr<hal::sim::SimBackend> sim_;
   std::unique_ptr<hal::Rig> rig_;
-  std::vector<hal::net::TcpListener> listeners_;
+  std::vector<net::TcpListener> listeners_;
 
   // Controller state, under state_mutex_.
   mutable std::mutex state_mutex_;
@@ -155,7 +155,7 @@ class VirtualUrController : public RtdeHost {
   std::uint32_t speed_slider_mask_ = 0;
   std::vector<std::pair<std::string, int>> input_owners_;  // field -> session
   std::optional<MotionInterpreter> program_;
-  std::optional<hal::protocols::urscript::ControlProgramOptions> pending_program_;
+  std::optional<protocols::urscript::ControlProgramOptions> pending_program_;
   double program_started_s_ = -1.0;
   std::vector<FaultEvent> timed_faults_;
   std::vector<FaultEvent> immediate_faults_;

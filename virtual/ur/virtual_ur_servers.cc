@@ -4,15 +4,15 @@
 // byte (a dashboard line 2 s, an RTDE package 1 s), and a script over 1 MiB is refused whole.
 #include <fmt/format.h>
 
-#include "hal/protocols/dashboard/replies.h"
-#include "hal/protocols/primary/robot_state.h"
-#include "hal/protocols/primary/version_message.h"
+#include "protocols/dashboard/replies.h"
+#include "protocols/primary/robot_state.h"
+#include "protocols/primary/version_message.h"
 #include "virtual/ur/virtual_ur_controller.h"
 
 namespace testbed::virtual_peer::ur {
 
-namespace primary = hal::protocols::primary;
-using hal::net::IoStatus;
+namespace primary = protocols::primary;
+using net::IoStatus;
 using std::chrono::milliseconds;
 
 namespace {
@@ -88,9 +88,8 @@ void VirtualUrController::accept_loop() {
   }
 }
 
-void VirtualUrController::serve_dashboard(hal::net::TcpStream stream) {
-  if (stream.write_all(std::string(hal::protocols::dashboard::kWelcomeLine) + "\n", kIo) !=
-      IoStatus::ok)
+void VirtualUrController::serve_dashboard(net::TcpStream stream) {
+  if (stream.write_all(std::string(protocols::dashboard::kWelcomeLine) + "\n", kIo) != IoStatus::ok)
     return;
   // Lines framed here rather than by LineReader: the deadline runs from a command's first byte,
   // so a client that sends a byte now and then cannot keep a command open for ever.
@@ -139,8 +138,8 @@ void VirtualUrController::serve_dashboard(hal::net::TcpStream stream) {
   }
 }
 
-void VirtualUrController::serve_script_port(hal::net::TcpStream stream, bool is_primary) {
-  const hal::protocols::rtde::ControllerVersion v = controller_version();
+void VirtualUrController::serve_script_port(net::TcpStream stream, bool is_primary) {
+  const protocols::rtde::ControllerVersion v = controller_version();
   primary::VersionMessage version;
   version.timestamp = static_cast<std::uint64_t>(now_s() * 1e6);
   version.major = static_cast<std::uint8_t>(v.major);

@@ -8,7 +8,7 @@ MODULE TestbedEGM
   ! Communication > Transmission Protocol) and follows the joint targets of the EgmSensor
   ! answers until the PC stops RAPID.
   !
-  ! Names and meanings are mirrored in hal/protocols/egm/testbed_rapid.h: change both together.
+  ! Names and meanings are mirrored in protocols/egm/testbed_rapid.h: change both together.
   ! README, "Run on a real IRB120", says how to load this module and configure the device.
   !----------------------------------------------------------------------------------------------
 

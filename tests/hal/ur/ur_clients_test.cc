@@ -5,9 +5,9 @@
 
 #include <thread>
 
-#include "hal/net/tcp.h"
 #include "hal/ur/dashboard_client.h"
 #include "hal/ur/rtde_client.h"
+#include "net/tcp.h"
 
 namespace testbed::hal::ur {
 namespace {

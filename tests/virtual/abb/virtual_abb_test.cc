@@ -12,19 +12,19 @@
 #include <thread>
 
 #include "app/cell.h"
-#include "hal/net/tcp.h"
-#include "hal/net/udp.h"
-#include "hal/protocols/egm/egm_codec.h"
-#include "hal/protocols/rws/digest.h"
-#include "hal/protocols/rws/rws_codec.h"
+#include "net/tcp.h"
+#include "net/udp.h"
+#include "protocols/egm/egm_codec.h"
+#include "protocols/rws/digest.h"
+#include "protocols/rws/rws_codec.h"
 #include "virtual/abb/rws_logic.h"
 #include "virtual/abb/virtual_abb_controller.h"
 
 namespace testbed::virtual_peer::abb {
 namespace {
 
-namespace egm = hal::protocols::egm;
-using hal::net::IoStatus;
+namespace egm = protocols::egm;
+using net::IoStatus;
 using std::chrono::milliseconds;
 
 hal::sim::SimCellSpec irb120_cell() {
@@ -42,7 +42,7 @@ struct RawReply {
 // One HTTP/1.1 request as text, Connection: close, the reply read until the server closes.
 RawReply http(std::uint16_t port, const std::string& method, const std::string& target,
               const std::string& headers = "", const std::string& body = "") {
-  hal::net::TcpStream s = hal::net::TcpStream::connect("127.0.0.1", port, milliseconds(2000));
+  net::TcpStream s = net::TcpStream::connect("127.0.0.1", port, milliseconds(2000));
   std::string request = method + " " + target + " HTTP/1.1\r\nHost: 127.0.0.1\r\n" + headers +
                         "Connection: close\r\n";
   if (method == "POST") {
@@ -91,8 +91,8 @@ std::string authorization(const RawReply& challenge, const std::string& method,
   EXPECT_TRUE(std::regex_search(h, m, nonce_re)) << h;
   const std::string nonce = m[1];
   const std::string response =
-      hal::protocols::rws::digest_response("Default User", "validusers@robapi.abb", password,
-                                           method, target, nonce, "00000001", "c0ffee", "auth");
+      protocols::rws::digest_response("Default User", "validusers@robapi.abb", password, method,
+                                      target, nonce, "00000001", "c0ffee", "auth");
   return "Authorization: Digest username=\"Default User\", realm=\"validusers@robapi.abb\", "
          "nonce=\"" +
          nonce + "\", uri=\"" + target +
@@ -100,7 +100,7 @@ std::string authorization(const RawReply& challenge, const std::string& method,
 }
 
 struct Fixture {
-  hal::net::UdpSocket pc = hal::net::UdpSocket::bind("127.0.0.1", 0);
+  net::UdpSocket pc = net::UdpSocket::bind("127.0.0.1", 0);
   std::unique_ptr<VirtualAbbController> robot;
   std::string cookie;
 
@@ -129,10 +129,10 @@ struct Fixture {
                 const std::string& body = "") {
     return http(robot->ports().rws, method, target, cookie, body);
   }
-  std::optional<egm::RobotMessage> receive(hal::net::UdpEndpoint* from = nullptr) {
+  std::optional<egm::RobotMessage> receive(net::UdpEndpoint* from = nullptr) {
     std::uint8_t buf[2048];
     std::size_t got = 0;
-    hal::net::UdpEndpoint sender;
+    net::UdpEndpoint sender;
     if (pc.receive(buf, sizeof buf, got, sender, milliseconds(1000)) != IoStatus::ok) {
       return std::nullopt;
     }
@@ -164,8 +164,8 @@ TEST(VirtualAbb, RwsAnswersADigestChallengeAndRefusesAWrongPassword) {
   const RawReply ok = http(f.robot->ports().rws, "GET", target,
                            authorization(challenge, "GET", target, "robotics"));
   ASSERT_EQ(ok.status, 200);
-  EXPECT_EQ(hal::protocols::rws::parse_controller_state(ok.body),
-            hal::protocols::rws::ControllerState::motoroff);
+  EXPECT_EQ(protocols::rws::parse_controller_state(ok.body),
+            protocols::rws::ControllerState::motoroff);
   EXPECT_NE(header(ok, "set-cookie").find("-http-session-="), std::string::npos);
 }
 
@@ -194,12 +194,11 @@ TEST(VirtualAbb, StreamsEgmRobotOnceRapidRunsAndFollowsTheTargets) {
                    "stopatbp=disabled&alltaskbytsp=false")
                 .status,
             204);
-  EXPECT_EQ(
-      hal::protocols::rws::parse_execution_state(f.call("GET", "/rw/rapid/execution?json=1").body),
-      hal::protocols::rws::ExecutionState::running);
+  EXPECT_EQ(protocols::rws::parse_execution_state(f.call("GET", "/rw/rapid/execution?json=1").body),
+            protocols::rws::ExecutionState::running);
 
   // EgmRobot at the PC's port, seqno counting up, 8 ms apart in the controller's time.
-  hal::net::UdpEndpoint robot_address;
+  net::UdpEndpoint robot_address;
   std::optional<egm::RobotMessage> first = f.receive(&robot_address);
   ASSERT_TRUE(first);
   EXPECT_EQ(first->motor_state, egm::MotorState::on);
@@ -252,9 +251,8 @@ TEST(VirtualAbb, StreamsEgmRobotOnceRapidRunsAndFollowsTheTargets) {
     if (line.find("41822") != std::string::npos) logged = true;
   }
   EXPECT_TRUE(logged);
-  EXPECT_EQ(
-      hal::protocols::rws::parse_execution_state(f.call("GET", "/rw/rapid/execution?json=1").body),
-      hal::protocols::rws::ExecutionState::stopped);
+  EXPECT_EQ(protocols::rws::parse_execution_state(f.call("GET", "/rw/rapid/execution?json=1").body),
+            protocols::rws::ExecutionState::stopped);
 }
 
 TEST(VirtualAbb, MotorsOffFaultShowsInEgmRobot) {
@@ -266,7 +264,7 @@ TEST(VirtualAbb, MotorsOffFaultShowsInEgmRobot) {
                    "stopatbp=disabled&alltaskbytsp=false")
                 .status,
             204);
-  hal::net::UdpEndpoint robot_address;
+  net::UdpEndpoint robot_address;
   bool off = false;
   for (int i = 0; i < 300 && !off; ++i) {
     const auto m = f.receive(&robot_address);
@@ -282,8 +280,8 @@ TEST(VirtualAbb, MotorsOffFaultShowsInEgmRobot) {
   }
   EXPECT_TRUE(off);
   EXPECT_EQ(
-      hal::protocols::rws::parse_controller_state(f.call("GET", "/rw/panel/ctrlstate?json=1").body),
-      hal::protocols::rws::ControllerState::motoroff);
+      protocols::rws::parse_controller_state(f.call("GET", "/rw/panel/ctrlstate?json=1").body),
+      protocols::rws::ControllerState::motoroff);
 }
 
 TEST(VirtualAbb, DroppedAndDelayedPacketsShowInTheStream) {
@@ -295,7 +293,7 @@ TEST(VirtualAbb, DroppedAndDelayedPacketsShowInTheStream) {
                    "stopatbp=disabled&alltaskbytsp=false")
                 .status,
             204);
-  hal::net::UdpEndpoint robot_address;
+  net::UdpEndpoint robot_address;
   std::uint32_t newest = 0;
   bool gap_of_ten = false, overtaken = false;
   for (int i = 0; i < 300; ++i) {
@@ -321,18 +319,18 @@ TEST(VirtualAbbRws, LogicWithoutSockets) {
   std::vector<std::string> log;
   HttpReply r = logic.handle({"GET", "/rw/panel/ctrlstate?json=1", "", "", ""}, state, event, log);
   ASSERT_EQ(r.status, 401);
-  const auto challenge = hal::protocols::rws::parse_www_authenticate(r.headers.at(0).second);
+  const auto challenge = protocols::rws::parse_www_authenticate(r.headers.at(0).second);
   ASSERT_TRUE(challenge);
   const std::string uri = "/rw/rapid/symbol/data/RAPID/T_ROB1/TestbedEGM/egm_sample_ms?json=1";
   const std::string resp =
-      hal::protocols::rws::digest_response("Default User", challenge->realm, "robotics", "GET", uri,
-                                           challenge->nonce, "00000001", "ab", "auth");
-  hal::protocols::rws::DigestCredentials c{
+      protocols::rws::digest_response("Default User", challenge->realm, "robotics", "GET", uri,
+                                      challenge->nonce, "00000001", "ab", "auth");
+  protocols::rws::DigestCredentials c{
       "Default User", challenge->realm, challenge->nonce, uri, resp, "auth", "00000001", "ab", "",
       "MD5"};
   r = logic.handle({"GET", uri, authorization_header(c), "", ""}, state, event, log);
   ASSERT_EQ(r.status, 200) << r.body;
-  EXPECT_EQ(hal::protocols::rws::parse_rapid_variable(r.body), "4");
+  EXPECT_EQ(protocols::rws::parse_rapid_variable(r.body), "4");
   // The nonce's digest replayed for another target is refused.
   r = logic.handle({"GET", "/rw/panel/opmode?json=1", authorization_header(c), "", ""}, state,
                    event, log);

@@ -9,7 +9,7 @@
 namespace testbed::virtual_peer::ur {
 namespace {
 
-namespace urs = hal::protocols::urscript;
+namespace urs = protocols::urscript;
 
 ProgramRegisters servoj(const Eigen::VectorXd& q, double t, int counter) {
   ProgramRegisters r;

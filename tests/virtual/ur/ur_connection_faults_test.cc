@@ -9,9 +9,9 @@
 #include <thread>
 #include <vector>
 
-#include "hal/net/tcp.h"
 #include "hal/realtime_clock.h"
 #include "hal/ur/ur_connection.h"
+#include "net/tcp.h"
 #include "tests/virtual/ur/virtual_ur_fixture.h"
 #include "virtual/ur/virtual_ur_controller.h"
 
@@ -19,8 +19,8 @@ namespace testbed::virtual_peer::ur {
 namespace {
 namespace connection_faults {  // named: the test files are compiled in unity batches
 
-using hal::net::IoStatus;
-using hal::net::TcpStream;
+using net::IoStatus;
+using net::TcpStream;
 using std::chrono::milliseconds;
 
 // One client, forwarded to `upstream`; controller-to-client traffic in whole RTDE packages so
@@ -28,7 +28,7 @@ using std::chrono::milliseconds;
 class RtdeProxy {
  public:
   explicit RtdeProxy(std::uint16_t upstream)
-      : listener_(hal::net::TcpListener::bind("127.0.0.1", 0)), upstream_(upstream) {
+      : listener_(net::TcpListener::bind("127.0.0.1", 0)), upstream_(upstream) {
     thread_ = std::thread([this] { run(); });
   }
   ~RtdeProxy() {
@@ -92,7 +92,7 @@ class RtdeProxy {
     upward.join();
   }
 
-  hal::net::TcpListener listener_;
+  net::TcpListener listener_;
   std::uint16_t upstream_;
   std::atomic<bool> stop_{false}, held_{false};
   std::mutex mutex_;

@@ -4,7 +4,7 @@
 #include <chrono>
 
 #include "app/cell.h"
-#include "hal/net/tcp.h"
+#include "net/tcp.h"
 #include "scenario/scenario.h"
 #include "virtual/ur/virtual_ur_controller.h"
 
@@ -24,8 +24,8 @@ inline VirtualUrOptions free_ports(bool e_series = true) {
   return o;
 }
 
-inline hal::net::TcpStream connect(std::uint16_t port) {
-  return hal::net::TcpStream::connect("127.0.0.1", port, std::chrono::milliseconds(2000));
+inline net::TcpStream connect(std::uint16_t port) {
+  return net::TcpStream::connect("127.0.0.1", port, std::chrono::milliseconds(2000));
 }
 
 }  // namespace testbed::virtual_peer::ur::test

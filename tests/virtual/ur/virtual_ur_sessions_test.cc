@@ -12,9 +12,9 @@
 #include <thread>
 #include <vector>
 
-#include "hal/net/tcp.h"
-#include "hal/protocols/urscript/control_program.h"
 #include "hal/ur/rtde_client.h"
+#include "net/tcp.h"
+#include "protocols/urscript/control_program.h"
 #include "tests/virtual/ur/virtual_ur_fixture.h"
 #include "virtual/ur/virtual_ur_controller.h"
 
@@ -22,8 +22,8 @@ namespace testbed::virtual_peer::ur {
 namespace {
 namespace sessions {  // named: the test files are compiled in unity batches
 
-using hal::net::IoStatus;
-using hal::net::TcpStream;
+using net::IoStatus;
+using net::TcpStream;
 using std::chrono::milliseconds;
 using test::connect;
 using test::free_ports;
@@ -54,7 +54,7 @@ bool served_once(const VirtualUrPorts& p, int k) {
       }
       case 1: {  // dashboard: the welcome line
         TcpStream s = connect(p.dashboard);
-        hal::net::LineReader lines(s);
+        net::LineReader lines(s);
         std::string line;
         return lines.read_line(line, milliseconds(2000)) == IoStatus::ok &&
                line == "Connected: Universal Robots Dashboard Server";
@@ -65,7 +65,7 @@ bool served_once(const VirtualUrPorts& p, int k) {
         return s.read_exact(size, 4, milliseconds(2000)) == IoStatus::ok;
       }
     }
-  } catch (const hal::net::NetError&) {
+  } catch (const net::NetError&) {
     return false;
   }
 }
@@ -197,7 +197,7 @@ TEST(VirtualUrSessions, TheControllerLogHoldsPrintableTextOnly) {
   c.start();
   {
     TcpStream s = connect(c.ports().dashboard);
-    hal::net::LineReader lines(s);
+    net::LineReader lines(s);
     std::string line;
     ASSERT_EQ(lines.read_line(line, milliseconds(2000)), IoStatus::ok);
     const char command[] = "robot\x01mode\xff\x1b[2J\0x\n";  // a NUL, a terminal escape
@@ -231,7 +231,7 @@ TEST(VirtualUrSessions, AScriptOverOneMebibyteIsRefusedWholeNotRunInParts) {
   // 1 MiB of comments, then the testbed control program: its tail alone would be a program.
   std::string script;
   while (script.size() < (1u << 20)) script += "# padding, padding, padding, padding\n";
-  script += hal::protocols::urscript::control_program({0.1, 4.0});
+  script += protocols::urscript::control_program({0.1, 4.0});
   {
     TcpStream s = connect(c.ports().secondary);
     ASSERT_EQ(s.write_all(script, milliseconds(5000)), IoStatus::ok);
@@ -249,9 +249,8 @@ TEST(VirtualUrSessions, AScriptOverOneMebibyteIsRefusedWholeNotRunInParts) {
   // The port takes the next script as usual.
   {
     TcpStream s = connect(c.ports().secondary);
-    ASSERT_EQ(
-        s.write_all(hal::protocols::urscript::control_program({0.1, 4.0}), milliseconds(1000)),
-        IoStatus::ok);
+    ASSERT_EQ(s.write_all(protocols::urscript::control_program({0.1, 4.0}), milliseconds(1000)),
+              IoStatus::ok);
   }
   EXPECT_TRUE(eventually([&] { return c.scripts_run() == 1; }));
   EXPECT_EQ(c.scripts_refused(), 1);

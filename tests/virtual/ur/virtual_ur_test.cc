@@ -6,21 +6,21 @@
 #include <thread>
 
 #include "app/cell.h"
-#include "hal/net/tcp.h"
-#include "hal/protocols/dashboard/replies.h"
-#include "hal/protocols/primary/package.h"
-#include "hal/protocols/primary/version_message.h"
-#include "hal/protocols/rtde/rtde_codec.h"
 #include "hal/ur/rtde_client.h"
+#include "net/tcp.h"
+#include "protocols/dashboard/replies.h"
+#include "protocols/primary/package.h"
+#include "protocols/primary/version_message.h"
+#include "protocols/rtde/rtde_codec.h"
 #include "tests/virtual/ur/virtual_ur_fixture.h"
 #include "virtual/ur/virtual_ur_controller.h"
 
 namespace testbed::virtual_peer::ur {
 namespace {
 
-namespace rtde = hal::protocols::rtde;
-using hal::net::IoStatus;
-using hal::net::TcpStream;
+namespace rtde = protocols::rtde;
+using net::IoStatus;
+using net::TcpStream;
 using std::chrono::milliseconds;
 using test::connect;
 using test::free_ports;
@@ -146,7 +146,7 @@ TEST(VirtualUr, DashboardWelcomesAndAnswersAsTheManualSays) {
   VirtualUrController c(o, ur5_cell());
   c.start();
   TcpStream s = connect(c.ports().dashboard);
-  hal::net::LineReader lines(s);
+  net::LineReader lines(s);
   std::string line;
   ASSERT_EQ(lines.read_line(line, milliseconds(2000)), IoStatus::ok);
   EXPECT_EQ(line, "Connected: Universal Robots Dashboard Server");
@@ -183,9 +183,9 @@ TEST(VirtualUr, PrimaryInterfaceSendsTheVersionMessageFirst) {
   package.resize(size);
   ASSERT_EQ(s.read_exact(package.data() + 4, size - 4, milliseconds(2000)), IoStatus::ok);
   EXPECT_EQ(package[4], 20);  // robot message
-  const auto decoded = hal::protocols::primary::decode_package(package);
+  const auto decoded = protocols::primary::decode_package(package);
   ASSERT_TRUE(decoded) << decoded.error;
-  const auto version = hal::protocols::primary::decode_version_message(decoded.value->payload);
+  const auto version = protocols::primary::decode_version_message(decoded.value->payload);
   ASSERT_TRUE(version) << version.error;
   EXPECT_EQ(version.value->project_name, "URControl");
   EXPECT_EQ(version.value->major, 3);  // CB3
