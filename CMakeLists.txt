@@ -1,18 +1,30 @@
 cmake_minimum_required(VERSION 3.25)
 project(testbed VERSION 0.1.0 LANGUAGES C CXX)
 
-# The build graph is the architecture: each folder is one target and links only downward.
-#   kinematics  <- controllers
-#   sim         <- render, hal_sim
-#   hal         <- hal_mock, hal_sim
-#   scenario    (YAML schema; no robot code)
-#   media_io    (image and video files, thinning: OpenCV's codecs in a plugin loaded on use)
-#   outputs     (CSV logs, paper image; no robot code) <- media_io
-#   tasks       <- controllers, hal, scenario, outputs (joins controllers to the HAL)
+# The build graph is the architecture: each folder is one target and links only downward
+# (A <- B: B links A).
+#   kinematics    <- controllers (+ controllers/force: testbed_force_control)
+#   analysis, sensing, sysid (pure computation: metrics, sensor models, identification)
+#   sim           <- render, hal_sim                (MuJoCo; nothing else sees it)
+#   media_io      (image and video files, thinning: OpenCV's codecs in a plugin loaded on use)
+#   net           (TCP, UDP, serial ports, ptys with bounded waits; no protocol, no robot code)
+#   protocols/*   (one codec a protocol, pure bytes <-> structs; no sockets)
+#   hal           <- hal_mock, hal_sim, hal_command; net, protocols <- hal_ur, hal_abb, hal_serial
+#   hal_*         <- hal_backends <- scenario (backends by name: the registry)
+#   scenario      (YAML schema; no robot code)
+#   outputs       (CSV logs, paper image; no robot code) <- media_io
+#   tool          <- scenario, outputs (the tool model and the ink recorder)
+#   virtual/*     <- net, protocols, hal_sim, tool, outputs (the cell served as a UR, an IRC5, a
+#                    serial sensor; never tasks/ or a backend other than sim)
+#   drawing       <- media_io (image -> pen strokes)
+#   report        <- sysid, media_io (plots, report.html; reads run folders)
+#   tasks         <- tool, controllers, hal, scenario, outputs, analysis, sensing, drawing
+#                    (joins controllers to the HAL)
 #   child_process (a child that dies with its parent; POSIX only)
-#   sweep       <- scenario, report, child_process (many runs of one scenario, as child processes)
-#   console     <- scenario, child_process (the operator's web page; runs are child processes)
-#   app         <- tasks, hal backends, render, sweep, console (the testbed executable)
+#   sweep         <- scenario, report, child_process (many runs of one scenario, as child processes)
+#   console       <- scenario, child_process (the operator's web page; runs are child processes)
+#   app           <- tasks, hal_backends, virtual/*, render, report, sweep, console (the testbed
+#                    executable)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -86,6 +98,7 @@ add_subdirectory(hal)
 add_subdirectory(virtual)
 add_subdirectory(scenario)
 add_subdirectory(outputs)
+add_subdirectory(tool)
 add_subdirectory(drawing)
 add_subdirectory(report)
 add_subdirectory(tasks)

@@ -285,7 +285,7 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
   check_against_model(run, world, render);
   if (run.sim) run.belief_differences = compare_tool_with_world(run, world);
 
-  run.tool = tasks::ToolModel::from(s.tool);
+  run.tool = tool::ToolModel::from(s.tool);
   if (s.task.home_q_rad.empty()) {
     run.home_q_rad = keyframe_joints(world, run.cell.robot.joint_names);
   } else {

@@ -11,7 +11,7 @@
 #include "scenario/loader.h"
 #include "tasks/fingerprint_program.h"
 #include "tasks/motion_plan.h"
-#include "tasks/tool_model.h"
+#include "tool/tool_model.h"
 
 namespace testbed::app {
 
@@ -27,7 +27,7 @@ struct PreparedRun {
   Cell cell;
   std::unique_ptr<hal::Rig> rig_;
   std::shared_ptr<hal::sim::SimBackend> sim;  // set when the arm is simulated
-  tasks::ToolModel tool;
+  tool::ToolModel tool;
   Eigen::VectorXd home_q_rad;
   tasks::MotionPlan plan;
   std::vector<BeliefDifference> belief_differences;

@@ -9,7 +9,7 @@
 namespace testbed::app {
 
 RenderObserver::RenderObserver(const sim::World& world, const scenario::RenderConfig& config,
-                               const std::filesystem::path& out_dir, const tasks::InkRecorder* ink,
+                               const std::filesystem::path& out_dir, const tool::InkRecorder* ink,
                                double pen_width_m)
     : config_(config),
       renderer_(world.model(), config.width_px, config.height_px, 20000,

@@ -15,14 +15,14 @@
 #include "render/video_recorder.h"
 #include "scenario/scenario.h"
 #include "sim/world.h"
-#include "tasks/ink_recorder.h"
+#include "tool/ink_recorder.h"
 
 namespace testbed::app {
 
 class RenderObserver {
  public:
   RenderObserver(const sim::World& world, const scenario::RenderConfig& config,
-                 const std::filesystem::path& out_dir, const tasks::InkRecorder* ink,
+                 const std::filesystem::path& out_dir, const tool::InkRecorder* ink,
                  double pen_width_m);
   // A failed render or write (a full disk, a removed folder) is not fatal to the run: it is
   // kept (error()), rendering stops there, and every frame due after it is counted as skipped.
@@ -48,7 +48,7 @@ class RenderObserver {
   render::VideoRecorder recorder_;
   // After the recorder: destroyed first, so its thread has finished with the recorder.
   render::AsyncFrameWriter writer_;
-  const tasks::InkRecorder* ink_;
+  const tool::InkRecorder* ink_;
   double pen_width_m_;
   // All ink so far, for a renderer without an ink texture (drawn as geoms every frame).
   std::vector<render::InkSegment> segments_W_;

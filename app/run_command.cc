@@ -177,7 +177,7 @@ int run_command(const RunRequest& request) {
   }
 
   const bool drawing = s.cell == "ur5_draw";
-  tasks::InkRecorder ink(s.paper, drawing ? out_dir / "ink.csv" : fs::path());
+  tool::InkRecorder ink(s.paper, drawing ? out_dir / "ink.csv" : fs::path());
   std::unique_ptr<RenderObserver> renderer;
   if (render) {
     try {

@@ -71,7 +71,7 @@ int virtual_ur_command(const VirtualUrRequest& request) {
   std::unique_ptr<RenderObserver> renderer;
   try {
     controller = std::make_unique<vur::VirtualUrController>(
-        options, vur::VirtualUrCell{cell.sim_spec, tasks::ToolModel::from(s.tool), s.paper, true});
+        options, vur::VirtualUrCell{cell.sim_spec, tool::ToolModel::from(s.tool), s.paper, true});
     if (request.render) {
       renderer = std::make_unique<RenderObserver>(controller->world(), s.outputs.render,
                                                   request.out_dir, controller->ink(), 0.0008);

@@ -1,6 +1,6 @@
-# testbed_tasks: joins controllers to the HAL (plans, the control loop, safety, ink).
+# testbed_tasks: joins controllers to the HAL (plans, the control loop, safety, ink metrics).
 # Sees the HAL interface only, never a backend or sim/.
-add_library(testbed_tasks STATIC tool_model.cc ink_recorder.cc motion_plan.cc lines_plan.cc
+add_library(testbed_tasks STATIC motion_plan.cc lines_plan.cc
                                  parallel_lines.cc line_metrics.cc safety_monitor.cc control_loop.cc
                                  task_runner.cc phase_executor.cc ink_metrics.cc tracker_factory.cc
                                  teach.cc force_reference.cc force_controller_factory.cc
@@ -8,7 +8,7 @@ add_library(testbed_tasks STATIC tool_model.cc ink_recorder.cc motion_plan.cc li
                                  fingerprint_program.cc fingerprint_task.cc
                                  linear_plant_run.cc image_plan.cc)
 target_include_directories(testbed_tasks PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(testbed_tasks PUBLIC testbed_controllers testbed_force_control testbed_hal
+target_link_libraries(testbed_tasks PUBLIC testbed_tool testbed_controllers testbed_force_control testbed_hal
                                            testbed_sensing
                                            testbed_scenario testbed_outputs testbed_analysis
                                            testbed_drawing

@@ -26,7 +26,7 @@ enum class Stage { free, above, in_contact, pressing };
 class Compiler {
  public:
   Compiler(const scenario::LoadedScenario& loaded, const kinematics::RobotSpec& robot,
-           const ToolModel& tool, const Eigen::VectorXd& home_q_rad)
+           const tool::ToolModel& tool, const Eigen::VectorXd& home_q_rad)
       : loaded_(loaded),
         s_(loaded.scenario),
         cfg_(loaded.scenario.task.fingerprint),
@@ -392,7 +392,7 @@ class Compiler {
   const scenario::Scenario& s_;
   const scenario::FingerprintTaskConfig& cfg_;
   const kinematics::RobotSpec& robot_;
-  const ToolModel& tool_;
+  const tool::ToolModel& tool_;
   kinematics::Irb120Ik ik_;
   Eigen::VectorXd q_last_;
   CompiledProgram out_;
@@ -438,7 +438,7 @@ std::vector<BenchSensor> bench_sensors(const scenario::FingerprintTaskConfig& co
 }
 
 CompiledProgram compile_program(const scenario::LoadedScenario& loaded,
-                                const kinematics::RobotSpec& robot, const ToolModel& tool,
+                                const kinematics::RobotSpec& robot, const tool::ToolModel& tool,
                                 const Eigen::VectorXd& home_q_rad) {
   return Compiler(loaded, robot, tool, home_q_rad).run();
 }

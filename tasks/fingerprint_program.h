@@ -15,7 +15,7 @@
 
 #include "kinematics/robots.h"
 #include "scenario/loader.h"
-#include "tasks/tool_model.h"
+#include "tool/tool_model.h"
 
 namespace testbed::tasks {
 
@@ -63,7 +63,7 @@ std::vector<BenchSensor> bench_sensors(const scenario::FingerprintTaskConfig& co
 
 // Throws ScenarioError (step path, file:line) for a program the robot cannot run.
 CompiledProgram compile_program(const scenario::LoadedScenario& loaded,
-                                const kinematics::RobotSpec& robot, const ToolModel& tool,
+                                const kinematics::RobotSpec& robot, const tool::ToolModel& tool,
                                 const Eigen::VectorXd& home_q_rad);
 
 }  // namespace testbed::tasks

@@ -26,7 +26,7 @@ Eigen::Matrix3d tool_rotation(const Eigen::Vector3d& r_rad) {
 
 }  // namespace
 
-FingerprintTask::FingerprintTask(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
+FingerprintTask::FingerprintTask(hal::Rig& rig, kinematics::RobotSpec robot, tool::ToolModel tool,
                                  std::unique_ptr<controllers::PoseTracker> tracker,
                                  SafetyMonitor safety,
                                  std::unique_ptr<controllers::force::ForceController> controller,

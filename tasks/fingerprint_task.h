@@ -34,7 +34,7 @@
 #include "tasks/control_loop.h"
 #include "tasks/fingerprint_program.h"
 #include "tasks/safety_monitor.h"
-#include "tasks/tool_model.h"
+#include "tool/tool_model.h"
 
 namespace testbed::tasks {
 
@@ -113,7 +113,7 @@ struct FingerprintTaskSettings {
 
 class FingerprintTask {
  public:
-  FingerprintTask(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
+  FingerprintTask(hal::Rig& rig, kinematics::RobotSpec robot, tool::ToolModel tool,
                   std::unique_ptr<controllers::PoseTracker> tracker, SafetyMonitor safety,
                   std::unique_ptr<controllers::force::ForceController> controller,
                   FingerprintTaskSettings settings, FingerprintTruth truth = {});
@@ -126,7 +126,7 @@ class FingerprintTask {
   class Plan;
   hal::Rig& rig_;
   kinematics::RobotSpec robot_;
-  ToolModel tool_;
+  tool::ToolModel tool_;
   std::unique_ptr<controllers::PoseTracker> tracker_;
   SafetyMonitor safety_;
   std::unique_ptr<controllers::force::ForceController> controller_;

@@ -76,7 +76,7 @@ const char* to_string(ForcePhase p) {
   return "?";
 }
 
-ForceTask::ForceTask(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
+ForceTask::ForceTask(hal::Rig& rig, kinematics::RobotSpec robot, tool::ToolModel tool,
                      std::unique_ptr<controllers::PoseTracker> tracker, SafetyMonitor safety,
                      std::unique_ptr<controllers::force::ForceController> controller,
                      ForceReferenceProfile reference, ForceTaskSettings settings,

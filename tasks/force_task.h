@@ -36,7 +36,7 @@
 #include "tasks/force_reference.h"
 #include "tasks/safety_monitor.h"
 #include "tasks/task_runner.h"
-#include "tasks/tool_model.h"
+#include "tool/tool_model.h"
 
 namespace testbed::tasks {
 
@@ -90,7 +90,7 @@ struct ForceTaskSettings {
 
 class ForceTask {
  public:
-  ForceTask(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
+  ForceTask(hal::Rig& rig, kinematics::RobotSpec robot, tool::ToolModel tool,
             std::unique_ptr<controllers::PoseTracker> tracker, SafetyMonitor safety,
             std::unique_ptr<controllers::force::ForceController> controller,
             ForceReferenceProfile reference, ForceTaskSettings settings,
@@ -107,7 +107,7 @@ class ForceTask {
 
   hal::Rig& rig_;
   kinematics::RobotSpec robot_;
-  ToolModel tool_;
+  tool::ToolModel tool_;
   std::unique_ptr<controllers::PoseTracker> tracker_;
   SafetyMonitor safety_;
   std::unique_ptr<controllers::force::ForceController> controller_;

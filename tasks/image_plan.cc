@@ -106,7 +106,7 @@ drawing::DrawingOptions drawing_options(const scenario::ImageConfig& c) {
 }  // namespace
 
 MotionPlan plan_draw_image(const scenario::Scenario& s, const kinematics::RobotSpec& robot,
-                           const ToolModel& tool, const Eigen::VectorXd& home_q_rad,
+                           const tool::ToolModel& tool, const Eigen::VectorXd& home_q_rad,
                            const std::filesystem::path& image_file) {
   const scenario::ImageConfig& cfg = s.task.image;
   const Eigen::Isometry3d X_base_paper = paper_pose_base(s.paper);

@@ -22,7 +22,7 @@ struct ImageTarget {
 // std::invalid_argument for a bad image (see drawing::plan_drawing) and for a drawing off the
 // paper or out of the robot's reach.
 MotionPlan plan_draw_image(const scenario::Scenario& s, const kinematics::RobotSpec& robot,
-                           const ToolModel& tool, const Eigen::VectorXd& home_q_rad,
+                           const tool::ToolModel& tool, const Eigen::VectorXd& home_q_rad,
                            const std::filesystem::path& image_file);
 
 }  // namespace testbed::tasks

@@ -5,7 +5,7 @@
 
 namespace testbed::tasks {
 
-InkMetrics measure_ink(const InkRecorder& ink) {
+InkMetrics measure_ink(const tool::InkRecorder& ink) {
   InkMetrics m;
   const auto& samples = ink.samples();
   m.strokes = samples.empty() ? 0 : ink.stroke_count();

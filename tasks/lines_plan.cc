@@ -12,7 +12,7 @@ namespace testbed::tasks {
 namespace {
 
 // A taught configuration as a point on the paper: its pen tip projected onto the sheet.
-Eigen::Vector2d taught_point(const kinematics::RobotSpec& robot, const ToolModel& tool,
+Eigen::Vector2d taught_point(const kinematics::RobotSpec& robot, const tool::ToolModel& tool,
                              const Eigen::Isometry3d& X_base_paper, const std::vector<double>& q) {
   const Eigen::VectorXd q_rad = Eigen::Map<const Eigen::VectorXd>(q.data(), 6);
   const Eigen::Vector3d p_base = robot.chain.tool_pose(q_rad, tool.X_tool0_tip).translation();
@@ -30,7 +30,7 @@ void check_on_paper(const scenario::Scenario& s, const char* what, const Eigen::
 }  // namespace
 
 MotionPlan plan_parallel_lines(const scenario::Scenario& s, const kinematics::RobotSpec& robot,
-                               const ToolModel& tool, const Eigen::VectorXd& home_q_rad) {
+                               const tool::ToolModel& tool, const Eigen::VectorXd& home_q_rad) {
   const scenario::LinesConfig& cfg = s.task.lines;
   const Eigen::Isometry3d X_base_paper = paper_pose_base(s.paper);
   Eigen::Vector2d start(cfg.start_on_paper_m[0], cfg.start_on_paper_m[1]);
@@ -90,7 +90,7 @@ MotionPlan plan_parallel_lines(const scenario::Scenario& s, const kinematics::Ro
   return plan;
 }
 
-void prepend_lift(MotionPlan& plan, const kinematics::RobotSpec& robot, const ToolModel& tool,
+void prepend_lift(MotionPlan& plan, const kinematics::RobotSpec& robot, const tool::ToolModel& tool,
                   const Eigen::VectorXd& q_now_rad, double lift_m, double speed_m_s) {
   const Eigen::Isometry3d X_now = robot.chain.tool_pose(q_now_rad, tool.X_tool0_tip);
   Eigen::Isometry3d X_up = X_now;

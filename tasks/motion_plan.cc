@@ -34,7 +34,7 @@ Eigen::Isometry3d pose(const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
 }
 
 MotionPlan plan_draw_square(const scenario::Scenario& s, const kinematics::RobotSpec& robot,
-                            const ToolModel& tool, const Eigen::VectorXd& home_q_rad) {
+                            const tool::ToolModel& tool, const Eigen::VectorXd& home_q_rad) {
   const scenario::SquareConfig& sq = s.task.square;
   const Eigen::Isometry3d X_base_paper = paper_pose_base(s.paper);
   const Eigen::Isometry3d X_base_home = robot.chain.tool_pose(home_q_rad, tool.X_tool0_tip);

@@ -10,7 +10,7 @@
 #include "controllers/cartesian_path.h"
 #include "kinematics/robots.h"
 #include "scenario/scenario.h"
-#include "tasks/tool_model.h"
+#include "tool/tool_model.h"
 
 namespace testbed::tasks {
 
@@ -42,7 +42,7 @@ struct MotionPlan {
 
 // The square of the demo: home, down onto the paper, four sides, up, home.
 MotionPlan plan_draw_square(const scenario::Scenario& s, const kinematics::RobotSpec& robot,
-                            const ToolModel& tool, const Eigen::VectorXd& home_q_rad);
+                            const tool::ToolModel& tool, const Eigen::VectorXd& home_q_rad);
 
 // Move home and hold there.
 MotionPlan plan_hold(const scenario::Scenario& s, const Eigen::VectorXd& home_q_rad);
@@ -50,11 +50,11 @@ MotionPlan plan_hold(const scenario::Scenario& s, const Eigen::VectorXd& home_q_
 // Seed 1: two parallel lines from the taught points (section 3.3): home, the 8 points (4 line
 // ends on the paper, 4 lift-off points above them), home.
 MotionPlan plan_parallel_lines(const scenario::Scenario& s, const kinematics::RobotSpec& robot,
-                               const ToolModel& tool, const Eigen::VectorXd& home_q_rad);
+                               const tool::ToolModel& tool, const Eigen::VectorXd& home_q_rad);
 
 // Lifts the pen straight up by lift_m from where the teaching left it, before the plan's moves
 // (the arm was moved by hand: a joint move from there could drag the pen over the paper).
-void prepend_lift(MotionPlan& plan, const kinematics::RobotSpec& robot, const ToolModel& tool,
+void prepend_lift(MotionPlan& plan, const kinematics::RobotSpec& robot, const tool::ToolModel& tool,
                   const Eigen::VectorXd& q_now_rad, double lift_m, double speed_m_s);
 
 // Pose of the paper frame (origin at the sheet's centre, z up) in the base frame.

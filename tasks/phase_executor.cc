@@ -2,7 +2,7 @@
 
 namespace testbed::tasks {
 
-PhaseExecutor::PhaseExecutor(const kinematics::RobotSpec& robot, const ToolModel& tool,
+PhaseExecutor::PhaseExecutor(const kinematics::RobotSpec& robot, const tool::ToolModel& tool,
                              controllers::PoseTracker& tracker, double joint_speed_fraction)
     : robot_(robot), tool_(tool), tracker_(tracker), joint_speed_fraction_(joint_speed_fraction) {}
 

@@ -10,7 +10,7 @@
 #include "controllers/pose_tracker.h"
 #include "kinematics/robots.h"
 #include "tasks/motion_plan.h"
-#include "tasks/tool_model.h"
+#include "tool/tool_model.h"
 
 namespace testbed::tasks {
 
@@ -25,7 +25,7 @@ struct PhaseStep {
 
 class PhaseExecutor {
  public:
-  PhaseExecutor(const kinematics::RobotSpec& robot, const ToolModel& tool,
+  PhaseExecutor(const kinematics::RobotSpec& robot, const tool::ToolModel& tool,
                 controllers::PoseTracker& tracker, double joint_speed_fraction);
 
   // Starts a phase from the current command (a tool path starts exactly at its tool pose).
@@ -36,7 +36,7 @@ class PhaseExecutor {
 
  private:
   const kinematics::RobotSpec& robot_;
-  const ToolModel& tool_;
+  const tool::ToolModel& tool_;
   controllers::PoseTracker& tracker_;
   double joint_speed_fraction_;
   std::optional<controllers::JointTrajectory> joint_move_;

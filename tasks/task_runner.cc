@@ -269,9 +269,9 @@ class TaskRunner::Plan : public CyclePlan {
   double pen_down_since_s_ = 0.0;
 };
 
-TaskRunner::TaskRunner(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
+TaskRunner::TaskRunner(hal::Rig& rig, kinematics::RobotSpec robot, tool::ToolModel tool,
                        std::unique_ptr<controllers::PoseTracker> tracker, SafetyMonitor safety,
-                       InkRecorder* ink, std::optional<ContactCheck> contact_check)
+                       tool::InkRecorder* ink, std::optional<ContactCheck> contact_check)
     : rig_(rig),
       robot_(std::move(robot)),
       tool_(std::move(tool)),

@@ -11,10 +11,10 @@
 #include "hal/rig.h"
 #include "kinematics/robots.h"
 #include "tasks/control_loop.h"
-#include "tasks/ink_recorder.h"
 #include "tasks/motion_plan.h"
 #include "tasks/safety_monitor.h"
-#include "tasks/tool_model.h"
+#include "tool/ink_recorder.h"
+#include "tool/tool_model.h"
 
 namespace testbed::tasks {
 
@@ -50,9 +50,9 @@ struct ContactCheck {
 
 class TaskRunner {
  public:
-  TaskRunner(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
+  TaskRunner(hal::Rig& rig, kinematics::RobotSpec robot, tool::ToolModel tool,
              std::unique_ptr<controllers::PoseTracker> tracker, SafetyMonitor safety,
-             InkRecorder* ink, std::optional<ContactCheck> contact_check = std::nullopt);
+             tool::InkRecorder* ink, std::optional<ContactCheck> contact_check = std::nullopt);
   ~TaskRunner();
 
   RunOutcome run(const MotionPlan& plan, const RunOptions& options);
@@ -64,10 +64,10 @@ class TaskRunner {
 
   hal::Rig& rig_;
   kinematics::RobotSpec robot_;
-  ToolModel tool_;
+  tool::ToolModel tool_;
   std::unique_ptr<controllers::PoseTracker> tracker_;
   SafetyMonitor safety_;
-  InkRecorder* ink_;
+  tool::InkRecorder* ink_;
   std::optional<ContactCheck> contact_check_;
   RunMetrics metrics_;
   LoopStats loop_stats_;

@@ -11,7 +11,7 @@ namespace testbed::tasks {
 
 std::unique_ptr<controllers::PoseTracker> make_pose_tracker(const scenario::Scenario& s,
                                                             const kinematics::RobotSpec& robot,
-                                                            const ToolModel& tool) {
+                                                            const tool::ToolModel& tool) {
   const scenario::ControllerConfig& c = s.controller;
   const Eigen::VectorXd max_speed = robot.max_joint_speed_rad_s * s.safety.speed_limit_fraction;
   if (c.type == "differential_ik") {

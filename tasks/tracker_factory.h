@@ -5,13 +5,13 @@
 #include "controllers/pose_tracker.h"
 #include "kinematics/robots.h"
 #include "scenario/scenario.h"
-#include "tasks/tool_model.h"
+#include "tool/tool_model.h"
 
 namespace testbed::tasks {
 
 // Throws std::invalid_argument for parameters a controller rejects (the message names them).
 std::unique_ptr<controllers::PoseTracker> make_pose_tracker(const scenario::Scenario& s,
                                                             const kinematics::RobotSpec& robot,
-                                                            const ToolModel& tool);
+                                                            const tool::ToolModel& tool);
 
 }  // namespace testbed::tasks

@@ -9,10 +9,10 @@
 #include "hal/ur/rtde_client.h"
 #include "net/tcp.h"
 #include "scenario/loader.h"
-#include "tasks/ink_recorder.h"
 #include "tasks/line_metrics.h"
 #include "tests/app/run_helpers.h"
 #include "tests/app/virtual_ur_process.h"
+#include "tool/ink_recorder.h"
 
 namespace testbed::app_test {
 namespace {
@@ -33,7 +33,7 @@ const std::string kTolerantTiming =
 tasks::TwoLinesMetrics lines_from_ink(const fs::path& ink_csv, const Eigen::Vector2d& start,
                                       const Eigen::Vector2d& end) {
   const scenario::LoadedScenario loaded = scenario::load_scenario(scenario("ur5_lines_ik.yaml"));
-  tasks::InkRecorder ink(loaded.scenario.paper, fs::path());
+  tool::InkRecorder ink(loaded.scenario.paper, fs::path());
   std::istringstream in(read_file(ink_csv));
   std::string line;
   std::getline(in, line);

@@ -1,4 +1,4 @@
-testbed_add_test(NAME tasks_test SOURCES tool_model_test.cc ink_test.cc safety_monitor_test.cc lines_test.cc teach_test.cc
+testbed_add_test(NAME tasks_test SOURCES ink_metrics_test.cc safety_monitor_test.cc lines_test.cc teach_test.cc
                  task_runner_test.cc control_loop_test.cc image_plan_test.cc
                  LIBS testbed_tasks testbed_hal_mock)
 # The force loop on a linear model: controllers, sensing and tasks only, no backend.

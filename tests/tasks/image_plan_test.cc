@@ -24,7 +24,7 @@ const std::filesystem::path kImage = TESTBED_SOURCE_DIR "/scenarios/images/line_
 TEST(PlanDrawImage, PenDownOnThePaperTransfersAtLiftHeightWithinTheLimits) {
   const scenario::Scenario s = image_scenario();
   const kinematics::RobotSpec robot = kinematics::ur5_spec();
-  const ToolModel tool = ToolModel::from(s.tool);
+  const tool::ToolModel tool = tool::ToolModel::from(s.tool);
   const MotionPlan plan = plan_draw_image(s, robot, tool, home(), kImage);
   ASSERT_TRUE(plan.image);
   ASSERT_EQ(plan.phases.size(), 4u);
@@ -81,7 +81,7 @@ TEST(PlanDrawImage, ADrawingOutOfReachIsRefused) {
   s.paper.center_m = {1.2, 0.0, 0.002};  // the UR5 reaches 0.85 m
   const kinematics::RobotSpec robot = kinematics::ur5_spec();
   try {
-    plan_draw_image(s, robot, ToolModel::from(s.tool), home(), kImage);
+    plan_draw_image(s, robot, tool::ToolModel::from(s.tool), home(), kImage);
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("out of the robot's reach"), std::string::npos)

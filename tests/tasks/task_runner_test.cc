@@ -19,7 +19,7 @@ Eigen::VectorXd home() { return test_data::ur5_draw_home_q_rad(); }
 struct Fixture {
   scenario::Scenario s;
   kinematics::RobotSpec robot = kinematics::ur5_spec();
-  ToolModel tool = ToolModel::from(s.tool);
+  tool::ToolModel tool = tool::ToolModel::from(s.tool);
   hal::mock::MockRig mock = hal::mock::make_mock_rig(
       {robot.joint_names, robot.q_min_rad, robot.q_max_rad, robot.max_joint_speed_rad_s}, home(),
       0.008);

@@ -8,7 +8,7 @@
 
 #include "outputs/async_csv_writer.h"
 #include "outputs/paper_image.h"
-#include "tasks/ink_recorder.h"
+#include "tool/ink_recorder.h"
 #include "virtual/cycle_pacer.h"
 #include "virtual/ur/output_fields.h"
 #include "virtual/ur/printable_text.h"
@@ -80,7 +80,7 @@ VirtualUrController::VirtualUrController(VirtualUrOptions options, VirtualUrCell
   sim_ = std::make_unique<hal::sim::SimBackend>(spec);
   if (!options_.out_dir.empty()) {
     std::filesystem::create_directories(options_.out_dir);
-    ink_ = std::make_unique<tasks::InkRecorder>(
+    ink_ = std::make_unique<tool::InkRecorder>(
         cell_.paper, cell_.drawing ? options_.out_dir / "ink.csv" : std::filesystem::path());
     log_ = std::make_unique<outputs::AsyncCsvWriter>(
         options_.out_dir / "log.csv",

@@ -34,7 +34,7 @@
 #include "net/tcp.h"
 #include "protocols/urscript/control_program.h"
 #include "scenario/scenario.h"
-#include "tasks/tool_model.h"
+#include "tool/tool_model.h"
 #include "virtual/ur/connection_pool.h"
 #include "virtual/ur/controller_snapshot.h"
 #include "virtual/ur/dashboard_logic.h"
@@ -42,7 +42,7 @@
 #include "virtual/ur/motion_interpreter.h"
 #include "virtual/ur/rtde_server.h"
 
-namespace testbed::tasks {
+namespace testbed::tool {
 class InkRecorder;
 }
 namespace testbed::outputs {
@@ -68,7 +68,7 @@ struct VirtualUrOptions {
 // The cell, from the scenario (the app builds it).
 struct VirtualUrCell {
   hal::sim::SimCellSpec sim_spec;
-  tasks::ToolModel tool;
+  tool::ToolModel tool;
   scenario::PaperConfig paper;
   bool drawing = true;
 };
@@ -93,7 +93,7 @@ class VirtualUrController : public RtdeHost {
   void inject(const FaultEvent& fault);
   // The cell's world and ink, for a renderer (before start()).
   const testbed::sim::World& world() const { return sim_->world(); }
-  const tasks::InkRecorder* ink() const { return ink_.get(); }
+  const tool::InkRecorder* ink() const { return ink_.get(); }
   // Called on the physics thread after every cycle (renderer); before start().
   void add_observer(std::function<void(const testbed::sim::World&)> observer);
   // Counters for the summary line and tests.
@@ -170,7 +170,7 @@ class VirtualUrController : public RtdeHost {
   std::condition_variable snapshot_cv_;
   ControllerSnapshot snapshot_;
 
-  std::unique_ptr<tasks::InkRecorder> ink_;
+  std::unique_ptr<tool::InkRecorder> ink_;
   std::unique_ptr<outputs::AsyncCsvWriter> log_;
 
   std::atomic<bool> running_{false};

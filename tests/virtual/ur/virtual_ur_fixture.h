@@ -14,7 +14,7 @@ inline VirtualUrCell ur5_cell() {
   const scenario::LoadedScenario loaded =
       scenario::parse_scenario("name: t\ncell: ur5_draw\n", "(test)");
   const app::Cell cell = app::make_cell(loaded);
-  return {cell.sim_spec, tasks::ToolModel::from(loaded.scenario.tool), loaded.scenario.paper, true};
+  return {cell.sim_spec, tool::ToolModel::from(loaded.scenario.tool), loaded.scenario.paper, true};
 }
 
 inline VirtualUrOptions free_ports(bool e_series = true) {

@@ -5,7 +5,7 @@
 
 #include "scenario/scenario.h"
 
-namespace testbed::tasks {
+namespace testbed::tool {
 
 struct ToolModel {
   Eigen::Isometry3d X_tool0_tip = Eigen::Isometry3d::Identity();  // tip at rest
@@ -25,4 +25,4 @@ struct ToolModel {
                                     double contact_force_N) const;
 };
 
-}  // namespace testbed::tasks
+}  // namespace testbed::tool

@@ -1,6 +1,6 @@
-#include "tasks/ink_recorder.h"
+#include "tool/ink_recorder.h"
 
-namespace testbed::tasks {
+namespace testbed::tool {
 
 InkRecorder::InkRecorder(const scenario::PaperConfig& paper, const std::filesystem::path& csv,
                          double contact_threshold_N)
@@ -56,4 +56,4 @@ std::vector<outputs::Stroke> InkRecorder::strokes_on_paper() const {
   return strokes;
 }
 
-}  // namespace testbed::tasks
+}  // namespace testbed::tool

@@ -1,9 +1,9 @@
 // The pen as the task knows it: compression and contact point from the measured force.
 #include <gtest/gtest.h>
 
-#include "tasks/tool_model.h"
+#include "tool/tool_model.h"
 
-namespace testbed::tasks {
+namespace testbed::tool {
 namespace {
 
 TEST(ToolModel, CompressionInvertsTheSpringLawWithTheTipWeight) {
@@ -32,4 +32,4 @@ TEST(ToolModel, TipMovesBackAlongTheToolAxis) {
 }
 
 }  // namespace
-}  // namespace testbed::tasks
+}  // namespace testbed::tool

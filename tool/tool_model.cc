@@ -1,8 +1,8 @@
-#include "tasks/tool_model.h"
+#include "tool/tool_model.h"
 
 #include <algorithm>
 
-namespace testbed::tasks {
+namespace testbed::tool {
 
 namespace {
 constexpr double kGravity_m_s2 = 9.81;
@@ -32,4 +32,4 @@ Eigen::Vector3d ToolModel::tip_position_base(const Eigen::Isometry3d& X_base_too
   return p_rest - compression_m(contact_force_N, tool_z) * tool_z;
 }
 
-}  // namespace testbed::tasks
+}  // namespace testbed::tool

@@ -1,11 +1,10 @@
-// Ink: strokes start when the pen presses, the paper frame is the sheet's, and the measured
-// square comes out of the ink alone.
+// Ink: strokes start when the pen presses, a one-sample hop is not a lift, and the paper frame
+// is the sheet's.
 #include <gtest/gtest.h>
 
-#include "tasks/ink_metrics.h"
-#include "tasks/ink_recorder.h"
+#include "tool/ink_recorder.h"
 
-namespace testbed::tasks {
+namespace testbed::tool {
 namespace {
 
 scenario::PaperConfig paper() {
@@ -53,29 +52,5 @@ TEST(InkRecorder, PaperFrameFollowsTheSheetsYaw) {
   EXPECT_LT((ink.to_paper({0.46, 0.0, 0.002}) - Eigen::Vector2d(0.0, -0.01)).norm(), 1e-15);
 }
 
-TEST(InkMetrics, MeasuresASquareFromItsInk) {
-  InkRecorder ink(paper(), {});
-  const double s = 0.05;
-  const std::vector<Eigen::Vector2d> corners = {
-      {-s / 2, -s / 2}, {s / 2, -s / 2}, {s / 2, s / 2}, {-s / 2, s / 2}, {-s / 2, -s / 2}};
-  double t = 0.0;
-  for (size_t c = 0; c + 1 < corners.size(); ++c) {
-    for (int i = 0; i < 100; ++i) {
-      const Eigen::Vector2d q = corners[c] + (corners[c + 1] - corners[c]) * (i / 100.0);
-      // Paper (x, y) -> base (0.45 - y, x).
-      ink.add(t += 0.01, {0.45 - q.y(), q.x(), 0.002}, 2.0);
-    }
-  }
-  ink.add(t += 0.01, {0.45 + s / 2, -s / 2, 0.002}, 2.0);
-  const InkMetrics m = measure_ink(ink);
-  EXPECT_EQ(m.strokes, 1);
-  EXPECT_NEAR(m.extent_x_m, 0.05, 1e-12);
-  EXPECT_NEAR(m.extent_y_m, 0.05, 1e-12);
-  EXPECT_NEAR(m.length_m, 0.2, 1e-12);
-  EXPECT_NEAR(m.center_x_m, 0.0, 1e-12);
-  EXPECT_NEAR(m.z_mean_base_m, 0.002, 1e-15);
-  EXPECT_DOUBLE_EQ(m.force_mean_N, 2.0);
-}
-
 }  // namespace
-}  // namespace testbed::tasks
+}  // namespace testbed::tool

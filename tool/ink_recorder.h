@@ -16,7 +16,7 @@
 #include "outputs/paper_image.h"
 #include "scenario/scenario.h"
 
-namespace testbed::tasks {
+namespace testbed::tool {
 
 struct InkSample {
   int stroke;
@@ -60,4 +60,4 @@ class InkRecorder {
   int dropouts_ = 0;
 };
 
-}  // namespace testbed::tasks
+}  // namespace testbed::tool
