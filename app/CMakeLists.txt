@@ -11,8 +11,9 @@ target_link_libraries(testbed_app PUBLIC testbed_tasks testbed_hal_backends
                                   PRIVATE fmt::fmt testbed_warnings)
 # `testbed sweep` (sweep/ does the work; this is its command-line wiring and validation).
 target_sources(testbed_app PRIVATE sweep_command.cc)
-# How the three `testbed virtual ...` commands run until a signal or their duration.
-target_sources(testbed_app PRIVATE peer_run_loop.cc)
+# What `testbed virtual ur` and `testbed virtual abb` share: the cell they serve, their --fault
+# texts, serving until a signal or their duration.
+target_sources(testbed_app PRIVATE virtual_server_wiring.cc)
 # Ctrl-C and SIGTERM as a request to stop, for `testbed run` and the virtual peers.
 target_sources(testbed_app PRIVATE stop_on_signal.cc)
 # `testbed virtual ur` (virtual/ur does the work).

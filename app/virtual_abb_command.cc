@@ -5,43 +5,27 @@
 #include <optional>
 
 #include "app/cell.h"
-#include "app/peer_run_loop.h"
 #include "app/run_command.h"
-#include "net/tcp.h"
-#include "scenario/scenario_error.h"
+#include "app/virtual_server_wiring.h"
 #include "virtual/abb/virtual_abb_controller.h"
 
 namespace testbed::app {
 
 namespace {
 
-constexpr char kDefaultAbbCell[] = "name: virtual_abb\ncell: irb120_fingerprint\n";
+constexpr ServedCell kAbbCell{
+    "virtual abb", "irb120_fingerprint", "name: virtual_abb\ncell: irb120_fingerprint\n",
+    "the virtual ABB controller serves the IRB120 cell (irb120_fingerprint)"};
 
 }  // namespace
 
 int virtual_abb_command(const VirtualAbbRequest& request) {
   namespace vabb = virtual_peer::abb;
   vabb::VirtualAbbOptions options;
-  std::optional<scenario::LoadedScenario> loaded;
-  try {
-    loaded.emplace(request.scenario_file.empty()
-                       ? scenario::parse_scenario(kDefaultAbbCell,
-                                                  "(virtual abb: cell irb120_fingerprint)",
-                                                  request.overrides)
-                       : scenario::load_scenario(request.scenario_file, request.overrides));
-    if (loaded->scenario.cell != "irb120_fingerprint") {
-      throw scenario::ScenarioError(loaded->sources.where("cell"), "cell",
-                                    "the virtual ABB controller serves the IRB120 cell "
-                                    "(irb120_fingerprint)");
-    }
-    for (const std::string& f : request.faults) options.faults.push_back(vabb::parse_fault(f));
-  } catch (const scenario::ScenarioError& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "error: --fault {}\n", e.what());
-    return kExitBadInput;
-  }
+  const std::optional<scenario::LoadedScenario> loaded = load_served_cell(
+      kAbbCell, request.scenario_file, request.overrides, request.faults,
+      [&](const std::string& f) { options.faults.push_back(vabb::parse_fault(f)); });
+  if (!loaded) return kExitBadInput;
   const auto port_ok = [](int p, bool zero_ok) {
     return (zero_ok && p == 0) || (p > 0 && p < 65536);
   };
@@ -58,12 +42,7 @@ int virtual_abb_command(const VirtualAbbRequest& request) {
                request.sample_rate_ms);
     return kExitBadInput;
   }
-  if (!net::is_loopback(request.host)) {
-    fmt::print(stderr,
-               "warning: serving on {} (not loopback): anyone on that network can move the "
-               "simulated arm\n",
-               request.host);
-  }
+  warn_unless_loopback(request.host);
   const Cell cell = make_cell(*loaded);
   options.host = request.host;
   options.rws_port = static_cast<std::uint16_t>(request.rws_port);
@@ -76,22 +55,17 @@ int virtual_abb_command(const VirtualAbbRequest& request) {
   options.out_dir = request.out_dir;
 
   std::unique_ptr<vabb::VirtualAbbController> controller;
-  try {
+  const bool started = start_served(kAbbCell, [&] {
     controller = std::make_unique<vabb::VirtualAbbController>(options, cell.sim_spec);
     controller->start();
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "error: virtual abb: {}\n", e.what());
-    return kExitHardwareFault;
-  }
+  });
+  if (!started) return kExitHardwareFault;
   const vabb::VirtualAbbPorts p = controller->ports();
-  // One line a script can read the ports from (ports 0 pick free ones).
-  fmt::print(
-      "virtual abb: IRC5 RobotWare 6, IRB120, EGM every {} ms, on {}: rws {} egm-pc {} "
-      "egm-robot {}\n",
-      request.sample_rate_ms, request.host, p.rws, request.pc_port, p.egm);
-  std::fflush(stdout);
-
-  run_until_stopped(request.duration_s);
+  serve_until_stopped(
+      fmt::format("virtual abb: IRC5 RobotWare 6, IRB120, EGM every {} ms, on {}: "
+                  "rws {} egm-pc {} egm-robot {}",
+                  request.sample_rate_ms, request.host, p.rws, request.pc_port, p.egm),
+      request.duration_s);
   controller->stop();
   fmt::print("virtual abb: stopped; {}; outputs in {}/\n", controller->status_line(),
              request.out_dir);

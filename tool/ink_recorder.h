@@ -18,6 +18,11 @@
 
 namespace testbed::tool {
 
+// The width of the line the pen leaves on the paper (a 0.8 mm fineliner): the stroke width of
+// paper.png and of the ink in the renderer, wherever the ink was recorded (a run, the virtual
+// UR). Drawn, not measured: the recorder keeps the tip's path only.
+inline constexpr double kPenWidth_m = 0.0008;
+
 struct InkSample {
   int stroke;
   double t_s;

@@ -25,7 +25,6 @@ namespace {
 // A booted robot's controller clock: URCL takes a timestamp under 40 s for a controller still
 // booting, so the virtual one starts where a robot stands a minute after power-up.
 constexpr double kControllerClockStart_s = 60.0;
-constexpr double kPenWidth_m = 0.0008;
 // controller_log.txt's bound: a controller serving clients for days must not grow its log in
 // memory without end (dashboard commands are logged, and any client may send them); the last
 // kMaxMessages are kept.
@@ -159,7 +158,7 @@ void VirtualUrController::write_outputs() {
   if (cell_.drawing) {
     outputs::write_png(options_.out_dir / "paper.png",
                        outputs::draw_paper(ink_->paper_geometry(), ink_->strokes_on_paper(),
-                                           {4.0, kPenWidth_m * 1e3, 50.0, "virtual UR"}));
+                                           {4.0, tool::kPenWidth_m * 1e3, 50.0, "virtual UR"}));
   }
   std::ofstream messages(options_.out_dir / "controller_log.txt");
   std::lock_guard<std::mutex> lock(state_mutex_);
@@ -206,10 +205,8 @@ void VirtualUrController::apply_fault(const FaultEvent& f) {
   note(fmt::format("{:.3f} fault injected: {} {}", now_s(), to_string(f.kind), f.argument));
   switch (f.kind) {
     case FaultKind::drop:
-      drop_remaining_ += static_cast<long>(f.argument);
-      break;
     case FaultKind::delay:
-      delay_next_s_ = f.argument;
+      packet_faults_.apply(f);
       break;
     case FaultKind::disconnect:
       disconnected_ = true;
@@ -447,17 +444,14 @@ void VirtualUrController::write_inputs(const std::vector<std::string>& names,
 
 bool VirtualUrController::take_dropped_packet() {
   std::lock_guard<std::mutex> lock(state_mutex_);
-  if (drop_remaining_ <= 0) return false;
-  --drop_remaining_;
+  if (!packet_faults_.take_drop()) return false;
   ++dropped_total_;
   return true;
 }
 
 double VirtualUrController::take_packet_delay_s() {
   std::lock_guard<std::mutex> lock(state_mutex_);
-  const double d = delay_next_s_;
-  delay_next_s_ = 0.0;
-  return d;
+  return packet_faults_.take_delay_s();
 }
 
 void VirtualUrController::run_script(const std::string& script) {
