@@ -13,6 +13,9 @@ testbed_add_test(NAME virtual_abb_test SOURCES abb/virtual_abb_test.cc
 # The fault text every virtual peer takes (KIND@SECONDS[:ARG]), without a peer.
 testbed_add_test(NAME virtual_fault_spec_test SOURCES fault_spec_test.cc
                  LIBS testbed_virtual_fault_spec)
+# The robot peers' drop and delay faults on their packets (virtual/packet_faults.h).
+testbed_add_test(NAME virtual_packet_faults_test SOURCES packet_faults_test.cc
+                 LIBS testbed_virtual_ur testbed_virtual_abb)
 # The dashboard fuzzer replayed on its seeds and regressions in the ordinary build (its own
 # checks, through tests/protocols' plain main). It loads programs from fuzz/corpus/dashboard
 # relative to the repository root, as the fuzzer runs there.

@@ -213,10 +213,8 @@ void VirtualAbbController::apply_fault(const FaultEvent& f) {
   message(fmt::format("fault injected: {} {}", to_string(f.kind), f.argument));
   switch (f.kind) {
     case FaultKind::drop:
-      drop_remaining_ += static_cast<long>(f.argument);
-      break;
     case FaultKind::delay:
-      delay_next_s_ = f.argument;
+      packet_faults_.apply(f);
       break;
     case FaultKind::silence:
       silent_ = true;
@@ -344,12 +342,8 @@ void VirtualAbbController::physics_loop() {
       cycle_in_sample = (cycle_in_sample + 1) % std::max(1, sample_cycles_);
       send_now = channel && cycle_in_sample == 0;
       if (send_now) {
-        if (drop_remaining_ > 0) {
-          --drop_remaining_;
-          drop = true;
-        }
-        delay_s = delay_next_s_;
-        delay_next_s_ = 0.0;
+        drop = packet_faults_.take_drop();
+        delay_s = packet_faults_.take_delay_s();
         garbage = garbage_;
         silent = silent_;
       }

@@ -32,6 +32,7 @@
 #include "protocols/egm/egm_codec.h"
 #include "virtual/abb/fault_plan.h"
 #include "virtual/abb/rws_logic.h"
+#include "virtual/packet_faults.h"
 
 namespace httplib {
 class Server;
@@ -115,8 +116,7 @@ class VirtualAbbController {
   double comm_timeout_s_ = 1.0;
   double convergence_rad_ = 0.0;
   std::vector<FaultEvent> timed_faults_;
-  long drop_remaining_ = 0;
-  double delay_next_s_ = 0.0;
+  PacketFaults packet_faults_;
   bool silent_ = false, garbage_ = false;
   std::vector<std::string> messages_;
 

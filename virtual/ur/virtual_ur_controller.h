@@ -35,6 +35,7 @@
 #include "protocols/urscript/control_program.h"
 #include "scenario/scenario.h"
 #include "tool/tool_model.h"
+#include "virtual/packet_faults.h"
 #include "virtual/ur/connection_pool.h"
 #include "virtual/ur/controller_snapshot.h"
 #include "virtual/ur/dashboard_logic.h"
@@ -159,8 +160,7 @@ class VirtualUrController : public RtdeHost {
   double program_started_s_ = -1.0;
   std::vector<FaultEvent> timed_faults_;
   std::vector<FaultEvent> immediate_faults_;
-  long drop_remaining_ = 0;
-  double delay_next_s_ = 0.0;
+  PacketFaults packet_faults_;
   Eigen::VectorXd q_set_, qd_set_;
   std::deque<std::string> messages_;
   long messages_dropped_ = 0;
