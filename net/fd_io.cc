@@ -5,30 +5,11 @@
 
 #include <cerrno>
 
-#include "net/deadline.h"
+#include "net/posix_io.h"
 
 namespace testbed::net {
 
-namespace {
-
 using SteadyClock = std::chrono::steady_clock;
-
-IoStatus wait(int fd, short events, SteadyClock::time_point deadline) {
-  for (int attempt = 0; attempt < 1000; ++attempt) {
-    pollfd p{fd, events, 0};
-    const int r = ::poll(&p, 1, remaining_ms(deadline));
-    if (r > 0) {
-      if (p.revents & POLLNVAL) return IoStatus::error;
-      if ((p.revents & (POLLHUP | POLLERR)) && !(p.revents & events)) return IoStatus::closed;
-      return IoStatus::ok;
-    }
-    if (r == 0) return IoStatus::timeout;
-    if (errno != EINTR) return IoStatus::error;
-  }
-  return IoStatus::error;
-}
-
-}  // namespace
 
 IoStatus fd_read_some(int fd, void* data, std::size_t n, std::size_t& got, Milliseconds timeout) {
   got = 0;
@@ -45,7 +26,8 @@ IoStatus fd_read_some(int fd, void* data, std::size_t n, std::size_t& got, Milli
     // EIO: a terminal whose other end hung up (a pty master closed, a USB adapter pulled).
     if (errno == EIO || errno == ENXIO || errno == ENODEV) return IoStatus::closed;
     if (errno != EAGAIN && errno != EWOULDBLOCK) return IoStatus::error;
-    if (const IoStatus w = wait(fd, POLLIN, deadline); w != IoStatus::ok) return w;
+    if (const IoStatus w = wait_ready(fd, POLLIN, deadline, HangUp::terminal); w != IoStatus::ok)
+      return w;
   }
   return IoStatus::error;
 }
@@ -66,7 +48,8 @@ IoStatus fd_write_all(int fd, const void* data, std::size_t n, Milliseconds time
       return IoStatus::closed;
     }
     if (r < 0 && errno != EAGAIN && errno != EWOULDBLOCK) return IoStatus::error;
-    if (const IoStatus w = wait(fd, POLLOUT, deadline); w != IoStatus::ok) return w;
+    if (const IoStatus w = wait_ready(fd, POLLOUT, deadline, HangUp::terminal); w != IoStatus::ok)
+      return w;
   }
   return done == n ? IoStatus::ok : IoStatus::error;
 }

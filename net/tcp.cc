@@ -14,59 +14,13 @@
 #include <cstring>
 
 #include "net/deadline.h"
+#include "net/posix_io.h"
 
 namespace testbed::net {
 
 namespace {
 
 using SteadyClock = std::chrono::steady_clock;
-
-// Waits until fd is ready for `events`; false on timeout. EINTR restarts the wait.
-IoStatus wait_ready(int fd, short events, SteadyClock::time_point deadline) {
-  for (int attempt = 0; attempt < 1000; ++attempt) {
-    pollfd p{fd, events, 0};
-    const int r = ::poll(&p, 1, remaining_ms(deadline));
-    if (r > 0) {
-      if (p.revents & (POLLERR | POLLNVAL)) return IoStatus::error;
-      return IoStatus::ok;  // POLLHUP with data left still reads; read then says closed
-    }
-    if (r == 0) return IoStatus::timeout;
-    if (errno != EINTR) return IoStatus::error;
-  }
-  return IoStatus::error;
-}
-
-std::string errno_text(int e) {
-  switch (e) {
-    case ECONNREFUSED:
-      return "connection refused (nothing listens on that port)";
-    case ETIMEDOUT:
-      return "timed out";
-    case EHOSTUNREACH:
-      return "host unreachable";
-    case ENETUNREACH:
-      return "network unreachable";
-    case EADDRINUSE:
-      return "address already in use";
-    default:
-      return std::strerror(e);
-  }
-}
-
-sockaddr_in resolve_ipv4(const std::string& host, std::uint16_t port) {
-  addrinfo hints{};
-  hints.ai_family = AF_INET;
-  hints.ai_socktype = SOCK_STREAM;
-  addrinfo* found = nullptr;
-  const int r = ::getaddrinfo(host.c_str(), nullptr, &hints, &found);
-  if (r != 0 || !found) {
-    throw NetError(fmt::format("{}:{}: no such host ({})", host, port, ::gai_strerror(r)));
-  }
-  sockaddr_in addr = *reinterpret_cast<const sockaddr_in*>(found->ai_addr);
-  ::freeaddrinfo(found);
-  addr.sin_port = htons(port);
-  return addr;
-}
 
 }  // namespace
 
@@ -104,7 +58,7 @@ void Fd::reset() {
 }
 
 TcpStream TcpStream::connect(const std::string& host, std::uint16_t port, Milliseconds timeout) {
-  const sockaddr_in addr = resolve_ipv4(host, port);
+  const sockaddr_in addr = resolve_ipv4(host, port, SOCK_STREAM);
   Fd fd(::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0));
   if (!fd) throw NetError(fmt::format("{}:{}: socket: {}", host, port, errno_text(errno)));
   const auto deadline = SteadyClock::now() + timeout;
@@ -112,7 +66,7 @@ TcpStream TcpStream::connect(const std::string& host, std::uint16_t port, Millis
     if (errno != EINPROGRESS) {
       throw NetError(fmt::format("{}:{}: {}", host, port, errno_text(errno)));
     }
-    const IoStatus ready = wait_ready(fd.get(), POLLOUT, deadline);
+    const IoStatus ready = wait_ready(fd.get(), POLLOUT, deadline, HangUp::socket);
     if (ready == IoStatus::timeout) {
       throw NetError(fmt::format("{}:{}: no answer within {} ms (host down or filtered)", host,
                                  port, timeout.count()));
@@ -143,7 +97,9 @@ IoStatus TcpStream::read_some(void* data, std::size_t n, std::size_t& got, Milli
     if (errno != EAGAIN && errno != EWOULDBLOCK) {
       return errno == ECONNRESET ? IoStatus::closed : IoStatus::error;
     }
-    if (const IoStatus w = wait_ready(fd_.get(), POLLIN, deadline); w != IoStatus::ok) return w;
+    if (const IoStatus w = wait_ready(fd_.get(), POLLIN, deadline, HangUp::socket);
+        w != IoStatus::ok)
+      return w;
   }
   return IoStatus::error;
 }
@@ -175,7 +131,9 @@ IoStatus TcpStream::write_all(const void* data, std::size_t n, Milliseconds time
     if (r < 0 && errno == EINTR) continue;
     if (r < 0 && (errno == EPIPE || errno == ECONNRESET)) return IoStatus::closed;
     if (r < 0 && errno != EAGAIN && errno != EWOULDBLOCK) return IoStatus::error;
-    if (const IoStatus w = wait_ready(fd_.get(), POLLOUT, deadline); w != IoStatus::ok) return w;
+    if (const IoStatus w = wait_ready(fd_.get(), POLLOUT, deadline, HangUp::socket);
+        w != IoStatus::ok)
+      return w;
   }
   return done == n ? IoStatus::ok : IoStatus::error;
 }
@@ -214,7 +172,7 @@ IoStatus LineReader::read_line(std::string& line, Milliseconds timeout) {
 }
 
 TcpListener TcpListener::bind(const std::string& host, std::uint16_t port) {
-  const sockaddr_in addr = resolve_ipv4(host, port);
+  const sockaddr_in addr = resolve_ipv4(host, port, SOCK_STREAM);
   Fd fd(::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0));
   if (!fd) throw NetError(fmt::format("{}:{}: socket: {}", host, port, errno_text(errno)));
   const int one = 1;
@@ -238,7 +196,7 @@ TcpListener TcpListener::bind(const std::string& host, std::uint16_t port) {
 std::optional<TcpStream> TcpListener::accept(Milliseconds timeout) {
   if (!fd_) return std::nullopt;
   const auto deadline = SteadyClock::now() + timeout;
-  if (wait_ready(fd_.get(), POLLIN, deadline) != IoStatus::ok) return std::nullopt;
+  if (wait_ready(fd_.get(), POLLIN, deadline, HangUp::socket) != IoStatus::ok) return std::nullopt;
   Fd client(::accept4(fd_.get(), nullptr, nullptr, SOCK_CLOEXEC | SOCK_NONBLOCK));
   if (!client) return std::nullopt;
   const int one = 1;

@@ -13,6 +13,9 @@
 #include <cerrno>
 #include <cstring>
 
+#include "net/deadline.h"
+#include "net/posix_io.h"
+
 namespace testbed::net {
 
 namespace {
@@ -27,21 +30,6 @@ sockaddr_in to_sockaddr(const UdpEndpoint& e) {
   return a;
 }
 
-std::string udp_errno_text(int e) {
-  switch (e) {
-    case EADDRINUSE:
-      return "address already in use";
-    case EADDRNOTAVAIL:
-      return "address not available on this machine";
-    case EACCES:
-      return "permission denied (a port below 1024 needs root)";
-    case ECONNREFUSED:
-      return "connection refused (nothing listens on the peer's port)";
-    default:
-      return std::strerror(e);
-  }
-}
-
 }  // namespace
 
 std::string UdpEndpoint::to_string() const {
@@ -50,34 +38,24 @@ std::string UdpEndpoint::to_string() const {
 }
 
 UdpEndpoint resolve_udp(const std::string& host, std::uint16_t port) {
-  addrinfo hints{};
-  hints.ai_family = AF_INET;
-  hints.ai_socktype = SOCK_DGRAM;
-  addrinfo* found = nullptr;
-  const int r = ::getaddrinfo(host.c_str(), nullptr, &hints, &found);
-  if (r != 0 || !found) {
-    throw NetError(fmt::format("{}:{}: no such host ({})", host, port, ::gai_strerror(r)));
-  }
-  const auto* a = reinterpret_cast<const sockaddr_in*>(found->ai_addr);
-  UdpEndpoint e{ntohl(a->sin_addr.s_addr), port};
-  ::freeaddrinfo(found);
-  return e;
+  const sockaddr_in a = resolve_ipv4(host, port, SOCK_DGRAM);
+  return UdpEndpoint{ntohl(a.sin_addr.s_addr), port};
 }
 
 UdpSocket UdpSocket::bind(const std::string& host, std::uint16_t port) {
   const UdpEndpoint local = resolve_udp(host, port);
   Fd fd(::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0));
-  if (!fd) throw NetError(fmt::format("udp {}:{}: socket: {}", host, port, udp_errno_text(errno)));
+  if (!fd) throw NetError(fmt::format("udp {}:{}: socket: {}", host, port, errno_text(errno)));
   const sockaddr_in addr = to_sockaddr(local);
   if (::bind(fd.get(), reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) {
-    throw NetError(fmt::format("udp {}:{}: cannot bind: {}", host, port, udp_errno_text(errno)));
+    throw NetError(fmt::format("udp {}:{}: cannot bind: {}", host, port, errno_text(errno)));
   }
   sockaddr_in bound{};
   socklen_t len = sizeof bound;
   ::getsockname(fd.get(), reinterpret_cast<sockaddr*>(&bound), &len);
   UdpSocket s;
   if (::pipe2(s.wake_pipe_, O_CLOEXEC | O_NONBLOCK) != 0) {
-    throw NetError(fmt::format("udp {}:{}: pipe: {}", host, port, udp_errno_text(errno)));
+    throw NetError(fmt::format("udp {}:{}: pipe: {}", host, port, errno_text(errno)));
   }
   s.fd_ = std::move(fd);
   s.host_ = host;
@@ -149,15 +127,11 @@ IoStatus UdpSocket::receive(void* data, std::size_t capacity, std::size_t& got, 
     // An ICMP "port unreachable" from an earlier send: not this receive's business.
     if (errno == ECONNREFUSED) continue;
     if (errno != EAGAIN && errno != EWOULDBLOCK) return IoStatus::error;
-    const auto left = std::chrono::duration_cast<Milliseconds>(deadline - SteadyClock::now());
-    if (left.count() <= 0) return IoStatus::timeout;
+    if (remaining_ms(deadline) <= 0) return IoStatus::timeout;
     pollfd p[2] = {{fd_.get(), POLLIN, 0}, {wake_pipe_[0], POLLIN, 0}};
-    const int w = ::poll(p, wake_pipe_[0] >= 0 ? 2 : 1, static_cast<int>(left.count()));
+    const int w = poll_until(p, wake_pipe_[0] >= 0 ? 2 : 1, deadline);
     if (w == 0) return IoStatus::timeout;
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      return IoStatus::error;
-    }
+    if (w < 0) return IoStatus::error;
     if (p[1].revents & POLLIN) return IoStatus::closed;
     if (p[0].revents & (POLLERR | POLLNVAL)) {
       if (p[0].revents & POLLNVAL) return IoStatus::error;
