@@ -1,7 +1,7 @@
 # testbed_hal: the hardware abstraction layer's interfaces (lifecycle, arm, force sensor,
 # clock, rig). Backends are separate targets below it: they depend on the interface, never
 # the other way round.
-add_library(testbed_hal STATIC device.cc arm.cc rig.cc realtime_clock.cc)
+add_library(testbed_hal STATIC device.cc arm.cc rig.cc realtime_clock.cc link_fault.cc)
 target_include_directories(testbed_hal PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_hal PUBLIC Eigen3::Eigen Threads::Threads PRIVATE fmt::fmt testbed_warnings)
 

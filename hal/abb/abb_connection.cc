@@ -53,16 +53,6 @@ AbbConnection::AbbConnection(std::string device_name, AbbOptions options,
 
 AbbConnection::~AbbConnection() { close(); }
 
-std::string AbbConnection::fault() const {
-  std::lock_guard<std::mutex> lock(fault_mutex_);
-  return fault_;
-}
-
-void AbbConnection::set_fault(std::string message) {
-  std::lock_guard<std::mutex> lock(fault_mutex_);
-  if (fault_.empty()) fault_ = std::move(message);
-}
-
 Result AbbConnection::open() {
   if (open_) return Result::ok();
   try {
@@ -94,7 +84,7 @@ Result AbbConnection::open() {
     start_rapid();
   } catch (const AbbError& e) {
     close();
-    return Result::error(ErrorKind::connection, fmt::format("{} (abb): {}", name_, e.what()));
+    return link_error(name_, "abb", e.what());
   }
   open_ = true;
   return Result::ok();
@@ -239,7 +229,7 @@ void AbbConnection::on_robot(const egm::RobotMessage& m, const net::UdpEndpoint&
     for (int i = 0; i < 6; ++i) s.force[i] = (*m.force)[i];
   }
   if (open_) {
-    if (const std::string f = describe(s); !f.empty()) set_fault(f);
+    if (const std::string f = describe(s); !f.empty()) fault_.set(f);
   }
   {
     std::lock_guard<std::mutex> lock(send_mutex_);
@@ -270,7 +260,7 @@ void AbbConnection::receive_loop() {
         socket_.receive(buffer.data(), buffer.size(), got, from, milliseconds(50), &truncated);
     if (status == net::IoStatus::timeout) {
       if (open_ && state_.age_s() > options_.egm_watchdog_s) {
-        set_fault(
+        fault_.set(
             fmt::format("no EgmRobot from the robot for {:.0f} ms (devices.arm.abb."
                         "egm_watchdog_s {} s): the controller went quiet",
                         state_.age_s() * 1e3, options_.egm_watchdog_s));
@@ -296,7 +286,7 @@ void AbbConnection::receive_loop() {
     } catch (const egm::EgmError& e) {
       ++refused_;
       if (++bad_in_row >= kBadDatagramsInARow) {
-        set_fault(fmt::format(
+        fault_.set(fmt::format(
             "the EGM peer at {} sends datagrams that are not EgmRobot messages ({} in a row, "
             "the last: {}): is another program sending to UDP port {}?",
             from.to_string(), bad_in_row, e.what(), options_.egm_port));

@@ -28,6 +28,7 @@
 
 #include "hal/abb/rws_client.h"
 #include "hal/latest_value.h"
+#include "hal/link_fault.h"
 #include "hal/realtime_clock.h"
 #include "hal/result.h"
 #include "net/udp.h"
@@ -80,7 +81,12 @@ class AbbConnection {
 
   std::uint64_t latest(AbbState& out) const { return state_.load(out); }
   double seconds_since_update() const { return state_.age_s(); }
-  std::string fault() const;
+  // A fault seen by the receive thread (no EgmRobot, motors off, RAPID stopped ...), empty when
+  // none.
+  std::string fault() const { return fault_.message(); }
+  // That fault as `device`'s error (Result::ok while none): how the arm and the force sensor
+  // report it.
+  Result fault_as(const std::string& device) const { return fault_.device_error(device, "abb"); }
 
   // The joint targets for the robot: sent at once to the robot's last address (the loop calls
   // it right after the EgmRobot it answers). False when the datagram could not be sent.
@@ -97,7 +103,6 @@ class AbbConnection {
   void receive_loop();
   void on_robot(const protocols::egm::RobotMessage& m, const net::UdpEndpoint& from);
   bool send_locked(const protocols::egm::Joints& q, const protocols::egm::Joints& qd);
-  void set_fault(std::string message);
   std::string describe(const AbbState& s);
 
   std::string name_;
@@ -119,8 +124,7 @@ class AbbConnection {
   std::atomic<bool> open_{false}, receiving_{false}, loop_answers_{false};
   std::atomic<bool> running_seen_{false}, mci_running_seen_{false}, rapid_started_{false};
   std::atomic<long> refused_{0}, foreign_{0}, answered_{0}, stale_{0};
-  mutable std::mutex fault_mutex_;
-  std::string fault_;
+  LinkFault fault_;
   std::thread receiver_;
 };
 

@@ -28,13 +28,6 @@ Result AbbArm::on_cleanup() {
   return Result::ok();
 }
 
-Result AbbArm::fault_if_any() {
-  if (const std::string f = connection_->fault(); !f.empty()) {
-    return enter_fault(Result::error(ErrorKind::fault, fmt::format("{} (abb): {}", name(), f)));
-  }
-  return Result::ok();
-}
-
 Result AbbArm::read(ArmState& out) {
   if (state() == LifecycleState::unconfigured) {
     return Result::error(ErrorKind::refused, name() + ": read before configure");
@@ -45,22 +38,22 @@ Result AbbArm::read(ArmState& out) {
   out.q_rad = s.q;
   out.qd_rad_s = s.qd;
   out.X_base_tool0 = s.X_base_tool0;
-  if (state() == LifecycleState::active) return fault_if_any();
+  if (state() == LifecycleState::active) {
+    if (Result r = connection_->fault_as(name()); !r) return enter_fault(r);
+  }
   return Result::ok();
 }
 
 Result AbbArm::write(const ArmCommand& command) {
   if (Result r = refuse_unless_active("write"); !r) return r;
-  if (Result r = fault_if_any(); !r) return r;
+  if (Result r = connection_->fault_as(name()); !r) return enter_fault(r);
   const double period = 1.0 / connection_->options().control_rate_hz;
   if (Result r = check_command(command, previous_target_rad_, period); !r) return enter_fault(r);
   previous_target_rad_ = command.q_rad;
   const Eigen::VectorXd qd =
       command.qd_rad_s.size() ? command.qd_rad_s : Eigen::VectorXd::Zero(command.q_rad.size());
   if (!connection_->send_target(command.q_rad, qd)) {
-    return enter_fault(
-        Result::error(ErrorKind::connection,
-                      fmt::format("{} (abb): the EgmSensor target could not be sent", name())));
+    return enter_fault(link_error(name(), "abb", "the EgmSensor target could not be sent"));
   }
   return Result::ok();
 }

@@ -29,7 +29,6 @@ class AbbArm : public Arm {
   Result on_activate() override;
   Result on_deactivate() override;
   Result on_cleanup() override;
-  Result fault_if_any();
 
   ArmInfo info_;
   std::shared_ptr<AbbConnection> connection_;

@@ -107,16 +107,6 @@ UrConnection::UrConnection(std::string device_name, UrOptions options,
 
 UrConnection::~UrConnection() { close(); }
 
-std::string UrConnection::fault() const {
-  std::lock_guard<std::mutex> lock(fault_mutex_);
-  return fault_;
-}
-
-void UrConnection::set_fault(std::string message) {
-  std::lock_guard<std::mutex> lock(fault_mutex_);
-  if (fault_.empty()) fault_ = std::move(message);
-}
-
 Result UrConnection::open() {
   if (open_) return Result::ok();
   const milliseconds timeout(static_cast<long>(options_.connect_timeout_s * 1000));
@@ -140,7 +130,7 @@ Result UrConnection::open() {
     start_program();
   } catch (const UrError& e) {
     close();
-    return Result::error(ErrorKind::connection, fmt::format("{} (ur): {}", name_, e.what()));
+    return link_error(name_, "ur", e.what());
   }
   open_ = true;
   return Result::ok();
@@ -267,17 +257,17 @@ void UrConnection::receive_loop() {
       if (p->type != rtde::PackageType::data_package) continue;
       const UrState s =
           to_state(rtde::parse_data(outputs_, p->payload, rtde_.protocol_version() >= 2));
-      if (const std::string f = describe_state_fault(s); !f.empty()) set_fault(f);
+      if (const std::string f = describe_state_fault(s); !f.empty()) fault_.set(f);
       state_.store(s);
       if (signal_) signal_->notify();
     } catch (const RtdeMalformedError& e) {
-      set_fault(fmt::format("the controller sent a malformed RTDE package: {}", e.what()));
+      fault_.set(fmt::format("the controller sent a malformed RTDE package: {}", e.what()));
       break;
     } catch (const UrError& e) {
-      if (receiving_) set_fault(fmt::format("connection to the robot lost: {}", e.what()));
+      if (receiving_) fault_.set(fmt::format("connection to the robot lost: {}", e.what()));
       break;
     } catch (const rtde::WireError& e) {
-      set_fault(fmt::format("the controller sent malformed RTDE data: {}", e.what()));
+      fault_.set(fmt::format("the controller sent malformed RTDE data: {}", e.what()));
       break;
     }
   }

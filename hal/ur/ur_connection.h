@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "hal/latest_value.h"
+#include "hal/link_fault.h"
 #include "hal/realtime_clock.h"
 #include "hal/result.h"
 #include "hal/ur/dashboard_client.h"
@@ -65,7 +66,10 @@ class UrConnection {
   std::uint64_t latest(UrState& out) const { return state_.load(out); }
   double seconds_since_update() const { return state_.age_s(); }
   // A fault seen by the receive thread (link lost, protective stop ...), empty when none.
-  std::string fault() const;
+  std::string fault() const { return fault_.message(); }
+  // That fault as `device`'s error (Result::ok while none): how the arm and the tool force
+  // sensor report it.
+  Result fault_as(const std::string& device) const { return fault_.device_error(device, "ur"); }
   // One command for the control program this cycle (args as its registers, q or qd first).
   bool send_command(protocols::urscript::Command command, const Eigen::VectorXd& joints,
                     double arg6 = 0.0);
@@ -77,7 +81,6 @@ class UrConnection {
   void check_ready();  // throws UrError
   void start_program();
   void receive_loop();
-  void set_fault(std::string message);
   std::string describe_state_fault(const UrState& s) const;
 
   std::string name_;
@@ -90,8 +93,7 @@ class UrConnection {
   LatestValue<UrState> state_;
   std::atomic<std::int32_t> counter_{0};
   std::atomic<bool> open_{false}, receiving_{false}, program_seen_{false};
-  mutable std::mutex fault_mutex_;
-  std::string fault_;
+  LinkFault fault_;
   std::thread receiver_;
 };
 

@@ -41,17 +41,15 @@ Result UrArm::read(ArmState& out) {
   out.q_rad = s.q;
   out.qd_rad_s = s.qd;
   out.X_base_tool0 = s.X_base_tool0;
-  if (const std::string f = connection_->fault(); !f.empty() && state() == LifecycleState::active) {
-    return enter_fault(Result::error(ErrorKind::fault, fmt::format("{} (ur): {}", name(), f)));
+  if (state() == LifecycleState::active) {
+    if (Result r = connection_->fault_as(name()); !r) return enter_fault(r);
   }
   return Result::ok();
 }
 
 Result UrArm::write(const ArmCommand& command) {
   if (Result r = refuse_unless_active("write"); !r) return r;
-  if (const std::string f = connection_->fault(); !f.empty()) {
-    return enter_fault(Result::error(ErrorKind::fault, fmt::format("{} (ur): {}", name(), f)));
-  }
+  if (Result r = connection_->fault_as(name()); !r) return enter_fault(r);
   if (freedrive_) {
     connection_->send_command(urs::Command::teach_on, command.q_rad);
     return Result::ok();
@@ -60,8 +58,7 @@ Result UrArm::write(const ArmCommand& command) {
   if (Result r = check_command(command, previous_target_rad_, period); !r) return enter_fault(r);
   previous_target_rad_ = command.q_rad;
   if (!connection_->send_command(urs::Command::servoj, command.q_rad)) {
-    return enter_fault(Result::error(
-        ErrorKind::connection, fmt::format("{} (ur): the servo target could not be sent", name())));
+    return enter_fault(link_error(name(), "ur", "the servo target could not be sent"));
   }
   return Result::ok();
 }
