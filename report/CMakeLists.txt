@@ -31,4 +31,4 @@ add_library(testbed_report STATIC
 target_include_directories(testbed_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_report
   PUBLIC nlohmann_json::nlohmann_json testbed_sysid
-  PRIVATE PkgConfig::PLPLOT opencv_core opencv_imgproc testbed_media_io fmt::fmt testbed_warnings)
+  PRIVATE testbed_outputs PkgConfig::PLPLOT opencv_core opencv_imgproc testbed_media_io fmt::fmt testbed_warnings)

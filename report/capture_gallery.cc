@@ -6,9 +6,9 @@
 #include <cmath>
 #include <fstream>
 #include <optional>
-#include <sstream>
 #include <vector>
 
+#include "outputs/csv_line.h"
 #include "report/csv_table.h"
 #include "report/text_escape.h"
 
@@ -17,14 +17,6 @@ namespace testbed::report {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  return out;
-}
 
 // Force (N) against time around t_capture_s: measured, true (where known), the reference.
 std::string force_trace_svg(const CsvTable& log, double t_capture_s) {
@@ -76,7 +68,7 @@ std::string capture_gallery_section(const fs::path& run_dir) {
   if (!in) return {};
   std::string line;
   std::getline(in, line);
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = outputs::split_csv_line(line);
   const auto col = [&header](const char* name) {
     return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
   };
@@ -85,7 +77,7 @@ std::string capture_gallery_section(const fs::path& run_dir) {
   std::string cards;
   int n = 0;
   while (std::getline(in, line)) {
-    const std::vector<std::string> c = split(line);
+    const std::vector<std::string> c = outputs::split_csv_line(line);
     if (c.size() != header.size()) continue;
     ++n;
     const double t_s = std::stod(c[col("t_s")]);

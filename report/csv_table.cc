@@ -7,34 +7,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include "outputs/csv_line.h"
+
 namespace testbed::report {
 namespace {
-
-// Splits one line at commas, honouring double quotes ("" is a literal quote).
-std::vector<std::string> split_line(const std::string& line) {
-  std::vector<std::string> cells(1);
-  bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cells.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cells.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      cells.emplace_back();
-    } else {
-      cells.back() += c;
-    }
-  }
-  return cells;
-}
 
 std::string trim(const std::string& s) {
   const size_t b = s.find_first_not_of(" \t\r");
@@ -68,7 +44,7 @@ CsvTable CsvTable::read(const std::filesystem::path& file) {
   if (!std::getline(in, line) || trim(line).empty()) {
     throw std::runtime_error(fmt::format("{}: no header row", file.string()));
   }
-  for (const std::string& cell : split_line(line)) {
+  for (const std::string& cell : outputs::split_csv_line(line)) {
     const std::string name = trim(cell);
     // A duplicated name keeps its first column, so lookups stay unambiguous.
     table.index_.emplace(name, table.names_.size());
@@ -77,7 +53,7 @@ CsvTable CsvTable::read(const std::filesystem::path& file) {
   table.data_.resize(table.names_.size());
   while (std::getline(in, line)) {
     if (trim(line).empty()) continue;
-    const std::vector<std::string> cells = split_line(line);
+    const std::vector<std::string> cells = outputs::split_csv_line(line);
     for (size_t c = 0; c < table.names_.size(); ++c) {
       table.data_[c].push_back(c < cells.size() ? parse_number(cells[c])
                                                 : std::numeric_limits<double>::quiet_NaN());

@@ -5,20 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
+
+#include "outputs/csv_line.h"
 
 namespace testbed::virtual_sensor {
 
 namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  return out;
-}
 
 bool parse_double(const std::string& s, double& v) {
   try {
@@ -43,7 +36,7 @@ ForceProfile ForceProfile::from_csv(const std::string& path, const std::string& 
   if (!in) throw std::runtime_error(fmt::format("{}: cannot open", path));
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(fmt::format("{}: empty", path));
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = outputs::split_csv_line(line);
   std::size_t index = 1;
   if (!column.empty()) {
     const auto named = std::find(header.begin(), header.end(), column);
@@ -64,7 +57,7 @@ ForceProfile ForceProfile::from_csv(const std::string& path, const std::string& 
   ForceProfile p;
   for (int n = 2; std::getline(in, line) && n < 100000000; ++n) {
     if (line.empty()) continue;
-    const std::vector<std::string> cells = split(line);
+    const std::vector<std::string> cells = outputs::split_csv_line(line);
     double t = 0.0, f = 0.0;
     if (cells.size() <= index || !parse_double(cells[0], t) || !parse_double(cells[index], f)) {
       throw std::runtime_error(fmt::format("{}:{}: not a time and a force: '{}'", path, n, line));
