@@ -31,7 +31,7 @@ target_link_libraries(force_control_bench PRIVATE testbed_force_control)
 
 # The real-time loop's timing (a timed run: period deviation percentiles, missed cycles).
 testbed_add_bench(realtime_loop_bench realtime_loop_bench.cc)
-target_link_libraries(realtime_loop_bench PRIVATE testbed_tasks testbed_hal_mock)
+target_link_libraries(realtime_loop_bench PRIVATE testbed_tasks testbed_hal_mock testbed_analysis)
 
 # The image planner (issue "Draw any black-and-white image"): time and pen-up travel vs greedy.
 testbed_add_bench(drawing_bench drawing_bench.cc)
@@ -41,6 +41,6 @@ target_link_libraries(drawing_bench PRIVATE testbed_drawing)
 add_executable(serial_bench EXCLUDE_FROM_ALL serial_bench.cc)
 add_dependencies(benchmarks serial_bench)
 target_include_directories(serial_bench PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(serial_bench PRIVATE testbed_virtual_sensor testbed_net
+target_link_libraries(serial_bench PRIVATE testbed_virtual_sensor testbed_net testbed_analysis
                                            testbed_protocol_arduino testbed_protocol_optoforce
                                            testbed_warnings)

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/statistics.h"
 #include "bench/hold_plan.h"
 #include "bench/summary_json.h"
 #include "hal/mock/streaming_mock.h"
@@ -27,12 +28,6 @@ using namespace testbed;
 // Far above any stall: the bench measures the gaps (docs/safety.md's table of the default's
 // choice), it must not stop at one.
 constexpr double kWatchdog_s = 1.0;
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<size_t>(p * static_cast<double>(v.size() - 1) + 0.5)];
-}
 
 void measure(double rate_hz, double seconds, std::map<std::string, double>& figures) {
   const auto spec = kinematics::ur5_spec();
@@ -63,23 +58,19 @@ void measure(double rate_hz, double seconds, std::map<std::string, double>& figu
   }
   const double period = 1.0 / rate_hz;
   std::vector<double> deviation_ms;
-  double sum = 0.0;
-  for (double dt : plan.dts) {
-    deviation_ms.push_back(std::abs(dt - period) * 1e3);
-    sum += deviation_ms.back();
-  }
+  for (double dt : plan.dts) deviation_ms.push_back(std::abs(dt - period) * 1e3);
   const tasks::LoopStats& st = loop.stats();
   const std::string key = std::to_string(static_cast<int>(rate_hz)) + "hz_";
-  figures[key + "deviation_p50_ms"] = percentile(deviation_ms, 0.5);
-  figures[key + "deviation_p99_ms"] = percentile(deviation_ms, 0.99);
+  figures[key + "deviation_p50_ms"] = analysis::percentile(deviation_ms, 0.5);
+  figures[key + "deviation_p99_ms"] = analysis::percentile(deviation_ms, 0.99);
   figures[key + "deviation_max_ms"] = *std::max_element(deviation_ms.begin(), deviation_ms.end());
   figures[key + "missed_cycles"] = static_cast<double>(st.missed_cycles);
   figures[key + "cycles"] = static_cast<double>(st.cycles);
   std::printf(
       "%5.0f Hz  %6ld cycles  |dt - period| ms: mean %.4f p50 %.4f p99 %.4f max %.4f  missed %ld  "
       "late %ld  compute p99 %.1f us  log rows dropped %ld  SCHED_FIFO %s\n",
-      rate_hz, st.cycles, sum / static_cast<double>(deviation_ms.size()),
-      percentile(deviation_ms, 0.5), percentile(deviation_ms, 0.99),
+      rate_hz, st.cycles, analysis::mean(deviation_ms), analysis::percentile(deviation_ms, 0.5),
+      analysis::percentile(deviation_ms, 0.99),
       *std::max_element(deviation_ms.begin(), deviation_ms.end()), st.missed_cycles, st.late_cycles,
       st.compute_p99_s * 1e6, st.log_queue.dropped_rows, st.realtime_priority ? "yes" : "no");
 }

@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "analysis/statistics.h"
 #include "net/serial_port.h"
 #include "protocols/arduino/force_line.h"
 #include "protocols/optoforce/daq.h"
@@ -24,13 +25,6 @@ namespace {
 using namespace testbed;
 using Clock = std::chrono::steady_clock;
 using net::Milliseconds;
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  const auto k = static_cast<std::ptrdiff_t>(p * static_cast<double>(v.size() - 1) + 0.5);
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[static_cast<std::size_t>(k)];
-}
 
 struct Device {
   explicit Device(const char* protocol)
@@ -80,7 +74,7 @@ void bench_arduino(double seconds) {
       "request-to-line latency p50 %.1f us, p99 %.1f us, max %.1f us; %ld timeouts, "
       "%lld bad lines\n",
       latency_s.size(), seconds, static_cast<double>(latency_s.size()) / seconds,
-      percentile(latency_s, 0.5) * 1e6, percentile(latency_s, 0.99) * 1e6,
+      analysis::percentile(latency_s, 0.5) * 1e6, analysis::percentile(latency_s, 0.99) * 1e6,
       latency_s.empty() ? 0.0 : *std::max_element(latency_s.begin(), latency_s.end()) * 1e6,
       timeouts, static_cast<long long>(lines.stats().bad));
 }
@@ -113,8 +107,8 @@ void bench_optoforce(double seconds) {
   std::printf(
       "optoforce (pty, 1000 Hz setting): %ld frames in %.1f s = %.1f frames/s; "
       "inter-frame p50 %.3f ms, p99 %.3f ms, max %.3f ms; %lld bad frames\n",
-      count, elapsed, static_cast<double>(count) / elapsed, percentile(interval_s, 0.5) * 1e3,
-      percentile(interval_s, 0.99) * 1e3,
+      count, elapsed, static_cast<double>(count) / elapsed,
+      analysis::percentile(interval_s, 0.5) * 1e3, analysis::percentile(interval_s, 0.99) * 1e3,
       interval_s.empty() ? 0.0 : *std::max_element(interval_s.begin(), interval_s.end()) * 1e3,
       static_cast<long long>(frames.stats().bad));
 }

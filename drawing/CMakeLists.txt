@@ -15,4 +15,4 @@ add_library(testbed_drawing STATIC
   drawing_plan.cc
 )
 target_include_directories(testbed_drawing PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(testbed_drawing PUBLIC Eigen3::Eigen opencv_core opencv_imgproc testbed_media_io PRIVATE fmt::fmt testbed_warnings)
+target_link_libraries(testbed_drawing PUBLIC Eigen3::Eigen opencv_core opencv_imgproc testbed_media_io PRIVATE testbed_analysis fmt::fmt testbed_warnings)

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "analysis/statistics.h"
+
 namespace testbed::drawing {
 
 namespace {
@@ -62,12 +64,6 @@ class NearestPoint {
   std::unordered_map<long long, std::vector<size_t>> cells_;
 };
 
-double mean(const std::vector<double>& v) {
-  double s = 0.0;
-  for (const double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
-
 }  // namespace
 
 std::vector<Eigen::Vector2d> resample(const std::vector<PaperStroke>& polylines, double step_m) {
@@ -107,8 +103,8 @@ ChamferResult chamfer_distance(const std::vector<PaperStroke>& ink,
   all = ab;
   all.insert(all.end(), ba.begin(), ba.end());
   std::sort(all.begin(), all.end());
-  r.ink_to_target_mean_m = mean(ab);
-  r.target_to_ink_mean_m = mean(ba);
+  r.ink_to_target_mean_m = analysis::mean(ab);
+  r.target_to_ink_mean_m = analysis::mean(ba);
   r.mean_m = 0.5 * (r.ink_to_target_mean_m + r.target_to_ink_mean_m);
   r.p95_m = all[std::min(all.size() - 1, static_cast<size_t>(std::ceil(0.95 * all.size())) - 1)];
   r.max_m = all.back();

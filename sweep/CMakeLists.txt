@@ -6,5 +6,5 @@ add_library(testbed_sweep STATIC sweep_file.cc sweep_plan.cc run_record.cc run_l
                                  slurm_script.cc collector.cc)
 target_include_directories(testbed_sweep PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_sweep PUBLIC testbed_scenario yaml-cpp
-                                    PRIVATE testbed_report testbed_child_process
+                                    PRIVATE testbed_report testbed_child_process testbed_analysis
                                             nlohmann_json::nlohmann_json fmt::fmt testbed_warnings)

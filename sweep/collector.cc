@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 
+#include "analysis/statistics.h"
 #include "report/html_figure.h"
 #include "report/html_page.h"
 #include "report/line_chart.h"
@@ -132,13 +133,11 @@ std::vector<std::string> write_plots(const SweepFile& sweep, const std::vector<R
             mean.y.push_back(kNaN);
             continue;
           }
-          double sum = 0;
           for (double y : at->second) {
             points.x.push_back(x);
             points.y.push_back(y);
-            sum += y;
           }
-          mean.y.push_back(sum / static_cast<double>(at->second.size()));
+          mean.y.push_back(analysis::mean(at->second));
         }
         chart.series.push_back(std::move(points));
         if (by_x.size() > 1) chart.series.push_back(std::move(mean));

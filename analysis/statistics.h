@@ -1,0 +1,18 @@
+#pragma once
+// The summary statistics the metrics, the loop's timing figures, the sweeps' charts and the
+// benchmarks take of a sample, written once so that two figures of the same name are the same
+// computation. Plain loops in sample order, so a figure is the same to the last bit wherever it
+// is taken.
+#include <span>
+#include <vector>
+
+namespace testbed::analysis {
+
+// The arithmetic mean; 0 for no samples.
+double mean(std::span<const double> samples);
+
+// The sample at rank round(p (n - 1)) of the sorted samples (p in [0, 1]; p = 0.5 the median,
+// 0.99 the 99th percentile), no interpolation; 0 for no samples.
+double percentile(std::vector<double> samples, double p);
+
+}  // namespace testbed::analysis
