@@ -5,7 +5,7 @@
 #include <cmath>
 #include <optional>
 
-#include "hal/protocols/egm/testbed_rapid.h"
+#include "protocols/egm/testbed_rapid.h"
 
 namespace testbed::hal::abb {
 

@@ -1,7 +1,7 @@
 #include <fmt/format.h>
 
 #include "hal/backends/rows.h"
-#include "hal/net/serial_port.h"
+#include "net/serial_port.h"
 #include "hal/serial/serial_force_sensor.h"
 
 namespace testbed::hal::backends {

@@ -19,8 +19,8 @@
 
 #include "hal/force_sensor.h"
 #include "hal/latest_value.h"
-#include "hal/net/serial_port.h"
-#include "hal/protocols/optoforce/daq.h"
+#include "net/serial_port.h"
+#include "protocols/optoforce/daq.h"
 #include "hal/serial/serial_config.h"
 
 namespace testbed::hal::serial {

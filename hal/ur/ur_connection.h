@@ -1,7 +1,7 @@
 #pragma once
 // One UR controller as the `ur` backend sees it: the dashboard (readiness, power, brakes), RTDE
 // (state in at the loop's rate, the control program's registers out) and the script port (the
-// control program, hal/protocols/urscript). Shared by the arm and the tool force sensor of a
+// control program, protocols/urscript). Shared by the arm and the tool force sensor of a
 // rig; its receive thread stores each state and notifies the loop's clock.
 //
 // Readiness before anything moves, in the order a person at the pendant would check: the
@@ -18,13 +18,14 @@
 #include <thread>
 
 #include "hal/latest_value.h"
-#include "hal/protocols/rtde/rtde_codec.h"
-#include "hal/protocols/urscript/control_program.h"
+#include "hal/link_fault.h"
 #include "hal/realtime_clock.h"
 #include "hal/result.h"
 #include "hal/ur/dashboard_client.h"
 #include "hal/ur/rtde_client.h"
 #include "hal/ur/ur_config.h"
+#include "protocols/rtde/rtde_codec.h"
+#include "protocols/urscript/control_program.h"
 
 namespace testbed::hal::ur {
 
@@ -61,7 +62,10 @@ class UrConnection {
   std::uint64_t latest(UrState& out) const { return state_.load(out); }
   double seconds_since_update() const { return state_.age_s(); }
   // A fault seen by the receive thread (link lost, protective stop ...), empty when none.
-  std::string fault() const;
+  std::string fault() const { return fault_.message(); }
+  // That fault as `device`'s error (Result::ok while none): how the arm and the tool force
+  // sensor report it.
+  Result fault_as(const std::string& device) const { return fault_.device_error(device, "ur"); }
   // One command for the control program this cycle (args as its registers, q or qd first).
   bool send_command(protocols::urscript::Command command, const Eigen::VectorXd& joints,
                     double arg6 = 0.0);
@@ -75,7 +79,6 @@ class UrConnection {
   void check_ready();  // throws UrError
   void start_program();
   void receive_loop();
-  void set_fault(std::string message);
   std::string describe_state_fault(const UrState& s) const;
 
   std::string name_;
@@ -88,8 +91,7 @@ class UrConnection {
   LatestValue<UrState> state_;
   std::atomic<std::int32_t> counter_{0};
   std::atomic<bool> open_{false}, receiving_{false}, program_seen_{false};
-  mutable std::mutex fault_mutex_;
-  std::string fault_;
+  LinkFault fault_;
   std::thread receiver_;
 };
 
