@@ -167,9 +167,15 @@ TEST(ReplayBackend, RealTimePlaysTheRowsAtTheirRecordedTimes) {
   ASSERT_TRUE(r.rig->start());
   EXPECT_TRUE(r.parts.clock->real_time());
   const auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < 11; ++i) ASSERT_TRUE(r.parts.clock->wait_for_tick());
+  // Every row is played or, on a machine that woke the loop late, counted as missed (the
+  // skipping has its own test): ticks until the recording ends, bounded.
+  int ticks = 0;
+  while (ticks < 20 && r.parts.clock->wait_for_tick()) ++ticks;
+  ASSERT_GE(ticks, 2);
+  ASSERT_LT(ticks, 20);
   const double elapsed_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(ticks + r.parts.clock->missed_ticks(), 11);
   // Row 0 at once, row 10 at 100 ms; a late wake-up makes it longer, never shorter.
   EXPECT_GE(elapsed_s, 0.099);
   EXPECT_LT(elapsed_s, 2.0);
