@@ -1,13 +1,9 @@
-# The testbed executable: the top layer, wiring scenarios, backends, tasks and the renderer.
-add_library(testbed_app STATIC cell.cc prepared_run.cc run_command.cc render_observer.cc
-                               progress_bar.cc metrics_json.cc teach_step.cc
-                               force_run.cc force_study_command.cc backends_command.cc
-                               drawing_outputs.cc fingerprint_run.cc)
+# The testbed executable: the top layer, argument parsing and printing; runner/ (the library
+# API) runs the scenarios.
+add_library(testbed_app STATIC run_command.cc progress_bar.cc force_study_command.cc
+                               backends_command.cc)
 target_include_directories(testbed_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(testbed_app PRIVATE TESTBED_SOURCE_MODELS_DIR="${TESTBED_MODELS_DIR}")
-target_link_libraries(testbed_app PUBLIC testbed_tasks testbed_hal_backends
-                                         testbed_render testbed_report testbed_sweep
-                                         nlohmann_json::nlohmann_json
+target_link_libraries(testbed_app PUBLIC testbed_runner testbed_study testbed_sweep
                                   PRIVATE fmt::fmt testbed_warnings)
 # `testbed sweep` (sweep/ does the work; this is its command-line wiring and validation).
 target_sources(testbed_app PRIVATE sweep_command.cc)

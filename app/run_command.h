@@ -1,31 +1,17 @@
 #pragma once
-// The `testbed run` and `testbed validate` commands.
-#include <cstdint>
+// The `testbed run` and `testbed validate` commands (runner/ does the work; these print).
 #include <filesystem>
-#include <optional>
 #include <string>
 #include <vector>
 
+#include "runner/run_scenario.h"
+
 namespace testbed::app {
 
-// Exit codes of the testbed (docs/command-line.md, "Exit codes").
-enum ExitCode : int {
-  kExitOk = 0,
-  kExitBadInput = 2,
-  kExitSafetyStop = 3,
-  kExitHardwareFault = 4,
-  kExitRunsFailed = 5,     // testbed sweep run: some runs failed (listed), the others finished
-  kExitIoError = 6,        // a file of the run could not be written: the motion was stopped
-  kExitInterrupted = 130,  // Ctrl-C / SIGTERM: the shell's convention
-};
-
-struct RunRequest {
-  std::filesystem::path scenario_file;
-  std::vector<std::string> overrides;  // --set key.path=value
-  std::string out_dir;                 // --out; empty: the scenario's outputs.dir
-  bool no_render = false;
-  std::optional<int64_t> seed;
-};
+// Exit codes of the testbed (docs/command-line.md, "Exit codes"): the library's.
+using runner::ExitCode;
+using enum runner::ExitCode;
+using runner::RunRequest;
 
 int run_command(const RunRequest& request);
 int validate_command(const std::filesystem::path& scenario_file,

@@ -7,8 +7,8 @@
 #include <optional>
 #include <thread>
 
-#include "app/prepared_run.h"
 #include "app/run_command.h"
+#include "runner/prepared_run.h"
 #include "sweep/collector.h"
 #include "sweep/local_runner.h"
 #include "sweep/run_record.h"
@@ -38,7 +38,7 @@ LoadedSweep load_sweep(const SweepRequest& request) {
 // key is reported at that key's line in the sweep file, naming the run.
 void validate_run(const LoadedSweep& s, const sweep::SweepRun& run) {
   try {
-    prepare_run(s.file.base, run.overrides(s.file), /*render=*/false);
+    runner::prepare_run(s.file.base, run.overrides(s.file), /*render=*/false);
   } catch (const scenario::ScenarioError& e) {
     std::vector<std::string> keys = s.file.swept_keys();
     for (const std::string& o : s.file.fixed) keys.push_back(o.substr(0, o.find('=')));

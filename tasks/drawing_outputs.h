@@ -10,14 +10,14 @@
 #include "tasks/control_loop.h"
 #include "tasks/image_plan.h"
 
-namespace testbed::app {
+namespace testbed::tasks {
 
 // ink_on_paper: the recorder's strokes (paper frame, m); phases: the run's phase records.
-nlohmann::json make_drawing_json(const tasks::ImageTarget& target,
+nlohmann::json make_drawing_json(const ImageTarget& target,
                                  const std::vector<outputs::Stroke>& ink_on_paper,
-                                 const std::vector<tasks::PhaseRecord>& phases);
+                                 const std::vector<PhaseRecord>& phases);
 
-void write_drawing_files(const std::filesystem::path& out_dir, const tasks::ImageTarget& target,
+void write_drawing_files(const std::filesystem::path& out_dir, const ImageTarget& target,
                          const outputs::PaperGeometry& paper, double pen_width_m);
 
-}  // namespace testbed::app
+}  // namespace testbed::tasks

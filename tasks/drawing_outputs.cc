@@ -1,19 +1,19 @@
-#include "app/drawing_outputs.h"
+#include "tasks/drawing_outputs.h"
 
 #include "drawing/chamfer.h"
 #include "drawing/stroke_svg.h"
 #include "outputs/paper_image.h"
 
-namespace testbed::app {
+namespace testbed::tasks {
 
 namespace {
 constexpr double kSampleStep_m = 0.05e-3;     // both curves sampled every 0.05 mm
 constexpr double kCoverageRadius_m = 0.5e-3;  // "skeleton within 0.5 mm of ink"
 }  // namespace
 
-nlohmann::json make_drawing_json(const tasks::ImageTarget& target,
+nlohmann::json make_drawing_json(const ImageTarget& target,
                                  const std::vector<outputs::Stroke>& ink_on_paper,
-                                 const std::vector<tasks::PhaseRecord>& phases) {
+                                 const std::vector<PhaseRecord>& phases) {
   const drawing::DrawingPlan& d = target.drawing;
   const auto mm = [](double m) { return m * 1e3; };
   nlohmann::json j = {
@@ -44,7 +44,7 @@ nlohmann::json make_drawing_json(const tasks::ImageTarget& target,
         {"hit_time_limit", d.improve.hit_time_limit}}},
       {"planning_s", d.planning_s},
   };
-  for (const tasks::PhaseRecord& p : phases) {
+  for (const PhaseRecord& p : phases) {
     if (p.name == "draw_image") j["drawing_time_s"] = p.t_end_s - p.t_start_s;
   }
   std::vector<drawing::PaperStroke> ink(ink_on_paper.begin(), ink_on_paper.end());
@@ -65,7 +65,7 @@ nlohmann::json make_drawing_json(const tasks::ImageTarget& target,
   return j;
 }
 
-void write_drawing_files(const std::filesystem::path& out_dir, const tasks::ImageTarget& target,
+void write_drawing_files(const std::filesystem::path& out_dir, const ImageTarget& target,
                          const outputs::PaperGeometry& paper, double pen_width_m) {
   drawing::write_strokes_svg(out_dir / "strokes.svg", target.drawing.drawn,
                              {paper.width_m, paper.height_m}, pen_width_m);
@@ -75,4 +75,4 @@ void write_drawing_files(const std::filesystem::path& out_dir, const tasks::Imag
   outputs::write_png(out_dir / "image.png", shown);
 }
 
-}  // namespace testbed::app
+}  // namespace testbed::tasks

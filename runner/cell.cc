@@ -1,11 +1,13 @@
-#include "app/cell.h"
+#include "runner/cell.h"
 
 #include <fmt/format.h>
 #include <unistd.h>
 
 #include <cstdlib>
 
-namespace testbed::app {
+#include "tasks/sensor_model_params.h"
+
+namespace testbed::runner {
 
 namespace fs = std::filesystem;
 
@@ -43,18 +45,6 @@ fs::path resolve_model_path(const scenario::LoadedScenario& loaded) {
                                 fmt::format("model file '{}' not found", s.model));
 }
 
-sensing::SensorModelParams sensor_model_params(const scenario::SensorModelConfig& c) {
-  sensing::SensorModelParams p;
-  p.sample_rate_hz = c.sample_rate_hz;  // 0: the backend uses the control rate
-  p.gain = c.gain;
-  p.bias_n = c.bias_N;
-  p.noise_variance_n2 = c.noise_variance_N2;
-  if (c.arduino_adc) p.adc = sensing::AdcParams::arduino();
-  p.filter_window_samples = c.moving_average_window;
-  p.delay_samples = c.delay_samples;
-  return p;
-}
-
 Cell make_cell(const scenario::LoadedScenario& loaded) {
   const scenario::Scenario& s = loaded.scenario;
   Cell cell{s.cell == "irb120_fingerprint" ? kinematics::irb120_spec() : kinematics::ur5_spec(),
@@ -86,8 +76,8 @@ Cell make_cell(const scenario::LoadedScenario& loaded) {
     spec.plate_load_cell_joint = "plate_load_cell";
     spec.wrist_force_sensor = "wrist_force";
     spec.wrist_torque_sensor = "wrist_torque";
-    spec.plate_sensor = sensor_model_params(s.world.sensors.plate);
-    spec.wrist_sensor = sensor_model_params(s.world.sensors.wrist);
+    spec.plate_sensor = tasks::sensor_model_params(s.world.sensors.plate);
+    spec.wrist_sensor = tasks::sensor_model_params(s.world.sensors.wrist);
     spec.sensor_seed = static_cast<std::uint32_t>(s.seed) * 1000u + 7u;
     spec.joint_springs = {
         {"probe_rubber", s.world.tool.stiffness_N_m, s.world.tool.damping_N_s_m, false},
@@ -107,4 +97,4 @@ Cell make_cell(const scenario::LoadedScenario& loaded) {
   return cell;
 }
 
-}  // namespace testbed::app
+}  // namespace testbed::runner

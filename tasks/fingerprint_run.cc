@@ -1,4 +1,4 @@
-#include "app/fingerprint_run.h"
+#include "tasks/fingerprint_run.h"
 
 #include <fmt/format.h>
 #include <opencv2/core.hpp>
@@ -11,12 +11,14 @@
 
 #include "outputs/paper_image.h"
 #include "outputs/write_error.h"
+#include "scenario/scenario_error.h"
 #include "sensing/fingerprint_quality.h"
 #include "tasks/fingerprint_task.h"
 #include "tasks/force_controller_factory.h"
+#include "tasks/pose_task_metrics.h"
 #include "tasks/tracker_factory.h"
 
-namespace testbed::app {
+namespace testbed::tasks {
 
 namespace fs = std::filesystem;
 using scenario::ScenarioError;
@@ -73,11 +75,10 @@ sensing::FingerprintFrame frame_of(const hal::FingerprintImage& image) {
   return {image.width_px, image.height_px, image.pixel_pitch_m * 1e3, image.grey};
 }
 
-}  // namespace
-
-void check_fingerprint_task(const PreparedRun& run) {
-  const scenario::Scenario& s = run.scenario();
-  const auto& src = run.loaded.sources;
+void check_fingerprint_task(const scenario::LoadedScenario& loaded,
+                            const std::function<double()>&) {
+  const scenario::Scenario& s = loaded.scenario;
+  const auto& src = loaded.sources;
   const scenario::FingerprintTaskConfig& f = s.task.fingerprint;
   if (s.cell != "irb120_fingerprint") {
     throw ScenarioError(
@@ -106,26 +107,28 @@ void check_fingerprint_task(const PreparedRun& run) {
     }
   }
   try {
-    tasks::make_force_controller(s.force_controller, 1.0 / s.control.rate_hz);
+    make_force_controller(s.force_controller, 1.0 / s.control.rate_hz);
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(src.where("force_controller"), "force_controller", e.what());
   }
 }
 
-void check_bench_against_model(const PreparedRun& run, const sim::World& world) {
-  if (!run.sim) return;
-  const auto& src = run.loaded.sources;
-  const auto& bench = run.scenario().task.fingerprint.bench;
-  const Eigen::Isometry3d X_base_world = world.site_pose_W("base").inverse();
+// In sim the bench the robot side is told must be the model's: each sensor's site fp_<name>
+// within 1 mm of its window_center_m.
+void check_bench_against_model(const TaskSetup& setup) {
+  if (!setup.model_site_in_base) return;
+  const auto& src = setup.loaded.sources;
+  const auto& bench = setup.scenario().task.fingerprint.bench;
   for (size_t i = 0; i < bench.size(); ++i) {
     const std::string key = fmt::format("task.fingerprint.bench[{}]", i);
     const std::string site = "fp_" + bench[i].name;
-    if (!world.has(mjOBJ_SITE, site)) {
+    const std::optional<Eigen::Vector3d> p_site = setup.model_site_in_base(site);
+    if (!p_site) {
       throw ScenarioError(
           src.where(key), key + ".name",
           fmt::format("the model has no sensor '{}' (site {})", bench[i].name, site));
     }
-    const Eigen::Vector3d p_model = (X_base_world * world.site_pose_W(site)).translation();
+    const Eigen::Vector3d& p_model = *p_site;
     const Eigen::Vector3d p(bench[i].window_center_m[0], bench[i].window_center_m[1],
                             bench[i].window_center_m[2]);
     if ((p - p_model).norm() > 1e-3) {
@@ -138,12 +141,34 @@ void check_bench_against_model(const PreparedRun& run, const sim::World& world) 
   }
 }
 
-FingerprintRunResult run_fingerprint_task(PreparedRun& run, const tasks::RunOptions& options,
-                                          const fs::path& out_dir) {
-  const scenario::Scenario& s = run.scenario();
+TaskPlan plan_program(const TaskSetup& setup) {
+  try {
+    check_bench_against_model(setup);
+    TaskPlan plan;
+    plan.program = std::make_shared<const CompiledProgram>(
+        compile_program(setup.loaded, setup.robot, setup.tool, setup.home_q_rad));
+    plan.files = {"captures.csv", "captures/"};
+    return plan;
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(setup.loaded.sources.where("task.type"), "task.type", e.what());
+  }
+}
+
+std::string describe_program(const scenario::Scenario& s, const TaskPlan& plan) {
+  return fmt::format(
+      "{} cell, fingerprint_program: {} phases, {} presses, {} captures, {} N, force limit {} N",
+      s.cell, plan.program->phases.size(), plan.program->presses, plan.program->captures_expected,
+      s.task.fingerprint.force_N, s.safety.max_tool_force_N);
+}
+
+TaskResult run_program(TaskRun& run) {
+  const scenario::Scenario& s = run.setup.scenario();
+  const RunOptions& options = run.options;
+  const fs::path& out_dir = run.out_dir;
+  const TaskSetup& setup = run.setup;
   const scenario::FingerprintTaskConfig& f = s.task.fingerprint;
   const double dt = 1.0 / s.control.rate_hz;
-  tasks::FingerprintTaskSettings settings{f, *run.program, f.sensor, {}};
+  FingerprintTaskSettings settings{f, *run.plan.program, f.sensor, {}};
   // Every capture goes to disk as it is taken, with its row (flushed): a watcher (the console)
   // shows it while the program goes on, and a run that crashes keeps what it captured. A PNG of
   // a sensor's few thousand pixels takes well under a millisecond, and the press holds still
@@ -154,13 +179,12 @@ FingerprintRunResult run_fingerprint_task(PreparedRun& run, const tasks::RunOpti
          "tip_z_m,tip_roll_rad,tip_pitch_rad,tip_yaw_rad,contact_area_mm2,sharpness,file\n";
   csv.flush();
   std::map<int, sensing::FingerprintQuality> quality_of;
-  FingerprintRunResult result;
-  const auto write_capture = [&](const tasks::FingerprintCaptureRecord& c) {
+  TaskResult result;
+  const auto write_capture = [&](const FingerprintCaptureRecord& c) {
     const std::string file = fmt::format("captures/capture_{:03d}_{}.png", c.index, c.sensor);
     const hal::FingerprintImage& im = c.image;
     cv::Mat mat(im.height_px, im.width_px, CV_8UC1, const_cast<std::uint8_t*>(im.grey.data()));
     outputs::write_png(out_dir / file, mat.clone());
-    ++result.captures_written;
     const sensing::FingerprintQuality q = sensing::measure_quality(frame_of(im));
     quality_of[c.index] = q;
     csv << fmt::format(
@@ -175,39 +199,37 @@ FingerprintRunResult run_fingerprint_task(PreparedRun& run, const tasks::RunOpti
           fmt::format("{}: write failed", (out_dir / "captures.csv").string()));
   };
   settings.on_capture = write_capture;
-  tasks::FingerprintTruth truth;
-  if (run.sim && run.sim->sim_fingerprint()) {
-    const hal::sim::SimFingerprintSensor* fp = run.sim->sim_fingerprint();
-    const std::vector<tasks::BenchSensor> bench = run.program->bench;
-    truth.contact_force_N = [fp, bench](int sensor) {
-      return sensor < 0 ? 0.0 : fp->true_contact(bench[static_cast<size_t>(sensor)].name).force_N;
+  FingerprintTruth truth;
+  if (run.truth.fingerprint_contact_N) {
+    const std::vector<BenchSensor> bench = run.plan.program->bench;
+    truth.contact_force_N = [contact_N = run.truth.fingerprint_contact_N, bench](int sensor) {
+      return sensor < 0 ? 0.0 : contact_N(bench[static_cast<size_t>(sensor)].name);
     };
   }
-  const tasks::SafetyMonitor safety(s.safety, run.cell.robot, -1e9, s.tool.travel_m);
-  tasks::FingerprintTask task(
-      run.rig(), run.cell.robot, run.tool, tasks::make_pose_tracker(s, run.cell.robot, run.tool),
-      safety, tasks::make_force_controller(s.force_controller, dt), settings, truth);
+  const SafetyMonitor safety(s.safety, setup.robot, -1e9, s.tool.travel_m);
+  FingerprintTask task(run.rig, setup.robot, setup.tool,
+                       make_pose_tracker(s, setup.robot, setup.tool), safety,
+                       make_force_controller(s.force_controller, dt), settings, truth);
   try {
     result.outcome = task.run(options);
   } catch (const outputs::WriteError& e) {
-    run.rig().stop();  // a capture could not be written: the safe stop, then the I/O error
-    result.outcome = {tasks::RunStatus::io_error,
-                      std::string("output: ") + e.what(),
-                      run.rig().clock().time_s(),
-                      {}};
+    run.rig.stop();  // a capture could not be written: the safe stop, then the I/O error
+    result.outcome = {
+        RunStatus::io_error, std::string("output: ") + e.what(), run.rig.clock().time_s(), {}};
   } catch (const std::exception& e) {
-    run.rig().stop();
-    result.outcome = {tasks::RunStatus::hardware_fault, e.what(), run.rig().clock().time_s(), {}};
+    run.rig.stop();
+    result.outcome = {RunStatus::hardware_fault, e.what(), run.rig.clock().time_s(), {}};
   }
-  const tasks::FingerprintRunMetrics& m = task.metrics();
-  result.cycles = m.cycles;
-  result.phases = m.phases;
+  const FingerprintRunMetrics& m = task.metrics();
+  result.run.cycles = m.cycles;
+  result.run.t_end_s = result.outcome.t_end_s;  // the run's end, as the outcome says
+  result.run.phases = m.phases;
   result.loop = task.loop_stats();
 
   // The metrics of every capture (each was written as it was taken).
   std::map<std::string, std::vector<double>> err_N, err_ref_N, force_at, area_at, sharp_at;
   std::vector<double> all_err_N, all_ref_N, all_force, all_area, all_sharp;
-  for (const tasks::FingerprintCaptureRecord& c : m.captures) {
+  for (const FingerprintCaptureRecord& c : m.captures) {
     if (!quality_of.count(c.index)) write_capture(c);
     const sensing::FingerprintQuality q = quality_of[c.index];
     const double force = std::isnan(c.true_N) ? c.measured_N : c.true_N;
@@ -226,7 +248,7 @@ FingerprintRunResult run_fingerprint_task(PreparedRun& run, const tasks::RunOpti
   // Cycle times: approach start to release end, per press that finished.
   std::vector<double> cycle_s;
   std::map<std::string, std::vector<double>> cycle_at;
-  for (const tasks::PressRecord& p : m.presses) {
+  for (const PressRecord& p : m.presses) {
     if (std::isnan(p.t_released_s)) continue;
     cycle_s.push_back(p.t_released_s - p.t_approach_s);
     cycle_at[p.sensor].push_back(p.t_released_s - p.t_approach_s);
@@ -246,7 +268,7 @@ FingerprintRunResult run_fingerprint_task(PreparedRun& run, const tasks::RunOpti
                           {"sharpness_vs_force_correlation", correlation(force, sharp)}};
   };
   nlohmann::json sensors = nlohmann::json::object();
-  for (const tasks::BenchSensor& b : run.program->bench) {
+  for (const BenchSensor& b : run.plan.program->bench) {
     nlohmann::json j;
     j["cycle_time"] = cycle_json(cycle_at[b.name]);
     j["captures"] = force_at[b.name].size();
@@ -260,9 +282,10 @@ FingerprintRunResult run_fingerprint_task(PreparedRun& run, const tasks::RunOpti
       {"loop_sensor", f.sensor},
       {"controller", s.force_controller.type},
       {"force_reference_N", f.force_N},
-      {"force_truth", run.sim ? "sim contact force" : "measured (no truth on hardware)"},
-      {"presses_planned", run.program->presses},
-      {"captures_planned", run.program->captures_expected},
+      {"force_truth",
+       run.truth.simulated ? "sim contact force" : "measured (no truth on hardware)"},
+      {"presses_planned", run.plan.program->presses},
+      {"captures_planned", run.plan.program->captures_expected},
       {"presses_completed", static_cast<long>(cycle_s.size())},
       {"captures", m.captures.size()},
       {"program_time_s", program_s},
@@ -283,7 +306,7 @@ FingerprintRunResult run_fingerprint_task(PreparedRun& run, const tasks::RunOpti
     j["force_error_rotating"] = stats_json(m.offsets.rotating_N, m.offsets.rotating_reference_N);
   }
   if (m.calibration) {
-    const tasks::WristCalibration& c = *m.calibration;
+    const WristCalibration& c = *m.calibration;
     nlohmann::json cal{{"samples", c.samples},
                        {"gravity_compensation_in_loop", m.gravity_compensated}};
     if (!c.error.empty()) {
@@ -298,24 +321,29 @@ FingerprintRunResult run_fingerprint_task(PreparedRun& run, const tasks::RunOpti
       cal["force_residual_rms_N"] = c.report.force_residual_rms_n;
       cal["torque_residual_rms_Nm"] = c.report.torque_residual_rms_nm;
     }
-    if (run.sim) {
+    if (run.truth.wrist_load) {
       // The truth: what hangs on the wrist site in the model (the probe's holder and tip),
       // its centre of mass in the site's frame, and the sensor chain's bias.
-      const sim::World& w = run.sim->world();
-      const int body = w.id(mjOBJ_BODY, "probe_holder");
-      const Eigen::Vector3d com_W(w.data()->subtree_com[3 * body],
-                                  w.data()->subtree_com[3 * body + 1],
-                                  w.data()->subtree_com[3 * body + 2]);
-      const Eigen::Vector3d com_site = w.site_pose_W("wrist_ft").inverse() * com_W;
-      cal["true_mass_kg"] = w.model()->body_subtreemass[body];
+      const WristLoadTruth load = run.truth.wrist_load();
+      const Eigen::Vector3d& com_site = load.p_sensor_com_m;
+      cal["true_mass_kg"] = load.mass_kg;
       cal["true_centre_of_mass_m"] = {com_site.x(), com_site.y(), com_site.z()};
       cal["true_bias_force_N"] = s.world.sensors.wrist.bias_N;
     }
     j["wrist_calibration"] = cal;
   }
   j["gravity_compensation"] = m.gravity_compensated;
-  result.fingerprint = j;
+  result.sections["fingerprint"] = j;
+  // A pressing task draws nothing: the drawing's force figures stay at zero.
+  result.sections["force"] = force_json(RunMetrics{});
   return result;
 }
 
-}  // namespace testbed::app
+}  // namespace
+
+const TaskRow kFingerprintProgramTask{"fingerprint_program", check_fingerprint_task,
+                                      plan_program,          no_rig_check,
+                                      describe_program,      nullptr,
+                                      run_program,           no_outputs};
+
+}  // namespace testbed::tasks

@@ -1,62 +1,43 @@
-#include "app/prepared_run.h"
+#include "runner/prepared_run.h"
 
-#include "app/fingerprint_run.h"
-#include "tasks/force_controller_factory.h"
-#include "tasks/force_reference.h"
-#include "tasks/image_plan.h"
+#include "sim/model_queries.h"
 #include "tasks/tracker_factory.h"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-namespace testbed::app {
+namespace testbed::runner {
 
 using scenario::ScenarioError;
 
 namespace {
 
-// The arm's joints in the model's "home" keyframe: where the robot stands at the start in sim,
-// and the default home pose.
-Eigen::VectorXd keyframe_joints(const sim::World& world, const std::vector<std::string>& joints) {
-  const mjModel* m = world.model();
-  const int key = world.id(mjOBJ_KEY, "home");
-  Eigen::VectorXd q(static_cast<Eigen::Index>(joints.size()));
-  for (size_t i = 0; i < joints.size(); ++i) {
-    q[static_cast<Eigen::Index>(i)] =
-        m->key_qpos[key * m->nq + world.joint_qpos_address(joints[i])];
-  }
-  return q;
-}
-
 void check_against_model(const PreparedRun& run, const sim::World& world, bool render) {
   const auto& s = run.scenario();
   const auto& src = run.loaded.sources;
   if (render && s.outputs.render.enabled) {
-    const mjModel* m = world.model();
     for (size_t i = 0; i < s.outputs.render.cameras.size(); ++i) {
       const std::string& cam = s.outputs.render.cameras[i];
-      if (!world.has(mjOBJ_CAMERA, cam)) {
-        std::vector<std::string> names;
-        names.reserve(static_cast<size_t>(m->ncam));
-        for (int c = 0; c < m->ncam; ++c) names.emplace_back(mj_id2name(m, mjOBJ_CAMERA, c));
+      if (!sim::has_camera(world, cam)) {
+        const std::vector<std::string> names = sim::camera_names(world);
         const std::string key = fmt::format("outputs.render.cameras[{}]", i);
         throw ScenarioError(
             src.where("outputs.render.cameras"), key,
             fmt::format("the model has no camera '{}' (it has: {})", cam, fmt::join(names, ", ")));
       }
     }
-    if (s.outputs.render.width_px > m->vis.global.offwidth ||
-        s.outputs.render.height_px > m->vis.global.offheight) {
+    const sim::BufferSize buffer = sim::offscreen_buffer(world);
+    if (s.outputs.render.width_px > buffer.width_px ||
+        s.outputs.render.height_px > buffer.height_px) {
       throw ScenarioError(src.where("outputs.render.width_px"), "outputs.render.width_px",
                           fmt::format("{}x{} is larger than the model's offscreen buffer {}x{}",
                                       s.outputs.render.width_px, s.outputs.render.height_px,
-                                      m->vis.global.offwidth, m->vis.global.offheight));
+                                      buffer.width_px, buffer.height_px));
     }
   }
   // In sim the paper of the scenario must be the paper of the model, or the pen draws on air.
   if (s.cell == "ur5_draw" && s.task.type != "hold") {
-    const Eigen::Vector3d p_base_paper =
-        (world.site_pose_W("base").inverse() * world.site_pose_W("paper_center")).translation();
+    const Eigen::Vector3d p_base_paper = sim::site_position_in(world, "paper_center", "base");
     const Eigen::Vector3d p_scenario(s.paper.center_m[0], s.paper.center_m[1], s.paper.center_m[2]);
     if ((p_base_paper - p_scenario).norm() > 1e-3) {
       throw ScenarioError(
@@ -73,60 +54,7 @@ void check_against_model(const PreparedRun& run, const sim::World& world, bool r
 double physics_rate_hz(const scenario::Scenario& s, const hal::sim::SimCellSpec& spec) {
   if (s.physics.timestep_s > 0.0) return 1.0 / s.physics.timestep_s;
   // No copy: the backend's comes next, of this same model.
-  return 1.0 / sim::shared_model(spec.model_path, spec.model_use)->opt.timestep;
-}
-
-// The force task's settings against each other, before anything is built or moved.
-void check_force_task(const PreparedRun& run) {
-  const auto& s = run.scenario();
-  const auto& src = run.loaded.sources;
-  const scenario::ForceTaskConfig& f = s.task.force;
-  if (s.cell != "irb120_fingerprint") {
-    throw ScenarioError(src.where("task.type"), "task.type",
-                        "force_control is the IRB120 probing task (cell: irb120_fingerprint)");
-  }
-  const double limit_N = s.safety.max_tool_force_N;
-  for (const auto& [key, value] : {std::pair{"task.force.reference.high_N", f.reference.high_N},
-                                   std::pair{"task.force.reference.low_N", f.reference.low_N}}) {
-    if (value >= limit_N) {
-      throw ScenarioError(src.where(key), key,
-                          fmt::format("{} N is not below the force limit "
-                                      "safety.max_tool_force_N = {} N",
-                                      value, limit_N));
-    }
-  }
-  if (f.contact_threshold_N >= limit_N) {
-    throw ScenarioError(
-        src.where("task.force.contact_threshold_N"), "task.force.contact_threshold_N",
-        fmt::format("{} N is not below the force limit {} N", f.contact_threshold_N, limit_N));
-  }
-  if (f.tare_s * s.control.rate_hz < 2.0 - 1e-9) {
-    throw ScenarioError(
-        src.where("task.force.tare_s"), "task.force.tare_s",
-        fmt::format("{} s is less than two control periods at {} Hz", f.tare_s, s.control.rate_hz));
-  }
-  const double physics_hz = physics_rate_hz(s, run.cell.sim_spec);
-  for (const auto& [key, sensor] :
-       {std::pair{"world.sensors.plate.sample_rate_hz", &s.world.sensors.plate},
-        std::pair{"world.sensors.wrist.sample_rate_hz", &s.world.sensors.wrist}}) {
-    if (sensor->sample_rate_hz > physics_hz + 1e-9) {
-      throw ScenarioError(src.where(key), key,
-                          fmt::format("{} Hz is above the physics rate {} Hz (the sim cannot "
-                                      "sample faster than it steps)",
-                                      sensor->sample_rate_hz, physics_hz));
-    }
-  }
-  try {
-    tasks::ForceReferenceProfile(f.reference, s.control.rate_hz, f.control_s, 1u);
-  } catch (const std::invalid_argument& e) {
-    throw ScenarioError(src.where("task.force.reference"), "task.force.reference", e.what());
-  }
-  try {
-    tasks::make_force_controller(s.force_controller, 1.0 / s.control.rate_hz);
-    if (f.plant == "linear_model") tasks::make_force_model(s.force_controller.plant, 1.0);
-  } catch (const std::invalid_argument& e) {
-    throw ScenarioError(src.where("force_controller"), "force_controller", e.what());
-  }
+  return 1.0 / sim::model_timestep_s(spec.model_path, spec.model_use);
 }
 
 // The robot side's tool (tool:, the belief) against the simulated one (the model with world:).
@@ -134,16 +62,14 @@ std::vector<BeliefDifference> compare_tool_with_world(const PreparedRun& run,
                                                       const sim::World& world) {
   const auto& s = run.scenario();
   const auto& src = run.loaded.sources;
-  const mjModel* m = world.model();
-  const int j = world.id(mjOBJ_JOINT, run.cell.tool_joint);
-  const double k_N_m = m->jnt_stiffness[j];
-  const double preload_N = -k_N_m * m->qpos_spring[m->jnt_qposadr[j]];
-  const double travel_m = m->jnt_range[2 * j + 1];
-  const double mass_kg = m->body_mass[world.id(mjOBJ_BODY, run.cell.tool_body)];
-  // The model's tip at rest in the flange frame (the tool joints rest at q = 0 at the keyframe).
-  const Eigen::Vector3d tip_world =
-      (world.site_pose_W("tool0").inverse() * world.site_pose_W(run.cell.tool_tip_site))
-          .translation();
+  const sim::ToolInModel model =
+      sim::tool_in_model(world, run.cell.tool_joint, run.cell.tool_body, run.cell.tool_tip_site);
+  const double k_N_m = model.stiffness_N_m;
+  const double preload_N = model.preload_N;
+  const double travel_m = model.travel_m;
+  const double mass_kg = model.mass_kg;
+  // The model's tip at rest in the flange frame.
+  const Eigen::Vector3d& tip_world = model.p_tool0_tip_m;
   const Eigen::Vector3d tip_belief(s.tool.tip_offset_m[0], s.tool.tip_offset_m[1],
                                    s.tool.tip_offset_m[2]);
   const double tip_error_m = (tip_belief - tip_world).norm();
@@ -199,35 +125,6 @@ void check_sim_only_keys(const PreparedRun& run) {
   }
 }
 
-// draw_image: the image file (absolute, or relative to the scenario file) and its plan. Errors
-// name the key at fault: the file for what is wrong with the picture, the placement otherwise.
-tasks::MotionPlan plan_image(const PreparedRun& run) {
-  const scenario::Scenario& s = run.scenario();
-  const auto& src = run.loaded.sources;
-  const scenario::ImageConfig& cfg = s.task.image;
-  if (s.cell != "ur5_draw") {
-    throw ScenarioError(src.where("task.type"), "task.type",
-                        "draw_image is a UR5 drawing task (cell: ur5_draw)");
-  }
-  if (cfg.path.empty()) {
-    throw ScenarioError(src.where("task.image"), "task.image.path",
-                        "draw_image needs the image to draw (task.image.path: a PNG, JPEG or BMP)");
-  }
-  const std::filesystem::path given(cfg.path);
-  const std::filesystem::path file =
-      given.is_absolute() ? given : run.loaded.file.parent_path() / given;
-  try {
-    return tasks::plan_draw_image(s, run.cell.robot, run.tool, run.home_q_rad, file);
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    const std::string key = what.find("leaves the") != std::string::npos ? "task.image.width_m"
-                            : what.find("reach") != std::string::npos
-                                ? "task.image.center_on_paper_m"
-                                : "task.image.path";
-    throw ScenarioError(src.where(key), key, what);
-  }
-}
-
 }  // namespace
 
 PreparedRun prepare_run(const std::filesystem::path& scenario_file,
@@ -235,6 +132,7 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
   scenario::LoadedScenario loaded = scenario::load_scenario(scenario_file, overrides);
   Cell cell = make_cell(loaded);
   PreparedRun run{std::move(loaded), std::move(cell), {}, {}, {}, {}, {}, {}, {}};
+  run.task = tasks::find_task(run.scenario().task.type);  // the schema knows every row's name
   const auto& s = run.scenario();
   const auto& src = run.loaded.sources;
   // Without renders the sim compiles the model for physics alone (the same physics, fewer
@@ -264,8 +162,8 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
   }
   check_sim_only_keys(run);
 
-  if (s.task.type == "force_control") check_force_task(run);
-  if (s.task.type == "fingerprint_program") check_fingerprint_task(run);
+  run.task->check(run.loaded,
+                  [&run] { return physics_rate_hz(run.scenario(), run.cell.sim_spec); });
 
   // The model is loaded for every backend: it holds the home keyframe and the cameras.
   std::unique_ptr<sim::World> model_only;
@@ -287,7 +185,7 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
 
   run.tool = tasks::ToolModel::from(s.tool);
   if (s.task.home_q_rad.empty()) {
-    run.home_q_rad = keyframe_joints(world, run.cell.robot.joint_names);
+    run.home_q_rad = sim::keyframe_joints(world, run.cell.robot.joint_names);
   } else {
     run.home_q_rad = Eigen::Map<const Eigen::VectorXd>(s.task.home_q_rad.data(), 6);
   }
@@ -299,30 +197,7 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
           fmt::format("joint {} = {} rad is outside its limits", i, run.home_q_rad[i]));
     }
   }
-  try {
-    if (s.task.type == "draw_square") {
-      run.plan = tasks::plan_draw_square(s, run.cell.robot, run.tool, run.home_q_rad);
-    } else if (s.task.type == "parallel_lines") {
-      if (s.cell != "ur5_draw") {
-        throw ScenarioError(src.where("task.type"), "task.type",
-                            "parallel_lines is the UR5 drawing task (cell: ur5_draw)");
-      }
-      run.plan = tasks::plan_parallel_lines(s, run.cell.robot, run.tool, run.home_q_rad);
-    } else if (s.task.type == "draw_image") {
-      run.plan = plan_image(run);
-    } else if (s.task.type == "fingerprint_program") {
-      check_bench_against_model(run, world);
-      run.program = std::make_shared<const tasks::CompiledProgram>(
-          tasks::compile_program(run.loaded, run.cell.robot, run.tool, run.home_q_rad));
-    } else {
-      run.plan = tasks::plan_hold(s, run.home_q_rad);
-    }
-  } catch (const std::invalid_argument& e) {
-    const std::string section = "task." + std::string(s.task.type == "parallel_lines" ? "lines"
-                                                      : s.task.type == "draw_square"  ? "square"
-                                                                                      : "type");
-    throw ScenarioError(src.where(section), section, e.what());
-  }
+  run.plan = run.task->plan(run.setup());
   // The controller rejects bad gains here, before anything moves.
   try {
     tasks::make_pose_tracker(s, run.cell.robot, run.tool);
@@ -332,19 +207,24 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
 
   if (!run.sim) {
     // Arms without a model of their own start where the model's home keyframe stands.
-    context.q_initial_rad = keyframe_joints(world, run.cell.robot.joint_names);
+    context.q_initial_rad = sim::keyframe_joints(world, run.cell.robot.joint_names);
     assembled = hal::backends::assemble_rig(s.devices, context);
   }
   run.rig_ = std::move(assembled.rig);
-  if (s.task.type == "parallel_lines" && s.task.lines.teach_in_freedrive &&
-      !run.rig().arm().supports_freedrive()) {
-    throw ScenarioError(src.where("task.lines.teach_in_freedrive"), "task.lines.teach_in_freedrive",
-                        fmt::format("the arm's backend '{}' has no freedrive; give the taught "
-                                    "points (start_on_paper_m/end_on_paper_m or "
-                                    "start_q_rad/end_q_rad)",
-                                    s.devices.arm.backend));
-  }
+  run.task->check_rig(run.setup(), run.rig());
   return run;
 }
 
-}  // namespace testbed::app
+tasks::TaskSetup PreparedRun::setup() const {
+  tasks::TaskSetup setup{loaded, cell.robot, tool, home_q_rad, {}};
+  if (sim) {
+    setup.model_site_in_base =
+        [backend = sim](const std::string& site) -> std::optional<Eigen::Vector3d> {
+      if (!sim::has_site(backend->world(), site)) return std::nullopt;
+      return sim::site_position_in(backend->world(), site, "base");
+    };
+  }
+  return setup;
+}
+
+}  // namespace testbed::runner

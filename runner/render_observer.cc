@@ -1,4 +1,4 @@
-#include "app/render_observer.h"
+#include "runner/render_observer.h"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 
 #include "outputs/paper_image.h"
 
-namespace testbed::app {
+namespace testbed::runner {
 
 RenderObserver::RenderObserver(const sim::World& world, const scenario::RenderConfig& config,
                                const std::filesystem::path& out_dir, const tasks::InkRecorder* ink,
@@ -99,4 +99,4 @@ std::filesystem::path RenderObserver::video_path(const std::string& camera) cons
   return recorder_.video_path(camera);
 }
 
-}  // namespace testbed::app
+}  // namespace testbed::runner

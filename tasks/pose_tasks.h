@@ -1,0 +1,13 @@
+#pragma once
+// The tasks that run a motion plan (joint moves, tool paths, holds) on TaskRunner: hold,
+// draw_square, parallel_lines, draw_image. Their rows of the task registry.
+#include "tasks/task_registry.h"
+
+namespace testbed::tasks {
+
+extern const TaskRow kHoldTask;
+extern const TaskRow kDrawSquareTask;
+extern const TaskRow kParallelLinesTask;
+extern const TaskRow kDrawImageTask;
+
+}  // namespace testbed::tasks
