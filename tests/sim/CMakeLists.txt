@@ -1,1 +1,1 @@
-testbed_add_test(NAME sim_test SOURCES world_test.cc compiled_model_cache_test.cc forward_reuse_test.cc physics_only_mjcf_test.cc LIBS testbed_sim testbed_kinematics)
+testbed_add_test(NAME sim_test SOURCES world_test.cc compiled_model_cache_test.cc forward_reuse_test.cc physics_only_mjcf_test.cc model_queries_test.cc LIBS testbed_sim testbed_kinematics)
