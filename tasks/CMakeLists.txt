@@ -11,13 +11,15 @@ add_library(testbed_tasks STATIC tool_model.cc ink_recorder.cc motion_plan.cc li
 target_sources(testbed_tasks PRIVATE task_registry.cc pose_tasks.cc pose_task_metrics.cc
                                      drawing_outputs.cc force_run.cc fingerprint_run.cc
                                      sensor_model_params.cc)
+# The press along the tool axis that force_task.cc and fingerprint_task.cc share.
+target_sources(testbed_tasks PRIVATE tool_axis_press.cc)
 target_include_directories(testbed_tasks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_tasks PUBLIC testbed_controllers testbed_force_control testbed_hal
                                            testbed_sensing
                                            testbed_scenario testbed_outputs testbed_analysis
                                            testbed_drawing nlohmann_json::nlohmann_json
                                            PRIVATE testbed_sysid fmt::fmt testbed_warnings)
-# Not in a unity batch (TESTBED_UNITY_BUILD): linear_plant_run.cc's kNaN is also
-# fingerprint_task.cc's; force_task.cc's Plan holds a file-local type, which GCC warns about
-# (-Wsubobject-linkage) once the file is included into another.
+# Not in a unity batch (TESTBED_UNITY_BUILD): linear_plant_run.cc's file-local helpers;
+# force_task.cc's Plan holds a file-local type, which GCC warns about (-Wsubobject-linkage) once
+# the file is included into another.
 set_source_files_properties(linear_plant_run.cc force_task.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -10,12 +10,11 @@
 #include "controllers/joint_trajectory.h"
 #include "controllers/time_scaling.h"
 #include "tasks/force_log.h"
+#include "tasks/tool_axis_press.h"
 
 namespace testbed::tasks {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 Eigen::Matrix3d tool_rotation(const Eigen::Vector3d& r_rad) {
   return (Eigen::AngleAxisd(r_rad.x(), Eigen::Vector3d::UnitX()) *
@@ -86,7 +85,7 @@ class FingerprintTask::Plan : public CyclePlan {
     }
     joint_space_ = false;
     reference_N_ = kNaN;
-    u_m_s_ = 0.0;
+    press_.u_m_s = 0.0;
     const ProgramPhase* ph = current();
     true_N_ = (ph && o_.truth_.contact_force_N) ? o_.truth_.contact_force_N(ph->sensor) : kNaN;
     const bool on_sensor =
@@ -113,8 +112,7 @@ class FingerprintTask::Plan : public CyclePlan {
             joint_space_ = true;
           } else {
             o_.tracker_->reset(ph->q_goal_rad);
-            X_base_axis_ = ph->X_base_tip_goal;
-            s_ref_m_ = 0.0;
+            press_.set_axis(ph->X_base_tip_goal);
             done = true;
           }
           break;
@@ -124,33 +122,28 @@ class FingerprintTask::Plan : public CyclePlan {
           // the probe's weight along its axis are the same at the same pose.
           if (!tared_ && (has_tare_ || compensating_)) tared_ = true;
           if (!tared_) {
-            if (t_phase >= cfg.tare_s / 2.0) {
-              tare_sum_N_ += raw_force_N_;
-              ++tare_count_;
-            }
-            if (t_phase >= cfg.tare_s - 1e-9) {
-              tare_N_ = tare_count_ ? tare_sum_N_ / static_cast<double>(tare_count_) : raw_force_N_;
+            if (const auto tare = press_.add_tare_reading(t_phase, cfg.tare_s, raw_force_N_, kNaN,
+                                                          raw_force_N_)) {
+              tare_N_ = tare->offset_N;
               tared_ = true;
               has_tare_ = true;
               force_N_ = raw_force_N_ - tare_N_;
             }
             break;
           }
-          contact_readings_ = force_N_ > cfg.contact_threshold_N ? contact_readings_ + 1 : 0;
-          if (contact_readings_ >= 2) {
+          if (press_.touched(force_N_, cfg.contact_threshold_N)) {
             // Re-base the axis at the contact: offsets turn the probe about its tip.
-            X_base_axis_ = X_base_axis_ * Eigen::Translation3d(0.0, 0.0, s_ref_m_);
-            s_ref_m_ = 0.0;
+            press_.set_axis(press_.axis() * Eigen::Translation3d(0.0, 0.0, press_.s_ref_m));
             x_prev_m_ = 0.0;
             o_.controller_->reset();
             metrics.presses.back().t_contact_s = t;
             done = true;
-          } else if (s_ref_m_ > cfg.approach_height_m + cfg.approach_max_travel_m) {
+          } else if (press_.s_ref_m > cfg.approach_height_m + cfg.approach_max_travel_m) {
             return stop(result, "no_surface", t,
                         fmt::format("{}: no contact on {} after {:.1f} mm along the tool axis",
-                                    ph->step, sensor_name(*ph), s_ref_m_ * 1e3));
+                                    ph->step, sensor_name(*ph), press_.s_ref_m * 1e3));
           } else {
-            u_m_s_ = ph->speed_m_s;
+            press_.u_m_s = ph->speed_m_s;
           }
           break;
         case ProgramPhase::Kind::press: {
@@ -199,9 +192,9 @@ class FingerprintTask::Plan : public CyclePlan {
               controllers::quintic_scaling(t_phase + dt, ph->duration_s);
           const Eigen::Matrix3d R_base_window =
               o_.settings_.program.bench[static_cast<size_t>(ph->sensor)].X_base_window.linear();
-          X_base_axis_.translation() =
+          press_.mutable_axis().translation() =
               offset_start_.translation() + R_base_window * ph->p_window_offset_m * sc.s;
-          X_base_axis_.linear() =
+          press_.mutable_axis().linear() =
               offset_start_.linear() * tool_rotation(ph->rotation_tool_rad * sc.s);
           v_axis_ = R_base_window * ph->p_window_offset_m * sc.ds_dt;
           w_axis_ = offset_start_.linear() * ph->rotation_tool_rad * sc.ds_dt;
@@ -239,8 +232,8 @@ class FingerprintTask::Plan : public CyclePlan {
           }
           break;
         case ProgramPhase::Kind::release:
-          u_m_s_ = -ph->speed_m_s;
-          if (s_ref_m_ <= -cfg.approach_height_m + 1e-12) {
+          press_.u_m_s = -ph->speed_m_s;
+          if (press_.s_ref_m <= -cfg.approach_height_m + 1e-12) {
             metrics.presses.back().t_released_s = t;
             done = true;
           }
@@ -256,32 +249,25 @@ class FingerprintTask::Plan : public CyclePlan {
       if (current()->kind == ProgramPhase::Kind::joint_move) break;
     }
     if (aborting_) {
-      u_m_s_ = -cfg.release_speed_m_s;
-      if (s_ref_m_ <= -cfg.approach_height_m + 1e-12) {
+      press_.u_m_s = -cfg.release_speed_m_s;
+      if (press_.s_ref_m <= -cfg.approach_height_m + 1e-12) {
         result.end = std::move(abort_end_);
         return result;
       }
     }
 
     if (!joint_space_) {
-      s_ref_m_ += u_m_s_ * dt;
-      if (aborting_ || (current() && current()->kind == ProgramPhase::Kind::release)) {
-        s_ref_m_ = std::max(s_ref_m_, -cfg.approach_height_m);
+      const bool floored =
+          aborting_ || (current() && current()->kind == ProgramPhase::Kind::release);
+      const std::optional<double> floor_m =
+          floored ? std::optional<double>(-cfg.approach_height_m) : std::nullopt;
+      // A tracker failure ends the run at once, wherever the probe is (arm held).
+      if (auto end = press_.track(*o_.tracker_, dt, t, floor_m, v_axis_, w_axis_)) {
+        result.end = std::move(end);
+        return result;
       }
-      const Eigen::Vector3d axis = X_base_axis_.linear().col(2);
-      controllers::ToolReference ref;
-      ref.X_base_tool = X_base_axis_ * Eigen::Translation3d(0.0, 0.0, s_ref_m_);
-      ref.V_base_tool.head<3>() = axis * u_m_s_ + v_axis_;
-      ref.V_base_tool.tail<3>() = w_axis_;
-      tracker_out_ = o_.tracker_->update(ref, dt);
-      if (tracker_out_.status != controllers::TrackerStatus::ok) {
-        return stop(result,
-                    tracker_out_.status == controllers::TrackerStatus::singular ? "singularity"
-                                                                                : "no_ik_solution",
-                    t, tracker_out_.message);
-      }
-      q_cmd_ = tracker_out_.q_cmd_rad;
-      qd_cmd_ = tracker_out_.qd_cmd_rad_s;
+      q_cmd_ = press_.tracker_output().q_cmd_rad;
+      qd_cmd_ = press_.tracker_output().qd_cmd_rad_s;
     }
     v_axis_.setZero();
     w_axis_.setZero();
@@ -304,11 +290,9 @@ class FingerprintTask::Plan : public CyclePlan {
     begin_abort(RunEnd{
         RunStatus::safety_stop,
         fmt::format("safety stop (tool_force) at t={:.3f} s: {}; retracted", v.t_s, v.message), v});
-    controllers::ToolReference ref;
-    ref.X_base_tool = X_base_axis_ * Eigen::Translation3d(0.0, 0.0, s_ref_m_);
-    tracker_out_ = o_.tracker_->update(ref, in.dt_s);
-    q_cmd_ = tracker_out_.q_cmd_rad;
-    qd_cmd_ = tracker_out_.qd_cmd_rad_s;
+    press_.hold(*o_.tracker_, in.dt_s);
+    q_cmd_ = press_.tracker_output().q_cmd_rad;
+    qd_cmd_ = press_.tracker_output().qd_cmd_rad_s;
     step.command = {q_cmd_, qd_cmd_};
     return true;
   }
@@ -316,23 +300,14 @@ class FingerprintTask::Plan : public CyclePlan {
   void record(const CycleInput& in, const CycleStep&, std::vector<double>& row) override {
     if (o_.metrics_.cycles % in.log_every_n_cycles != 0) return;
     const ProgramPhase* ph = current();
-    const double x_meas_m =
-        (X_base_tip_.translation() - X_base_axis_.translation()).dot(X_base_axis_.linear().col(2));
     // force_log.h's layout; phase is ProgramPhase::Kind (0 move_to .. 4 release), no RLS or QP.
-    row = {in.t_s,
-           ph ? static_cast<double>(ph->kind) : -1.0,
-           reference_N_,
-           force_N_,
-           true_N_,
-           u_m_s_,
-           s_ref_m_,
-           x_meas_m,
-           kNaN,
-           kNaN,
-           kNaN,
-           0.0,
-           joint_space_ ? 1.0 : tracker_out_.speed_scale};
-    append_force_log_tail(in, kNaN, kNaN, q_cmd_, X_base_tip_.translation(), row);
+    PressLogValues v;
+    v.phase = ph ? static_cast<double>(ph->kind) : -1.0;
+    v.reference_N = reference_N_;
+    v.force_N = force_N_;
+    v.true_N = true_N_;
+    v.joint_space = joint_space_;
+    press_.log_row(in, v, press_.measured_m(X_base_tip_), q_cmd_, X_base_tip_.translation(), row);
   }
 
   std::optional<RunEnd> on_stop_request(const CycleInput& in) override {
@@ -352,8 +327,7 @@ class FingerprintTask::Plan : public CyclePlan {
   double expected_end_s() const override { return options_.duration_cap_s; }
 
   void finish(const RunOutcome& outcome) override {
-    if (!o_.metrics_.phases.empty()) o_.metrics_.phases.back().t_end_s = outcome.t_end_s;
-    o_.metrics_.t_end_s = outcome.t_end_s;
+    finish_phases(o_.metrics_.phases, o_.metrics_.t_end_s, outcome);
   }
 
  private:
@@ -382,9 +356,8 @@ class FingerprintTask::Plan : public CyclePlan {
         break;
       case ProgramPhase::Kind::approach:
         tared_ = false;
-        tare_sum_N_ = 0.0;
-        tare_count_ = 0;
-        contact_readings_ = 0;
+        press_.start_tare();
+        press_.start_contact_search();
         metrics.presses.push_back({sensor_name(*ph), ph->step, 0.0, t_s, kNaN, kNaN, kNaN});
         break;
       case ProgramPhase::Kind::press:
@@ -392,7 +365,7 @@ class FingerprintTask::Plan : public CyclePlan {
         if (!metrics.presses.empty()) metrics.presses.back().reference_N = ph->force_N;
         break;
       case ProgramPhase::Kind::offset:
-        offset_start_ = X_base_axis_;
+        offset_start_ = press_.axis();
         break;
       case ProgramPhase::Kind::release:
         break;
@@ -421,13 +394,12 @@ class FingerprintTask::Plan : public CyclePlan {
     controllers::force::ForceMeasurement m;
     m.force_N = force_N_;
     m.has_motion = true;
-    const double x_m =
-        (X_base_tip_.translation() - X_base_axis_.translation()).dot(X_base_axis_.linear().col(2));
+    const double x_m = press_.measured_m(X_base_tip_);
     m.position_m = x_m;
     m.velocity_m_s = (x_m - x_prev_m_) / in.dt_s;
     x_prev_m_ = x_m;
     const controllers::force::ForceCommand cmd = o_.controller_->update(m, {reference_N}, in.dt_s);
-    u_m_s_ = cmd.velocity_m_s;
+    press_.u_m_s = cmd.velocity_m_s;
   }
 
   void take_capture(const ProgramPhase& ph, double t) {
@@ -457,9 +429,7 @@ class FingerprintTask::Plan : public CyclePlan {
 
   // Ends the run: on a sensor, after lifting the probe; elsewhere at once (arm held).
   CycleStep& stop(CycleStep& result, const std::string& check, double t, std::string message) {
-    SafetyViolation v{check, t, message};
-    RunEnd end{RunStatus::safety_stop,
-               fmt::format("safety stop ({}) at t={:.3f} s: {}", check, t, message), v};
+    RunEnd end = safety_stop_end(check, t, message);
     const ProgramPhase* ph = current();
     if (ph && ph->kind != ProgramPhase::Kind::joint_move && check != "singularity" &&
         check != "no_ik_solution") {
@@ -475,10 +445,7 @@ class FingerprintTask::Plan : public CyclePlan {
     if (aborting_) return;
     aborting_ = true;
     abort_end_ = std::move(end);
-    // From the measured tool when the reference has run ahead of it.
-    const double x_m =
-        (X_base_tip_.translation() - X_base_axis_.translation()).dot(X_base_axis_.linear().col(2));
-    s_ref_m_ = std::min(s_ref_m_, x_m);
+    press_.back_off_from(press_.measured_m(X_base_tip_));
   }
 
   FingerprintTask& o_;
@@ -488,19 +455,17 @@ class FingerprintTask::Plan : public CyclePlan {
   double t_phase_start_ = 0.0;
   std::optional<controllers::JointTrajectory> move_;
   Eigen::VectorXd q_cmd_, qd_cmd_;
-  Eigen::Isometry3d X_base_axis_ = Eigen::Isometry3d::Identity();
+  ToolAxisPress press_;  // tare, contact, the reference along the tool axis, the tracker
   Eigen::Isometry3d offset_start_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d v_axis_ = Eigen::Vector3d::Zero(), w_axis_ = Eigen::Vector3d::Zero();
-  double s_ref_m_ = 0.0, u_m_s_ = 0.0, x_prev_m_ = 0.0;
+  double x_prev_m_ = 0.0;
   bool tared_ = false;
   bool compensating_ = false;  // the wrist calibrated and task.fingerprint.gravity_compensation
   std::vector<sensing::FtSample> ft_samples_;
   sensing::Wrench ft_sum_;
   long ft_count_ = 0;
   bool has_tare_ = false;  // a tare taken at this stop over a sensor
-  double tare_N_ = 0.0, tare_sum_N_ = 0.0;
-  long tare_count_ = 0;
-  int contact_readings_ = 0;
+  double tare_N_ = 0.0;
   std::deque<double> settle_window_;  // the press's last readings, for its capture
   double press_reference_N_ = 0.0;
   bool aborting_ = false;
@@ -509,7 +474,6 @@ class FingerprintTask::Plan : public CyclePlan {
   double raw_force_N_ = 0.0, force_N_ = 0.0, true_N_ = kNaN, reference_N_ = kNaN;
   Eigen::Isometry3d X_base_tip_ = Eigen::Isometry3d::Identity();
   bool joint_space_ = false;
-  controllers::TrackerOutput tracker_out_;
 };
 
 RunOutcome FingerprintTask::run(const RunOptions& options) {

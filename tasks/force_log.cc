@@ -31,7 +31,6 @@ std::vector<std::string> force_log_columns(const std::vector<std::string>& joint
 void append_force_log_tail(const CycleInput& in, double plate_true_N, double wrist_true_N,
                            const Eigen::VectorXd& q_cmd_rad, const Eigen::Vector3d& p_base_tip_m,
                            std::vector<double>& row) {
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   const hal::ForceReading* plate = in.sensor("plate");
   const hal::ForceReading* wrist = in.sensor("wrist");
   row.insert(row.end(), {plate ? plate->force_N.z() : kNaN, wrist ? wrist->force_N.z() : kNaN,

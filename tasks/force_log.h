@@ -18,12 +18,17 @@
 //   q_<joint>_rad, q_cmd_<joint>_rad   measured and commanded joints, one per joint name
 //   tip_x_m, tip_y_m, tip_z_m          measured tool tip in the robot base frame
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "tasks/control_loop.h"
 
 namespace testbed::tasks {
+
+// The log's and the metrics' empty value (no reading, no estimate, no truth on hardware): the
+// one every task file uses.
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::vector<std::string> force_log_columns(const std::vector<std::string>& joint_names);
 

@@ -10,12 +10,11 @@
 #include "controllers/joint_trajectory.h"
 #include "outputs/csv_writer.h"
 #include "tasks/force_log.h"
+#include "tasks/tool_axis_press.h"
 
 namespace testbed::tasks {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double call_or_nan(const std::function<double()>& f) { return f ? f() : kNaN; }
 
@@ -115,8 +114,7 @@ class ForceTask::Plan : public CyclePlan {
                        settings.home_speed_fraction);
     // The tool axis: the tip frame at the home pose; s (m) is the reference position along its
     // z axis (positive = towards the surface).
-    X_base_axis_ = o_.robot_.chain.tool_pose(settings.home_q_rad, o_.tool_.X_tool0_tip);
-    axis_base_ = X_base_axis_.linear().col(2);
+    press_.set_axis(o_.robot_.chain.tool_pose(settings.home_q_rad, o_.tool_.X_tool0_tip));
     latency_cycles_ =
         static_cast<int>(std::lround(loop_sensor->info().latency_s / rig.clock().period_s()));
     motion_history_.emplace(static_cast<size_t>(latency_cycles_) + 2);
@@ -138,7 +136,7 @@ class ForceTask::Plan : public CyclePlan {
     const double true_raw_N = call_or_nan(o_.truth_.loop_force_N);
     true_N_ = true_raw_N - metrics.true_tare_offset_N;
     X_base_tip_ = state.X_base_tool0 * o_.tool_.X_tool0_tip;
-    x_meas_m_ = (X_base_tip_.translation() - X_base_axis_.translation()).dot(axis_base_);
+    x_meas_m_ = press_.measured_m(X_base_tip_);
     const double t_phase = t - t_phase_start_;
     motion_history_->push(x_meas_m_);
     ++metrics.cycles;
@@ -168,27 +166,19 @@ class ForceTask::Plan : public CyclePlan {
       }
     }
     if (phase_ == ForcePhase::tare) {
-      u_m_s_ = 0.0;
-      // The second half only: the sensor's filter and delay line start empty.
-      if (t - t_phase_start_ >= cfg.tare_s / 2.0) {
-        tare_sum_N_ += loop_reading_.force_N.z();
-        true_tare_sum_N_ += std::isnan(true_raw_N) ? 0.0 : true_raw_N;
-        ++tare_count_;
-      }
-      if (t - t_phase_start_ >= cfg.tare_s - 1e-9) {
-        metrics.tare_offset_N = tare_count_ ? tare_sum_N_ / static_cast<double>(tare_count_) : 0.0;
-        metrics.true_tare_offset_N =
-            tare_count_ ? true_tare_sum_N_ / static_cast<double>(tare_count_) : 0.0;
+      press_.u_m_s = 0.0;
+      if (const auto tare = press_.add_tare_reading(t - t_phase_start_, cfg.tare_s,
+                                                    loop_reading_.force_N.z(), true_raw_N, 0.0)) {
+        metrics.tare_offset_N = tare->offset_N;
+        metrics.true_tare_offset_N = tare->true_offset_N;
         enter(ForcePhase::approach, t);
       }
     }
     if (phase_ == ForcePhase::approach) {
       const double tared_N = loop_reading_.force_N.z() - metrics.tare_offset_N;
-      // Two readings in a row above the threshold: one can be noise.
-      contact_readings_ = tared_N > cfg.contact_threshold_N ? contact_readings_ + 1 : 0;
-      if (contact_readings_ >= 2) {
+      if (press_.touched(tared_N, cfg.contact_threshold_N)) {
         metrics.t_contact_s = t;
-        metrics.approach_travel_m = s_ref_m_;
+        metrics.approach_travel_m = press_.s_ref_m;
         x_contact_m_ = x_meas_m_;
         // The reference stays where it is (ahead of the measured tool by the servo's lag):
         // pulling it back to the measured position would make the tracker retract under the
@@ -196,24 +186,21 @@ class ForceTask::Plan : public CyclePlan {
         o_.controller_->reset();
         enter(ForcePhase::force_control, t);
         metrics.t_control_start_s = t;
-      } else if (s_ref_m_ > cfg.approach_max_travel_m) {
-        SafetyViolation v{"no_surface", t,
-                          fmt::format("no contact after {:.1f} mm along the tool axis (threshold "
-                                      "{} N)",
-                                      s_ref_m_ * 1e3, cfg.contact_threshold_N)};
-        std::string message =
-            fmt::format("safety stop (no_surface) at t={:.3f} s: {}", t, v.message);
-        result.end = RunEnd{RunStatus::safety_stop, std::move(message), std::move(v)};
+      } else if (press_.s_ref_m > cfg.approach_max_travel_m) {
+        result.end = safety_stop_end("no_surface", t,
+                                     fmt::format("no contact after {:.1f} mm along the tool axis "
+                                                 "(threshold {} N)",
+                                                 press_.s_ref_m * 1e3, cfg.contact_threshold_N));
         return result;
       } else {
-        u_m_s_ = cfg.approach_speed_m_s;
+        press_.u_m_s = cfg.approach_speed_m_s;
       }
     }
     if (phase_ == ForcePhase::force_control) {
       const double t_control = t - metrics.t_control_start_s;
       if (t_control >= cfg.control_s - 1e-9) {
         // Back to retract_m above the surface, wherever the pressed tool is now.
-        retract_from_m_ = std::min(s_ref_m_, x_contact_m_);
+        retract_from_m_ = std::min(press_.s_ref_m, x_contact_m_);
         enter(ForcePhase::retract, t);
       } else {
         reference_N_ = o_.reference_.at(t_control);
@@ -233,14 +220,14 @@ class ForceTask::Plan : public CyclePlan {
                 .count();
         diag_ = o_.controller_->diagnostics();
         qp_iterations_ = diag_.qp_iterations;
-        u_m_s_ = cmd.velocity_m_s;
-        record_control_update(metrics, t_control, reference_N_, force_N, true_N_, u_m_s_, diag_,
-                              us);
+        press_.u_m_s = cmd.velocity_m_s;
+        record_control_update(metrics, t_control, reference_N_, force_N, true_N_, press_.u_m_s,
+                              diag_, us);
       }
     }
     if (phase_ == ForcePhase::retract) {
-      u_m_s_ = -cfg.retract_speed_m_s;
-      if (retract_from_m_ - s_ref_m_ >= cfg.retract_m - 1e-12) {
+      press_.u_m_s = -cfg.retract_speed_m_s;
+      if (retract_from_m_ - press_.s_ref_m >= cfg.retract_m - 1e-12) {
         result.end = retracted(cfg);
         return result;
       }
@@ -249,27 +236,17 @@ class ForceTask::Plan : public CyclePlan {
     // Joint command: the tool reference moves by u dt along the axis (the value commanded
     // now is where the tool should be one period later).
     if (!joint_space_) {
-      s_ref_m_ += u_m_s_ * dt;
-      if (phase_ == ForcePhase::retract) {
-        s_ref_m_ = std::max(s_ref_m_, retract_from_m_ - cfg.retract_m);
-      }
-      controllers::ToolReference ref;
-      ref.X_base_tool = X_base_axis_ * Eigen::Translation3d(0.0, 0.0, s_ref_m_);
-      ref.V_base_tool.head<3>() = axis_base_ * u_m_s_;
-      tracker_out_ = o_.tracker_->update(ref, dt);
-      if (tracker_out_.status != controllers::TrackerStatus::ok) {
-        SafetyViolation v{tracker_out_.status == controllers::TrackerStatus::singular
-                              ? "singularity"
-                              : "no_ik_solution",
-                          t, tracker_out_.message};
-        std::string message =
-            fmt::format("safety stop ({}) at t={:.3f} s: {}", v.check, t, tracker_out_.message);
-        result.end = RunEnd{RunStatus::safety_stop, std::move(message), std::move(v)};
+      const std::optional<double> floor_m =
+          phase_ == ForcePhase::retract ? std::optional<double>(retract_from_m_ - cfg.retract_m)
+                                        : std::nullopt;
+      if (auto end = press_.track(*o_.tracker_, dt, t, floor_m)) {
+        result.end = std::move(end);
         return result;
       }
-      if (tracker_out_.speed_scale < 1.0) ++metrics.speed_limited_cycles;
-      q_cmd_ = tracker_out_.q_cmd_rad;
-      qd_cmd_ = tracker_out_.qd_cmd_rad_s;
+      const controllers::TrackerOutput& out = press_.tracker_output();
+      if (out.speed_scale < 1.0) ++metrics.speed_limited_cycles;
+      q_cmd_ = out.q_cmd_rad;
+      qd_cmd_ = out.qd_cmd_rad_s;
     }
     result.command = {q_cmd_, qd_cmd_};
     // While retracting after a force stop the force is already known to be high: the force
@@ -286,16 +263,14 @@ class ForceTask::Plan : public CyclePlan {
     force_violation_ = v;
     // From the measured tool when the reference has run ahead of it (a loop pushing into the
     // surface): backing off starts at once.
-    s_ref_m_ = std::min(s_ref_m_, x_meas_m_);
-    retract_from_m_ =
-        std::isnan(o_.metrics_.t_contact_s) ? s_ref_m_ : std::min(s_ref_m_, x_contact_m_);
+    press_.back_off_from(x_meas_m_);
+    retract_from_m_ = std::isnan(o_.metrics_.t_contact_s) ? press_.s_ref_m
+                                                          : std::min(press_.s_ref_m, x_contact_m_);
     enter(ForcePhase::retract, in.t_s);
-    u_m_s_ = -cfg.retract_speed_m_s;
-    controllers::ToolReference ref;
-    ref.X_base_tool = X_base_axis_ * Eigen::Translation3d(0.0, 0.0, s_ref_m_);
-    tracker_out_ = o_.tracker_->update(ref, in.dt_s);
-    q_cmd_ = tracker_out_.q_cmd_rad;
-    qd_cmd_ = tracker_out_.qd_cmd_rad_s;
+    press_.u_m_s = -cfg.retract_speed_m_s;
+    press_.hold(*o_.tracker_, in.dt_s);
+    q_cmd_ = press_.tracker_output().q_cmd_rad;
+    qd_cmd_ = press_.tracker_output().qd_cmd_rad_s;
     step.command = {q_cmd_, qd_cmd_};
     return true;
   }
@@ -303,22 +278,21 @@ class ForceTask::Plan : public CyclePlan {
   void record(const CycleInput& in, const CycleStep&, std::vector<double>& row) override {
     if (o_.metrics_.cycles % in.log_every_n_cycles != 0) return;
     const bool controlling = phase_ == ForcePhase::force_control;
-    row = {in.t_s,
-           static_cast<double>(phase_),
-           reference_N_,
-           phase_ >= ForcePhase::approach ? force_N_ : loop_reading_.force_N.z(),
-           true_N_,
-           u_m_s_,
-           s_ref_m_,
-           x_meas_m_,
-           controlling ? diag_.stiffness_estimate_N_m : kNaN,
-           controlling ? diag_.damping_estimate_N_s_m : kNaN,
-           controlling ? diag_.offset_estimate_N : kNaN,
-           static_cast<double>(qp_iterations_),
-           joint_space_ ? 1.0 : tracker_out_.speed_scale};
-    append_force_log_tail(in, call_or_nan(o_.truth_.plate_force_N),
-                          call_or_nan(o_.truth_.wrist_force_N), q_cmd_, X_base_tip_.translation(),
-                          row);
+    PressLogValues v;
+    v.phase = static_cast<double>(phase_);
+    v.reference_N = reference_N_;
+    v.force_N = phase_ >= ForcePhase::approach ? force_N_ : loop_reading_.force_N.z();
+    v.true_N = true_N_;
+    if (controlling) {
+      v.stiffness_estimate_N_m = diag_.stiffness_estimate_N_m;
+      v.damping_estimate_N_s_m = diag_.damping_estimate_N_s_m;
+      v.offset_estimate_N = diag_.offset_estimate_N;
+    }
+    v.qp_iterations = static_cast<double>(qp_iterations_);
+    v.plate_true_N = call_or_nan(o_.truth_.plate_force_N);
+    v.wrist_true_N = call_or_nan(o_.truth_.wrist_force_N);
+    v.joint_space = joint_space_;
+    press_.log_row(in, v, x_meas_m_, q_cmd_, X_base_tip_.translation(), row);
   }
 
   std::optional<RunEnd> on_stop_request(const CycleInput& in) override {
@@ -327,9 +301,10 @@ class ForceTask::Plan : public CyclePlan {
     // stop); before the approach there is nothing to lift.
     if (phase_ == ForcePhase::approach || phase_ == ForcePhase::force_control) {
       interrupted_at_s_ = in.t_s;
-      s_ref_m_ = std::min(s_ref_m_, x_meas_m_);
-      retract_from_m_ =
-          std::isnan(o_.metrics_.t_contact_s) ? s_ref_m_ : std::min(s_ref_m_, x_contact_m_);
+      press_.back_off_from(x_meas_m_);
+      retract_from_m_ = std::isnan(o_.metrics_.t_contact_s)
+                            ? press_.s_ref_m
+                            : std::min(press_.s_ref_m, x_contact_m_);
       enter(ForcePhase::retract, in.t_s);
       return std::nullopt;
     }
@@ -344,8 +319,7 @@ class ForceTask::Plan : public CyclePlan {
   double expected_end_s() const override { return options_.duration_cap_s; }
 
   void finish(const RunOutcome& outcome) override {
-    if (!o_.metrics_.phases.empty()) o_.metrics_.phases.back().t_end_s = outcome.t_end_s;
-    o_.metrics_.t_end_s = outcome.t_end_s;
+    finish_phases(o_.metrics_.phases, o_.metrics_.t_end_s, outcome);
   }
 
  private:
@@ -379,20 +353,13 @@ class ForceTask::Plan : public CyclePlan {
   const RunOptions& options_;
   std::optional<controllers::JointTrajectory> home_move_;
   std::optional<MotionHistory> motion_history_;
-  Eigen::Isometry3d X_base_axis_ = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d axis_base_ = Eigen::Vector3d::UnitZ();
+  ToolAxisPress press_;  // tare, contact, the reference along the tool axis, the tracker
   int latency_cycles_ = 0;
   ForcePhase phase_ = ForcePhase::move_home;
   double t_phase_start_ = 0.0;
   Eigen::VectorXd q_cmd_, qd_cmd_;
-  double s_ref_m_ = 0.0;
-  double u_m_s_ = 0.0;
   double x_contact_m_ = 0.0;  // measured axis position at contact
   double retract_from_m_ = 0.0;
-  double tare_sum_N_ = 0.0;
-  double true_tare_sum_N_ = 0.0;
-  long tare_count_ = 0;
-  int contact_readings_ = 0;
   std::optional<SafetyViolation> force_violation_;
   std::optional<double> interrupted_at_s_;  // Ctrl-C: retract, then end as interrupted
   // This cycle's values, shared by step, react_to and record.
@@ -403,7 +370,6 @@ class ForceTask::Plan : public CyclePlan {
   double reference_N_ = kNaN;
   int qp_iterations_ = 0;
   controllers::force::ForceControllerDiagnostics diag_;
-  controllers::TrackerOutput tracker_out_;
 };
 
 ForceTask::~ForceTask() = default;

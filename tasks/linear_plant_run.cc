@@ -16,8 +16,6 @@ namespace testbed::tasks {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 bool same_rate(double a_hz, double b_hz) { return std::abs(a_hz - b_hz) <= 1e-9 * b_hz; }
 
 void validate(const controllers::force::DiscreteModel& plant, const sensing::SensorModel& sensor,
