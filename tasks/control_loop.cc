@@ -248,4 +248,13 @@ RunOutcome ControlLoop::run(CyclePlan& plan, const RunOptions& options) {
   }
 }
 
+RunOutcome run_plan(hal::Rig& rig, const kinematics::RobotSpec& robot,
+                    const Eigen::Isometry3d& X_tool0_tip, const SafetyMonitor& safety,
+                    CyclePlan& plan, const RunOptions& options, LoopStats& stats) {
+  ControlLoop loop(rig, robot, X_tool0_tip, safety);
+  RunOutcome outcome = loop.run(plan, options);
+  stats = loop.stats();
+  return outcome;
+}
+
 }  // namespace testbed::tasks

@@ -152,4 +152,11 @@ class ControlLoop {
   LoopStats stats_;
 };
 
+// The one way to run a plan (the drawing and posing tasks' motion plan, the force task, the
+// fingerprint programs): the loop on the rig with the tool the safety checks see; its timing
+// into `stats`.
+RunOutcome run_plan(hal::Rig& rig, const kinematics::RobotSpec& robot,
+                    const Eigen::Isometry3d& X_tool0_tip, const SafetyMonitor& safety,
+                    CyclePlan& plan, const RunOptions& options, LoopStats& stats);
+
 }  // namespace testbed::tasks

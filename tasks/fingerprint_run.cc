@@ -207,11 +207,14 @@ TaskResult run_program(TaskRun& run) {
     };
   }
   const SafetyMonitor safety(s.safety, setup.robot, -1e9, s.tool.travel_m);
-  FingerprintTask task(run.rig, setup.robot, setup.tool,
-                       make_pose_tracker(s, setup.robot, setup.tool), safety,
-                       make_force_controller(s.force_controller, dt), settings, truth);
+  FingerprintRunMetrics m;
+  const std::unique_ptr<CyclePlan> plan = make_fingerprint_plan(
+      setup.robot, setup.tool, make_pose_tracker(s, setup.robot, setup.tool),
+      make_force_controller(s.force_controller, dt), settings, truth, options.duration_cap_s, m);
+  LoopStats loop;
   try {
-    result.outcome = task.run(options);
+    result.outcome =
+        run_plan(run.rig, setup.robot, setup.tool.X_tool0_tip, safety, *plan, options, loop);
   } catch (const outputs::WriteError& e) {
     run.rig.stop();  // a capture could not be written: the safe stop, then the I/O error
     result.outcome = {
@@ -220,11 +223,11 @@ TaskResult run_program(TaskRun& run) {
     run.rig.stop();
     result.outcome = {RunStatus::hardware_fault, e.what(), run.rig.clock().time_s(), {}};
   }
-  const FingerprintRunMetrics& m = task.metrics();
+
   result.run.cycles = m.cycles;
   result.run.t_end_s = result.outcome.t_end_s;  // the run's end, as the outcome says
   result.run.phases = m.phases;
-  result.loop = task.loop_stats();
+  result.loop = loop;
 
   // The metrics of every capture (each was written as it was taken).
   std::map<std::string, std::vector<double>> err_N, err_ref_N, force_at, area_at, sharp_at;

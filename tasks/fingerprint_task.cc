@@ -23,58 +23,52 @@ Eigen::Matrix3d tool_rotation(const Eigen::Vector3d& r_rad) {
       .toRotationMatrix();
 }
 
-}  // namespace
-
-FingerprintTask::FingerprintTask(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
-                                 std::unique_ptr<controllers::PoseTracker> tracker,
-                                 SafetyMonitor safety,
-                                 std::unique_ptr<controllers::force::ForceController> controller,
-                                 FingerprintTaskSettings settings, FingerprintTruth truth)
-    : rig_(rig),
-      robot_(std::move(robot)),
-      tool_(std::move(tool)),
-      tracker_(std::move(tracker)),
-      safety_(std::move(safety)),
-      controller_(std::move(controller)),
-      settings_(std::move(settings)),
-      truth_(std::move(truth)) {}
-
-FingerprintTask::~FingerprintTask() = default;
-
-class FingerprintTask::Plan : public CyclePlan {
+class FingerprintPlan final : public CyclePlan {
  public:
-  Plan(FingerprintTask& owner, const RunOptions& options) : o_(owner), options_(options) {}
+  FingerprintPlan(kinematics::RobotSpec robot, ToolModel tool,
+                  std::unique_ptr<controllers::PoseTracker> tracker,
+                  std::unique_ptr<controllers::force::ForceController> controller,
+                  FingerprintTaskSettings settings, FingerprintTruth truth, double duration_cap_s,
+                  FingerprintRunMetrics& metrics)
+      : robot_(std::move(robot)),
+        tool_(std::move(tool)),
+        tracker_(std::move(tracker)),
+        controller_(std::move(controller)),
+        settings_(std::move(settings)),
+        truth_(std::move(truth)),
+        duration_cap_s_(duration_cap_s),
+        metrics_(metrics) {}
 
   std::vector<std::string> log_columns() const override {
-    return force_log_columns(o_.robot_.joint_names);
+    return force_log_columns(robot_.joint_names);
   }
 
   std::optional<RunEnd> begin(hal::Rig& rig, const hal::ArmState& state, double t_s) override {
-    if (!rig.force_sensor(o_.settings_.loop_sensor)) {
+    if (!rig.force_sensor(settings_.loop_sensor)) {
       return RunEnd{RunStatus::hardware_fault,
-                    fmt::format("the rig has no force sensor '{}'", o_.settings_.loop_sensor),
+                    fmt::format("the rig has no force sensor '{}'", settings_.loop_sensor),
                     {}};
     }
     fingerprint_ = rig.fingerprint();
-    if (!fingerprint_ && o_.settings_.program.captures_expected > 0) {
+    if (!fingerprint_ && settings_.program.captures_expected > 0) {
       return RunEnd{RunStatus::hardware_fault, "the rig has no fingerprint sensor device", {}};
     }
     q_cmd_ = state.q_rad;
     qd_cmd_ = Eigen::VectorXd::Zero(q_cmd_.size());
-    o_.metrics_.t_program_start_s = t_s;
+    metrics_.t_program_start_s = t_s;
     start_phase(0, t_s);
     return std::nullopt;
   }
 
   CycleStep step(const CycleInput& in) override {
     CycleStep result;
-    const scenario::FingerprintTaskConfig& cfg = o_.settings_.config;
-    FingerprintRunMetrics& metrics = o_.metrics_;
+    const scenario::FingerprintTaskConfig& cfg = settings_.config;
+    FingerprintRunMetrics& metrics = metrics_;
     const double t = in.t_s, dt = in.dt_s;
     ++metrics.cycles;
-    const hal::ForceReading& reading = *in.sensor(o_.settings_.loop_sensor);
+    const hal::ForceReading& reading = *in.sensor(settings_.loop_sensor);
     raw_force_N_ = reading.force_N.z();
-    X_base_tip_ = in.arm->X_base_tool0 * o_.tool_.X_tool0_tip;
+    X_base_tip_ = in.arm->X_base_tool0 * tool_.X_tool0_tip;
     force_N_ = raw_force_N_ - tare_N_;
     if (compensating_) {
       // The sensor reads +F along z pressed, -m g hanging: the model's convention
@@ -87,7 +81,7 @@ class FingerprintTask::Plan : public CyclePlan {
     reference_N_ = kNaN;
     press_.u_m_s = 0.0;
     const ProgramPhase* ph = current();
-    true_N_ = (ph && o_.truth_.contact_force_N) ? o_.truth_.contact_force_N(ph->sensor) : kNaN;
+    true_N_ = (ph && truth_.contact_force_N) ? truth_.contact_force_N(ph->sensor) : kNaN;
     const bool on_sensor =
         ph && (ph->kind == ProgramPhase::Kind::press || ph->kind == ProgramPhase::Kind::offset ||
                ph->kind == ProgramPhase::Kind::release ||
@@ -111,7 +105,7 @@ class FingerprintTask::Plan : public CyclePlan {
             qd_cmd_ = sp.qd_rad_s;
             joint_space_ = true;
           } else {
-            o_.tracker_->reset(ph->q_goal_rad);
+            tracker_->reset(ph->q_goal_rad);
             press_.set_axis(ph->X_base_tip_goal);
             done = true;
           }
@@ -135,7 +129,7 @@ class FingerprintTask::Plan : public CyclePlan {
             // Re-base the axis at the contact: offsets turn the probe about its tip.
             press_.set_axis(press_.axis() * Eigen::Translation3d(0.0, 0.0, press_.s_ref_m));
             x_prev_m_ = 0.0;
-            o_.controller_->reset();
+            controller_->reset();
             metrics.presses.back().t_contact_s = t;
             done = true;
           } else if (press_.s_ref_m > cfg.approach_height_m + cfg.approach_max_travel_m) {
@@ -191,7 +185,7 @@ class FingerprintTask::Plan : public CyclePlan {
           const controllers::Scaling sc =
               controllers::quintic_scaling(t_phase + dt, ph->duration_s);
           const Eigen::Matrix3d R_base_window =
-              o_.settings_.program.bench[static_cast<size_t>(ph->sensor)].X_base_window.linear();
+              settings_.program.bench[static_cast<size_t>(ph->sensor)].X_base_window.linear();
           press_.mutable_axis().translation() =
               offset_start_.translation() + R_base_window * ph->p_window_offset_m * sc.s;
           press_.mutable_axis().linear() =
@@ -262,7 +256,7 @@ class FingerprintTask::Plan : public CyclePlan {
       const std::optional<double> floor_m =
           floored ? std::optional<double>(-cfg.approach_height_m) : std::nullopt;
       // A tracker failure ends the run at once, wherever the probe is (arm held).
-      if (auto end = press_.track(*o_.tracker_, dt, t, floor_m, v_axis_, w_axis_)) {
+      if (auto end = press_.track(*tracker_, dt, t, floor_m, v_axis_, w_axis_)) {
         result.end = std::move(end);
         return result;
       }
@@ -290,7 +284,7 @@ class FingerprintTask::Plan : public CyclePlan {
     begin_abort(RunEnd{
         RunStatus::safety_stop,
         fmt::format("safety stop (tool_force) at t={:.3f} s: {}; retracted", v.t_s, v.message), v});
-    press_.hold(*o_.tracker_, in.dt_s);
+    press_.hold(*tracker_, in.dt_s);
     q_cmd_ = press_.tracker_output().q_cmd_rad;
     qd_cmd_ = press_.tracker_output().qd_cmd_rad_s;
     step.command = {q_cmd_, qd_cmd_};
@@ -298,7 +292,7 @@ class FingerprintTask::Plan : public CyclePlan {
   }
 
   void record(const CycleInput& in, const CycleStep&, std::vector<double>& row) override {
-    if (o_.metrics_.cycles % in.log_every_n_cycles != 0) return;
+    if (metrics_.cycles % in.log_every_n_cycles != 0) return;
     const ProgramPhase* ph = current();
     // force_log.h's layout; phase is ProgramPhase::Kind (0 move_to .. 4 release), no RLS or QP.
     PressLogValues v;
@@ -324,26 +318,26 @@ class FingerprintTask::Plan : public CyclePlan {
   }
 
   std::optional<RunEnd> after_cycle(const CycleInput&) override { return std::nullopt; }
-  double expected_end_s() const override { return options_.duration_cap_s; }
+  double expected_end_s() const override { return duration_cap_s_; }
 
   void finish(const RunOutcome& outcome) override {
-    finish_phases(o_.metrics_.phases, o_.metrics_.t_end_s, outcome);
+    finish_phases(metrics_.phases, metrics_.t_end_s, outcome);
   }
 
  private:
   const ProgramPhase* current() const {
-    const auto& phases = o_.settings_.program.phases;
+    const auto& phases = settings_.program.phases;
     return phase_index_ < phases.size() ? &phases[phase_index_] : nullptr;
   }
 
   const std::string& sensor_name(const ProgramPhase& ph) const {
-    return o_.settings_.program.bench[static_cast<size_t>(ph.sensor)].name;
+    return settings_.program.bench[static_cast<size_t>(ph.sensor)].name;
   }
 
   void start_phase(size_t index, double t_s) {
     phase_index_ = index;
     t_phase_start_ = t_s;
-    FingerprintRunMetrics& metrics = o_.metrics_;
+    FingerprintRunMetrics& metrics = metrics_;
     if (!metrics.phases.empty()) metrics.phases.back().t_end_s = t_s;
     const ProgramPhase* ph = current();
     if (!ph) return;
@@ -351,8 +345,8 @@ class FingerprintTask::Plan : public CyclePlan {
     switch (ph->kind) {
       case ProgramPhase::Kind::joint_move:
         has_tare_ = false;
-        move_.emplace(q_cmd_, ph->q_goal_rad, o_.robot_.max_joint_speed_rad_s,
-                      o_.settings_.config.move_speed_fraction);
+        move_.emplace(q_cmd_, ph->q_goal_rad, robot_.max_joint_speed_rad_s,
+                      settings_.config.move_speed_fraction);
         break;
       case ProgramPhase::Kind::approach:
         tared_ = false;
@@ -379,12 +373,12 @@ class FingerprintTask::Plan : public CyclePlan {
     c.samples = static_cast<int>(ft_samples_.size());
     try {
       c.compensation = sensing::GravityCompensation::estimate(ft_samples_, {}, 9.81, &c.report);
-      compensating_ = o_.settings_.config.gravity_compensation;
+      compensating_ = settings_.config.gravity_compensation;
     } catch (const std::invalid_argument& e) {
       c.error = e.what();
     }
-    o_.metrics_.gravity_compensated = compensating_;
-    o_.metrics_.calibration = std::move(c);
+    metrics_.gravity_compensated = compensating_;
+    metrics_.calibration = std::move(c);
     ft_samples_.clear();
   }
 
@@ -398,12 +392,12 @@ class FingerprintTask::Plan : public CyclePlan {
     m.position_m = x_m;
     m.velocity_m_s = (x_m - x_prev_m_) / in.dt_s;
     x_prev_m_ = x_m;
-    const controllers::force::ForceCommand cmd = o_.controller_->update(m, {reference_N}, in.dt_s);
+    const controllers::force::ForceCommand cmd = controller_->update(m, {reference_N}, in.dt_s);
     press_.u_m_s = cmd.velocity_m_s;
   }
 
   void take_capture(const ProgramPhase& ph, double t) {
-    FingerprintRunMetrics& metrics = o_.metrics_;
+    FingerprintRunMetrics& metrics = metrics_;
     FingerprintCaptureRecord c;
     c.index = static_cast<int>(metrics.captures.size());
     c.press = static_cast<int>(metrics.presses.size()) - 1;
@@ -424,7 +418,7 @@ class FingerprintTask::Plan : public CyclePlan {
     }
     metrics.captures.push_back(std::move(c));
     if (!metrics.presses.empty()) metrics.presses.back().t_capture_s = t;
-    if (o_.settings_.on_capture) o_.settings_.on_capture(metrics.captures.back());
+    if (settings_.on_capture) settings_.on_capture(metrics.captures.back());
   }
 
   // Ends the run: on a sensor, after lifting the probe; elsewhere at once (arm held).
@@ -448,8 +442,14 @@ class FingerprintTask::Plan : public CyclePlan {
     press_.back_off_from(press_.measured_m(X_base_tip_));
   }
 
-  FingerprintTask& o_;
-  const RunOptions& options_;
+  kinematics::RobotSpec robot_;
+  ToolModel tool_;
+  std::unique_ptr<controllers::PoseTracker> tracker_;
+  std::unique_ptr<controllers::force::ForceController> controller_;
+  FingerprintTaskSettings settings_;
+  FingerprintTruth truth_;
+  double duration_cap_s_;
+  FingerprintRunMetrics& metrics_;
   hal::FingerprintSensor* fingerprint_ = nullptr;
   size_t phase_index_ = 0;
   double t_phase_start_ = 0.0;
@@ -476,13 +476,16 @@ class FingerprintTask::Plan : public CyclePlan {
   bool joint_space_ = false;
 };
 
-RunOutcome FingerprintTask::run(const RunOptions& options) {
-  metrics_ = {};
-  Plan plan(*this, options);
-  ControlLoop loop(rig_, robot_, tool_.X_tool0_tip, safety_);
-  RunOutcome outcome = loop.run(plan, options);
-  loop_stats_ = loop.stats();
-  return outcome;
+}  // namespace
+
+std::unique_ptr<CyclePlan> make_fingerprint_plan(
+    kinematics::RobotSpec robot, ToolModel tool, std::unique_ptr<controllers::PoseTracker> tracker,
+    std::unique_ptr<controllers::force::ForceController> controller,
+    FingerprintTaskSettings settings, FingerprintTruth truth, double duration_cap_s,
+    FingerprintRunMetrics& metrics) {
+  return std::make_unique<FingerprintPlan>(std::move(robot), std::move(tool), std::move(tracker),
+                                           std::move(controller), std::move(settings),
+                                           std::move(truth), duration_cap_s, metrics);
 }
 
 }  // namespace testbed::tasks

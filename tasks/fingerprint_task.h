@@ -111,29 +111,12 @@ struct FingerprintTaskSettings {
   std::function<void(const FingerprintCaptureRecord&)> on_capture;
 };
 
-class FingerprintTask {
- public:
-  FingerprintTask(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
-                  std::unique_ptr<controllers::PoseTracker> tracker, SafetyMonitor safety,
-                  std::unique_ptr<controllers::force::ForceController> controller,
-                  FingerprintTaskSettings settings, FingerprintTruth truth = {});
-  ~FingerprintTask();
-  RunOutcome run(const RunOptions& options);
-  const FingerprintRunMetrics& metrics() const { return metrics_; }
-  const LoopStats& loop_stats() const { return loop_stats_; }
-
- private:
-  class Plan;
-  hal::Rig& rig_;
-  kinematics::RobotSpec robot_;
-  ToolModel tool_;
-  std::unique_ptr<controllers::PoseTracker> tracker_;
-  SafetyMonitor safety_;
-  std::unique_ptr<controllers::force::ForceController> controller_;
-  FingerprintTaskSettings settings_;
-  FingerprintTruth truth_;
-  FingerprintRunMetrics metrics_;
-  LoopStats loop_stats_;
-};
+// The programs as a plan on the one control loop (run_plan); its record fills `metrics`, which
+// outlives the plan. expected_end_s: the duration cap.
+std::unique_ptr<CyclePlan> make_fingerprint_plan(
+    kinematics::RobotSpec robot, ToolModel tool, std::unique_ptr<controllers::PoseTracker> tracker,
+    std::unique_ptr<controllers::force::ForceController> controller,
+    FingerprintTaskSettings settings, FingerprintTruth truth, double duration_cap_s,
+    FingerprintRunMetrics& metrics);
 
 }  // namespace testbed::tasks

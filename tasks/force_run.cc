@@ -104,9 +104,7 @@ TaskResult run_force(TaskRun& run) {
   const scenario::SensorModelConfig& sensor =
       f.sensor == "plate" ? s.world.sensors.plate : s.world.sensors.wrist;
   TaskResult result;
-  ForceRunMetrics linear_metrics;
-  const ForceRunMetrics* metrics = &linear_metrics;
-  std::unique_ptr<ForceTask> task;
+  ForceRunMetrics m;
   if (f.plant == "linear_model") {
     // The thesis's simulation: the controller against a linear model, with the same sensor
     // chain at the control rate; no robot moves.
@@ -119,7 +117,7 @@ TaskResult run_force(TaskRun& run) {
                                     run.setup.robot.joint_names};
     const LinearPlantOutcome o =
         run_linear_plant(make_force_model(s.force_controller.plant, dt), *controller, chain,
-                         reference, settings, dt, options.log_csv, linear_metrics);
+                         reference, settings, dt, options.log_csv, m);
     result.outcome.status = o.force_limit_hit ? RunStatus::safety_stop : RunStatus::completed;
     result.outcome.message = o.message;
     result.outcome.t_end_s = o.t_end_s;
@@ -136,14 +134,15 @@ TaskResult run_force(TaskRun& run) {
       truth.loop_force_N = f.sensor == "plate" ? truth.plate_force_N : truth.wrist_force_N;
     }
     const SafetyMonitor safety(s.safety, setup.robot, -1e9, s.tool.travel_m);
-    task = std::make_unique<ForceTask>(
-        run.rig, setup.robot, setup.tool, make_pose_tracker(s, setup.robot, setup.tool), safety,
-        make_force_controller(s.force_controller, dt), reference, settings, truth);
-    result.outcome = task->run(options);
-    result.loop = task->loop_stats();
-    metrics = &task->metrics();
+    const std::unique_ptr<CyclePlan> plan =
+        make_force_plan(setup.robot, setup.tool, make_pose_tracker(s, setup.robot, setup.tool),
+                        make_force_controller(s.force_controller, dt), reference, settings, truth,
+                        options.duration_cap_s, m);
+    LoopStats loop;
+    result.outcome =
+        run_plan(run.rig, setup.robot, setup.tool.X_tool0_tip, safety, *plan, options, loop);
+    result.loop = loop;
   }
-  const ForceRunMetrics& m = *metrics;
   result.run.cycles = m.cycles;
   result.run.t_end_s = result.outcome.t_end_s;  // the run's end, as the outcome says
   result.run.phases = m.phases;

@@ -75,32 +75,32 @@ const char* to_string(ForcePhase p) {
   return "?";
 }
 
-ForceTask::ForceTask(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
-                     std::unique_ptr<controllers::PoseTracker> tracker, SafetyMonitor safety,
-                     std::unique_ptr<controllers::force::ForceController> controller,
-                     ForceReferenceProfile reference, ForceTaskSettings settings,
-                     ForceGroundTruth truth)
-    : rig_(rig),
-      robot_(std::move(robot)),
-      tool_(std::move(tool)),
-      tracker_(std::move(tracker)),
-      safety_(std::move(safety)),
-      controller_(std::move(controller)),
-      reference_(std::move(reference)),
-      settings_(std::move(settings)),
-      truth_(std::move(truth)) {}
+namespace {
 
 // The force task's phases, one cycle at a time.
-class ForceTask::Plan : public CyclePlan {
+class ForcePlan final : public CyclePlan {
  public:
-  Plan(ForceTask& owner, const RunOptions& options) : o_(owner), options_(options) {}
+  ForcePlan(kinematics::RobotSpec robot, ToolModel tool,
+            std::unique_ptr<controllers::PoseTracker> tracker,
+            std::unique_ptr<controllers::force::ForceController> controller,
+            ForceReferenceProfile reference, ForceTaskSettings settings, ForceGroundTruth truth,
+            double duration_cap_s, ForceRunMetrics& metrics)
+      : robot_(std::move(robot)),
+        tool_(std::move(tool)),
+        tracker_(std::move(tracker)),
+        controller_(std::move(controller)),
+        reference_(std::move(reference)),
+        settings_(std::move(settings)),
+        truth_(std::move(truth)),
+        duration_cap_s_(duration_cap_s),
+        metrics_(metrics) {}
 
   std::vector<std::string> log_columns() const override {
-    return force_log_columns(o_.robot_.joint_names);
+    return force_log_columns(robot_.joint_names);
   }
 
   std::optional<RunEnd> begin(hal::Rig& rig, const hal::ArmState& state, double t_s) override {
-    const ForceTaskSettings& settings = o_.settings_;
+    const ForceTaskSettings& settings = settings_;
     const hal::ForceSensor* loop_sensor = rig.force_sensor(settings.loop_sensor);
     if (!loop_sensor) {
       return RunEnd{RunStatus::hardware_fault,
@@ -110,11 +110,11 @@ class ForceTask::Plan : public CyclePlan {
     q_cmd_ = state.q_rad;
     qd_cmd_ = Eigen::VectorXd::Zero(q_cmd_.size());
     enter(ForcePhase::move_home, t_s);
-    home_move_.emplace(state.q_rad, settings.home_q_rad, o_.robot_.max_joint_speed_rad_s,
+    home_move_.emplace(state.q_rad, settings.home_q_rad, robot_.max_joint_speed_rad_s,
                        settings.home_speed_fraction);
     // The tool axis: the tip frame at the home pose; s (m) is the reference position along its
     // z axis (positive = towards the surface).
-    press_.set_axis(o_.robot_.chain.tool_pose(settings.home_q_rad, o_.tool_.X_tool0_tip));
+    press_.set_axis(robot_.chain.tool_pose(settings.home_q_rad, tool_.X_tool0_tip));
     latency_cycles_ =
         static_cast<int>(std::lround(loop_sensor->info().latency_s / rig.clock().period_s()));
     motion_history_.emplace(static_cast<size_t>(latency_cycles_) + 2);
@@ -123,26 +123,26 @@ class ForceTask::Plan : public CyclePlan {
 
   CycleStep step(const CycleInput& in) override {
     CycleStep result;
-    const scenario::ForceTaskConfig& cfg = o_.settings_.config;
-    ForceRunMetrics& metrics = o_.metrics_;
+    const scenario::ForceTaskConfig& cfg = settings_.config;
+    ForceRunMetrics& metrics = metrics_;
     const double t = in.t_s;
     const double dt = in.dt_s;
     const hal::ArmState& state = *in.arm;
-    loop_reading_ = *in.sensor(o_.settings_.loop_sensor);
+    loop_reading_ = *in.sensor(settings_.loop_sensor);
     const double force_N = loop_reading_.force_N.z() - metrics.tare_offset_N;
     force_N_ = force_N;
     // The truth is tared like the reading (the wrist sensor carries the probe's weight): the
     // true contact force, whatever the sensor's frame holds at rest.
-    const double true_raw_N = call_or_nan(o_.truth_.loop_force_N);
+    const double true_raw_N = call_or_nan(truth_.loop_force_N);
     true_N_ = true_raw_N - metrics.true_tare_offset_N;
-    X_base_tip_ = state.X_base_tool0 * o_.tool_.X_tool0_tip;
+    X_base_tip_ = state.X_base_tool0 * tool_.X_tool0_tip;
     x_meas_m_ = press_.measured_m(X_base_tip_);
     const double t_phase = t - t_phase_start_;
     motion_history_->push(x_meas_m_);
     ++metrics.cycles;
     if (phase_ >= ForcePhase::tare) {
       metrics.force_max_measured_N = std::max(metrics.force_max_measured_N, force_N);
-      if (o_.truth_.loop_force_N) {
+      if (truth_.loop_force_N) {
         metrics.force_max_true_N = std::isnan(metrics.force_max_true_N)
                                        ? true_N_
                                        : std::max(metrics.force_max_true_N, true_N_);
@@ -161,7 +161,7 @@ class ForceTask::Plan : public CyclePlan {
         qd_cmd_ = sp.qd_rad_s;
         joint_space_ = true;
       } else {
-        o_.tracker_->reset(o_.settings_.home_q_rad);
+        tracker_->reset(settings_.home_q_rad);
         enter(ForcePhase::tare, t);
       }
     }
@@ -183,7 +183,7 @@ class ForceTask::Plan : public CyclePlan {
         // The reference stays where it is (ahead of the measured tool by the servo's lag):
         // pulling it back to the measured position would make the tracker retract under the
         // new controller's feet. The controller starts from rest.
-        o_.controller_->reset();
+        controller_->reset();
         enter(ForcePhase::force_control, t);
         metrics.t_control_start_s = t;
       } else if (press_.s_ref_m > cfg.approach_max_travel_m) {
@@ -203,7 +203,7 @@ class ForceTask::Plan : public CyclePlan {
         retract_from_m_ = std::min(press_.s_ref_m, x_contact_m_);
         enter(ForcePhase::retract, t);
       } else {
-        reference_N_ = o_.reference_.at(t_control);
+        reference_N_ = reference_.at(t_control);
         controllers::force::ForceMeasurement m;
         m.force_N = force_N;
         m.has_motion = true;
@@ -214,11 +214,11 @@ class ForceTask::Plan : public CyclePlan {
         m.position_m = x_m - x_contact_m_;
         m.velocity_m_s = (x_m - x_before_m) / dt;
         const auto t0 = std::chrono::steady_clock::now();
-        const controllers::force::ForceCommand cmd = o_.controller_->update(m, {reference_N_}, dt);
+        const controllers::force::ForceCommand cmd = controller_->update(m, {reference_N_}, dt);
         const double us =
             std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
                 .count();
-        diag_ = o_.controller_->diagnostics();
+        diag_ = controller_->diagnostics();
         qp_iterations_ = diag_.qp_iterations;
         press_.u_m_s = cmd.velocity_m_s;
         record_control_update(metrics, t_control, reference_N_, force_N, true_N_, press_.u_m_s,
@@ -239,7 +239,7 @@ class ForceTask::Plan : public CyclePlan {
       const std::optional<double> floor_m =
           phase_ == ForcePhase::retract ? std::optional<double>(retract_from_m_ - cfg.retract_m)
                                         : std::nullopt;
-      if (auto end = press_.track(*o_.tracker_, dt, t, floor_m)) {
+      if (auto end = press_.track(*tracker_, dt, t, floor_m)) {
         result.end = std::move(end);
         return result;
       }
@@ -258,17 +258,17 @@ class ForceTask::Plan : public CyclePlan {
 
   bool react_to(const SafetyViolation& v, const CycleInput& in, CycleStep& step) override {
     if (v.check != "tool_force") return false;
-    const scenario::ForceTaskConfig& cfg = o_.settings_.config;
+    const scenario::ForceTaskConfig& cfg = settings_.config;
     // Force over the limit: stop pressing, retract from where the tool is now.
     force_violation_ = v;
     // From the measured tool when the reference has run ahead of it (a loop pushing into the
     // surface): backing off starts at once.
     press_.back_off_from(x_meas_m_);
-    retract_from_m_ = std::isnan(o_.metrics_.t_contact_s) ? press_.s_ref_m
-                                                          : std::min(press_.s_ref_m, x_contact_m_);
+    retract_from_m_ =
+        std::isnan(metrics_.t_contact_s) ? press_.s_ref_m : std::min(press_.s_ref_m, x_contact_m_);
     enter(ForcePhase::retract, in.t_s);
     press_.u_m_s = -cfg.retract_speed_m_s;
-    press_.hold(*o_.tracker_, in.dt_s);
+    press_.hold(*tracker_, in.dt_s);
     q_cmd_ = press_.tracker_output().q_cmd_rad;
     qd_cmd_ = press_.tracker_output().qd_cmd_rad_s;
     step.command = {q_cmd_, qd_cmd_};
@@ -276,7 +276,7 @@ class ForceTask::Plan : public CyclePlan {
   }
 
   void record(const CycleInput& in, const CycleStep&, std::vector<double>& row) override {
-    if (o_.metrics_.cycles % in.log_every_n_cycles != 0) return;
+    if (metrics_.cycles % in.log_every_n_cycles != 0) return;
     const bool controlling = phase_ == ForcePhase::force_control;
     PressLogValues v;
     v.phase = static_cast<double>(phase_);
@@ -289,8 +289,8 @@ class ForceTask::Plan : public CyclePlan {
       v.offset_estimate_N = diag_.offset_estimate_N;
     }
     v.qp_iterations = static_cast<double>(qp_iterations_);
-    v.plate_true_N = call_or_nan(o_.truth_.plate_force_N);
-    v.wrist_true_N = call_or_nan(o_.truth_.wrist_force_N);
+    v.plate_true_N = call_or_nan(truth_.plate_force_N);
+    v.wrist_true_N = call_or_nan(truth_.wrist_force_N);
     v.joint_space = joint_space_;
     press_.log_row(in, v, x_meas_m_, q_cmd_, X_base_tip_.translation(), row);
   }
@@ -302,9 +302,8 @@ class ForceTask::Plan : public CyclePlan {
     if (phase_ == ForcePhase::approach || phase_ == ForcePhase::force_control) {
       interrupted_at_s_ = in.t_s;
       press_.back_off_from(x_meas_m_);
-      retract_from_m_ = std::isnan(o_.metrics_.t_contact_s)
-                            ? press_.s_ref_m
-                            : std::min(press_.s_ref_m, x_contact_m_);
+      retract_from_m_ = std::isnan(metrics_.t_contact_s) ? press_.s_ref_m
+                                                         : std::min(press_.s_ref_m, x_contact_m_);
       enter(ForcePhase::retract, in.t_s);
       return std::nullopt;
     }
@@ -316,18 +315,18 @@ class ForceTask::Plan : public CyclePlan {
   }
 
   std::optional<RunEnd> after_cycle(const CycleInput&) override { return std::nullopt; }
-  double expected_end_s() const override { return options_.duration_cap_s; }
+  double expected_end_s() const override { return duration_cap_s_; }
 
   void finish(const RunOutcome& outcome) override {
-    finish_phases(o_.metrics_.phases, o_.metrics_.t_end_s, outcome);
+    finish_phases(metrics_.phases, metrics_.t_end_s, outcome);
   }
 
  private:
   void enter(ForcePhase p, double t_s) {
     phase_ = p;
     t_phase_start_ = t_s;
-    if (!o_.metrics_.phases.empty()) o_.metrics_.phases.back().t_end_s = t_s;
-    o_.metrics_.phases.push_back({to_string(p), t_s, t_s});
+    if (!metrics_.phases.empty()) metrics_.phases.back().t_end_s = t_s;
+    metrics_.phases.push_back({to_string(p), t_s, t_s});
   }
 
   // The retract reached retract_m above the surface: how the run ends depends on why it
@@ -349,8 +348,15 @@ class ForceTask::Plan : public CyclePlan {
     return {RunStatus::completed, "completed", {}};
   }
 
-  ForceTask& o_;
-  const RunOptions& options_;
+  kinematics::RobotSpec robot_;
+  ToolModel tool_;
+  std::unique_ptr<controllers::PoseTracker> tracker_;
+  std::unique_ptr<controllers::force::ForceController> controller_;
+  ForceReferenceProfile reference_;
+  ForceTaskSettings settings_;
+  ForceGroundTruth truth_;
+  double duration_cap_s_;
+  ForceRunMetrics& metrics_;
   std::optional<controllers::JointTrajectory> home_move_;
   std::optional<MotionHistory> motion_history_;
   ToolAxisPress press_;  // tare, contact, the reference along the tool axis, the tracker
@@ -372,15 +378,16 @@ class ForceTask::Plan : public CyclePlan {
   controllers::force::ForceControllerDiagnostics diag_;
 };
 
-ForceTask::~ForceTask() = default;
+}  // namespace
 
-RunOutcome ForceTask::run(const RunOptions& options) {
-  metrics_ = {};
-  Plan plan(*this, options);
-  ControlLoop loop(rig_, robot_, tool_.X_tool0_tip, safety_);
-  RunOutcome outcome = loop.run(plan, options);
-  loop_stats_ = loop.stats();
-  return outcome;
+std::unique_ptr<CyclePlan> make_force_plan(
+    kinematics::RobotSpec robot, ToolModel tool, std::unique_ptr<controllers::PoseTracker> tracker,
+    std::unique_ptr<controllers::force::ForceController> controller,
+    ForceReferenceProfile reference, ForceTaskSettings settings, ForceGroundTruth truth,
+    double duration_cap_s, ForceRunMetrics& metrics) {
+  return std::make_unique<ForcePlan>(
+      std::move(robot), std::move(tool), std::move(tracker), std::move(controller),
+      std::move(reference), std::move(settings), std::move(truth), duration_cap_s, metrics);
 }
 
 }  // namespace testbed::tasks

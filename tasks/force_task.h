@@ -88,34 +88,12 @@ struct ForceTaskSettings {
   std::string loop_sensor = "plate";  // rig force sensor name
 };
 
-class ForceTask {
- public:
-  ForceTask(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
-            std::unique_ptr<controllers::PoseTracker> tracker, SafetyMonitor safety,
-            std::unique_ptr<controllers::force::ForceController> controller,
-            ForceReferenceProfile reference, ForceTaskSettings settings,
-            ForceGroundTruth truth = {});
-
-  ~ForceTask();
-  RunOutcome run(const RunOptions& options);
-  const ForceRunMetrics& metrics() const { return metrics_; }
-  const LoopStats& loop_stats() const { return loop_stats_; }
-  const controllers::force::ForceController& controller() const { return *controller_; }
-
- private:
-  class Plan;
-
-  hal::Rig& rig_;
-  kinematics::RobotSpec robot_;
-  ToolModel tool_;
-  std::unique_ptr<controllers::PoseTracker> tracker_;
-  SafetyMonitor safety_;
-  std::unique_ptr<controllers::force::ForceController> controller_;
-  ForceReferenceProfile reference_;
-  ForceTaskSettings settings_;
-  ForceGroundTruth truth_;
-  ForceRunMetrics metrics_;
-  LoopStats loop_stats_;
-};
+// The force task as a plan on the one control loop (run_plan); its record fills `metrics`,
+// which outlives the plan. expected_end_s: the duration cap (the run ends on its own terms).
+std::unique_ptr<CyclePlan> make_force_plan(
+    kinematics::RobotSpec robot, ToolModel tool, std::unique_ptr<controllers::PoseTracker> tracker,
+    std::unique_ptr<controllers::force::ForceController> controller,
+    ForceReferenceProfile reference, ForceTaskSettings settings, ForceGroundTruth truth,
+    double duration_cap_s, ForceRunMetrics& metrics);
 
 }  // namespace testbed::tasks

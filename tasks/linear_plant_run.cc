@@ -82,7 +82,8 @@ LinearPlantOutcome run_linear_plant(const controllers::force::DiscreteModel& pla
   Eigen::VectorXd x = Eigen::VectorXd::Zero(plant.states());
   double position_cmd_m = 0.0;
   std::vector<double> row(columns.size(), kNaN);
-  // Whole cycles with t_k < control_s, the same count as ForceTask's force_control phase.
+  // Whole cycles with t_k < control_s, the same count as the force task's (tasks/force_task.h)
+  // force_control phase.
   for (long k = 0;; ++k) {
     const double t = static_cast<double>(k) * dt_s;
     if (t >= settings.control_s - 1e-9) return finish(t, false, "completed");

@@ -13,7 +13,7 @@
 // -max_force_N would on the rig be the tool long off the surface: the linear model has no
 // contact to lose, so it is stopped the same way.
 //
-// Outputs, as ForceTask's for the force_control phase:
+// Outputs, as the force task's (tasks/force_task.h) for the force_control phase:
 //   metrics.trace   one sample per cycle: t_s since control start, reference_N, measured_N,
 //                   true_N, velocity_m_s (u), RLS estimates from controller.diagnostics()
 //   metrics         cycles, t_end_s, one "force_control" phase, force maxima, solve times, QP

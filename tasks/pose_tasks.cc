@@ -143,18 +143,20 @@ TaskResult run_motion(TaskRun& r, bool check_contact) {
     contact = ContactCheck{s.paper.center_m[2], r.ink.contact_threshold_N(),
                            s.safety.contact_height_tolerance_m};
   }
-  TaskRunner runner(r.rig, r.setup.robot, r.setup.tool,
-                    make_pose_tracker(s, r.setup.robot, r.setup.tool), safety, &r.ink, contact);
   TaskResult result;
+  const std::unique_ptr<CyclePlan> plan = make_motion_plan_run(
+      r.setup.robot, r.setup.tool, make_pose_tracker(s, r.setup.robot, r.setup.tool), r.plan.motion,
+      &r.ink, contact, result.run);
+  LoopStats loop;
   try {
-    result.outcome = runner.run(r.plan.motion, r.options);
+    result.outcome =
+        run_plan(r.rig, r.setup.robot, r.setup.tool.X_tool0_tip, safety, *plan, r.options, loop);
   } catch (const std::exception& e) {
     // Anything unexpected (a renderer failure, a full disk) still ends with a safe stop.
     r.rig.stop();
     result.outcome = {RunStatus::hardware_fault, e.what(), r.rig.clock().time_s(), {}};
   }
-  result.run = runner.metrics();
-  result.loop = runner.loop_stats();
+  result.loop = loop;
   const InkMetrics ink = measure_ink(r.ink);
   nlohmann::json& j = result.sections;
   j["tracking"] = tracking_json(result.run);

@@ -1,6 +1,7 @@
 #pragma once
-// The tasks that run a motion plan (joint moves, tool paths, holds) on TaskRunner: hold,
-// draw_square, parallel_lines, draw_image. Their rows of the task registry.
+// The tasks that run a motion plan (joint moves, tool paths, holds) on the one control loop
+// (tasks/task_runner.h): hold, draw_square, parallel_lines, draw_image. Their rows of the task
+// registry.
 #include "tasks/task_registry.h"
 
 namespace testbed::tasks {

@@ -26,18 +26,25 @@ Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& R) {
 // touch: the arm's servo lags the reference by a few cycles.
 constexpr double kContactSearchS = 0.25;
 
-}  // namespace
-
 // The motion plan, one cycle at a time: phases run back to back (a phase of zero length takes
 // no cycle), each cycle's command from the phase executor.
-class TaskRunner::Plan : public CyclePlan {
+class MotionPlanRun final : public CyclePlan {
  public:
-  Plan(TaskRunner& owner, const MotionPlan& plan) : o_(owner), plan_(plan) {}
+  MotionPlanRun(kinematics::RobotSpec robot, ToolModel tool,
+                std::unique_ptr<controllers::PoseTracker> tracker, const MotionPlan& plan,
+                InkRecorder* ink, std::optional<ContactCheck> contact_check, RunMetrics& metrics)
+      : robot_(std::move(robot)),
+        tool_(std::move(tool)),
+        tracker_(std::move(tracker)),
+        ink_(ink),
+        contact_check_(contact_check),
+        metrics_(metrics),
+        plan_(plan) {}
 
   std::vector<std::string> log_columns() const override {
     std::vector<std::string> c{"t_s", "phase"};
     for (const char* what : {"q_{}_rad", "qd_{}_rad_s", "q_cmd_{}_rad", "qd_cmd_{}_rad_s"}) {
-      for (const auto& j : o_.robot_.joint_names) c.push_back(fmt::format(fmt::runtime(what), j));
+      for (const auto& j : robot_.joint_names) c.push_back(fmt::format(fmt::runtime(what), j));
     }
     for (const char* a : {"x", "y", "z"}) c.push_back(fmt::format("tool0_{}_m", a));
     for (const char* a : {"rx", "ry", "rz"}) c.push_back(fmt::format("tool0_{}_rad", a));
@@ -50,7 +57,7 @@ class TaskRunner::Plan : public CyclePlan {
   std::optional<RunEnd> begin(hal::Rig&, const hal::ArmState& state, double t_s) override {
     q_cmd_ = state.q_rad;
     expected_end_ = t_s + plan_.expected_duration_s;
-    executor_.emplace(o_.robot_, o_.tool_, *o_.tracker_, 0.3);
+    executor_.emplace(robot_, tool_, *tracker_, 0.3);
     return start_phases_from(0, t_s);
   }
 
@@ -67,7 +74,7 @@ class TaskRunner::Plan : public CyclePlan {
           step_.status == controllers::TrackerStatus::singular ? "singularity" : "no_ik_solution",
           in.t_s, step_.message};
       std::string message = fmt::format("safety stop ({}) at t={:.3f} s: {} controller: {}",
-                                        v.check, in.t_s, o_.tracker_->name(), step_.message);
+                                        v.check, in.t_s, tracker_->name(), step_.message);
       out.end = RunEnd{RunStatus::safety_stop, std::move(message), std::move(v)};
       return out;
     }
@@ -85,8 +92,8 @@ class TaskRunner::Plan : public CyclePlan {
     const hal::ArmState& state = *in.arm;
     const Phase& phase = plan_.phases[phase_index_];
     const double tool_force_N = in.tool_force_N();
-    RunMetrics& m = o_.metrics_;
-    const Eigen::Isometry3d X_base_tip_rest = state.X_base_tool0 * o_.tool_.X_tool0_tip;
+    RunMetrics& m = metrics_;
+    const Eigen::Isometry3d X_base_tip_rest = state.X_base_tool0 * tool_.X_tool0_tip;
     // Errors are of the measured tip (at rest) against the reference.
     const double pos_error_m =
         (X_base_tip_rest.translation() - step_.X_base_tip_ref.translation()).norm();
@@ -108,8 +115,8 @@ class TaskRunner::Plan : public CyclePlan {
       m.tool_force_mean_drawing_N += tool_force_N;
       ++m.draw_samples;
     }
-    const Eigen::Vector3d p_tip = o_.tool_.tip_position_base(state.X_base_tool0, tool_force_N);
-    if (o_.ink_) o_.ink_->add(in.t_s, p_tip, tool_force_N);
+    const Eigen::Vector3d p_tip = tool_.tip_position_base(state.X_base_tool0, tool_force_N);
+    if (ink_) ink_->add(in.t_s, p_tip, tool_force_N);
     if (m.cycles % in.log_every_n_cycles != 0) return;
     row.push_back(in.t_s);
     row.push_back(static_cast<double>(phase_index_));
@@ -138,7 +145,7 @@ class TaskRunner::Plan : public CyclePlan {
   double expected_end_s() const override { return expected_end_; }
 
   void finish(const RunOutcome& outcome) override {
-    RunMetrics& m = o_.metrics_;
+    RunMetrics& m = metrics_;
     if (!m.phases.empty()) m.phases.back().t_end_s = outcome.t_end_s;
     m.t_end_s = outcome.t_end_s;
     if (m.draw_samples > 0) {
@@ -146,7 +153,7 @@ class TaskRunner::Plan : public CyclePlan {
           std::sqrt(m.draw_tracking_error_rms_m / static_cast<double>(m.draw_samples));
       m.tool_force_mean_drawing_N /= static_cast<double>(m.draw_samples);
     }
-    if (o_.ink_) o_.ink_->flush();
+    if (ink_) ink_->flush();
   }
 
  private:
@@ -156,7 +163,7 @@ class TaskRunner::Plan : public CyclePlan {
     for (phase_index_ = index; phase_index_ < plan_.phases.size(); ++phase_index_) {
       const Phase& phase = plan_.phases[phase_index_];
       t0_ = t_s;
-      o_.metrics_.phases.push_back({phase.name, t_s, t_s});
+      metrics_.phases.push_back({phase.name, t_s, t_s});
       executor_->start(phase, q_cmd_);
       if (phase.kind == Phase::Kind::joint_move) expected_end_ += executor_->duration_s();
       p_tip_last_m_.setZero();
@@ -171,17 +178,17 @@ class TaskRunner::Plan : public CyclePlan {
     if (phase.kind == Phase::Kind::tool_path) {
       // Seed 1 reports each controller's final positional error (in cm): the tip at the end of
       // the path against the path's last waypoint.
-      o_.metrics_.path_final_position_error_m =
+      metrics_.path_final_position_error_m =
           (p_tip_last_m_ - phase.waypoints.back().X_base_tool.translation()).norm();
     }
-    o_.metrics_.phases.back().t_end_s = t_s;
+    metrics_.phases.back().t_end_s = t_s;
   }
 
   // The whole plan ran. A drawing that left no ink did not happen, whatever the motion did.
   RunEnd finished() const {
-    if (o_.contact_check_ && o_.ink_ && plans_ink() && o_.ink_->samples().empty()) {
+    if (contact_check_ && ink_ && plans_ink() && ink_->samples().empty()) {
       return {RunStatus::safety_stop, "the drawing left no ink: the pen never pressed on the paper",
-              SafetyViolation{"no_ink", o_.metrics_.t_end_s, "no ink on the paper"}};
+              SafetyViolation{"no_ink", metrics_.t_end_s, "no ink on the paper"}};
     }
     return {RunStatus::completed, "completed", {}};
   }
@@ -198,9 +205,9 @@ class TaskRunner::Plan : public CyclePlan {
   // Touching the paper: where the pen first touched after being in the air (the tip at rest,
   // from the measured flange), and whether that is where the paper should be.
   std::optional<RunEnd> check_contact(const CycleInput& in) {
-    if (!o_.contact_check_) return std::nullopt;
-    const ContactCheck& c = *o_.contact_check_;
-    const double z_tip_m = (in.arm->X_base_tool0 * o_.tool_.X_tool0_tip).translation().z();
+    if (!contact_check_) return std::nullopt;
+    const ContactCheck& c = *contact_check_;
+    const double z_tip_m = (in.arm->X_base_tool0 * tool_.X_tool0_tip).translation().z();
     lowest_tip_z_m_ = std::min(lowest_tip_z_m_, z_tip_m);
     const bool touching = in.tool_force_N() > c.contact_threshold_N;
     if (touching && !touching_) {
@@ -220,8 +227,8 @@ class TaskRunner::Plan : public CyclePlan {
 
   // At each pen-down the pen must be on the paper within the search time.
   std::optional<RunEnd> check_pen_down(const CycleInput& in) {
-    if (!o_.contact_check_) return std::nullopt;
-    const ContactCheck& c = *o_.contact_check_;
+    if (!contact_check_) return std::nullopt;
+    const ContactCheck& c = *contact_check_;
     if (step_.pen_down && !pen_down_) {
       pen_down_since_s_ = in.t_s;
       pen_down_confirmed_ = false;
@@ -230,9 +237,9 @@ class TaskRunner::Plan : public CyclePlan {
     if (!pen_down_ || pen_down_confirmed_) return std::nullopt;
     if (touching_) {
       pen_down_confirmed_ = true;
-      ++o_.metrics_.pen_downs_checked;
-      o_.metrics_.contact_height_error_max_m = std::max(
-          o_.metrics_.contact_height_error_max_m, std::abs(touch_z_m_ - c.paper_height_base_m));
+      ++metrics_.pen_downs_checked;
+      metrics_.contact_height_error_max_m = std::max(metrics_.contact_height_error_max_m,
+                                                     std::abs(touch_z_m_ - c.paper_height_base_m));
       return std::nullopt;
     }
     if (in.t_s - pen_down_since_s_ >= kContactSearchS - 1e-9) {
@@ -252,7 +259,12 @@ class TaskRunner::Plan : public CyclePlan {
     return {RunStatus::safety_stop, std::move(full), SafetyViolation{"contact", t_s, message}};
   }
 
-  TaskRunner& o_;
+  kinematics::RobotSpec robot_;
+  ToolModel tool_;
+  std::unique_ptr<controllers::PoseTracker> tracker_;
+  InkRecorder* ink_;
+  std::optional<ContactCheck> contact_check_;
+  RunMetrics& metrics_;
   const MotionPlan& plan_;
   std::optional<PhaseExecutor> executor_;
   size_t phase_index_ = 0;
@@ -269,26 +281,15 @@ class TaskRunner::Plan : public CyclePlan {
   double pen_down_since_s_ = 0.0;
 };
 
-TaskRunner::TaskRunner(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
-                       std::unique_ptr<controllers::PoseTracker> tracker, SafetyMonitor safety,
-                       InkRecorder* ink, std::optional<ContactCheck> contact_check)
-    : rig_(rig),
-      robot_(std::move(robot)),
-      tool_(std::move(tool)),
-      tracker_(std::move(tracker)),
-      safety_(std::move(safety)),
-      ink_(ink),
-      contact_check_(contact_check) {}
+}  // namespace
 
-TaskRunner::~TaskRunner() = default;
-
-RunOutcome TaskRunner::run(const MotionPlan& plan, const RunOptions& options) {
-  metrics_ = {};
-  Plan cycles(*this, plan);
-  ControlLoop loop(rig_, robot_, tool_.X_tool0_tip, safety_);
-  RunOutcome outcome = loop.run(cycles, options);
-  loop_stats_ = loop.stats();
-  return outcome;
+std::unique_ptr<CyclePlan> make_motion_plan_run(kinematics::RobotSpec robot, ToolModel tool,
+                                                std::unique_ptr<controllers::PoseTracker> tracker,
+                                                const MotionPlan& plan, InkRecorder* ink,
+                                                std::optional<ContactCheck> contact_check,
+                                                RunMetrics& metrics) {
+  return std::make_unique<MotionPlanRun>(std::move(robot), std::move(tool), std::move(tracker),
+                                         plan, ink, contact_check, metrics);
 }
 
 }  // namespace testbed::tasks

@@ -48,29 +48,12 @@ struct ContactCheck {
   double height_tolerance_m = 0.003;
 };
 
-class TaskRunner {
- public:
-  TaskRunner(hal::Rig& rig, kinematics::RobotSpec robot, ToolModel tool,
-             std::unique_ptr<controllers::PoseTracker> tracker, SafetyMonitor safety,
-             InkRecorder* ink, std::optional<ContactCheck> contact_check = std::nullopt);
-  ~TaskRunner();
-
-  RunOutcome run(const MotionPlan& plan, const RunOptions& options);
-  const RunMetrics& metrics() const { return metrics_; }
-  const LoopStats& loop_stats() const { return loop_stats_; }
-
- private:
-  class Plan;
-
-  hal::Rig& rig_;
-  kinematics::RobotSpec robot_;
-  ToolModel tool_;
-  std::unique_ptr<controllers::PoseTracker> tracker_;
-  SafetyMonitor safety_;
-  InkRecorder* ink_;
-  std::optional<ContactCheck> contact_check_;
-  RunMetrics metrics_;
-  LoopStats loop_stats_;
-};
+// The motion plan as a plan on the one control loop (run_plan); `plan` and `ink` (may be null)
+// outlive it, and its record fills `metrics`.
+std::unique_ptr<CyclePlan> make_motion_plan_run(kinematics::RobotSpec robot, ToolModel tool,
+                                                std::unique_ptr<controllers::PoseTracker> tracker,
+                                                const MotionPlan& plan, InkRecorder* ink,
+                                                std::optional<ContactCheck> contact_check,
+                                                RunMetrics& metrics);
 
 }  // namespace testbed::tasks

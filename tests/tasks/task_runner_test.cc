@@ -27,20 +27,25 @@ struct Fixture {
     mock.arm->set_tool_pose_source(
         [chain = robot.chain](const Eigen::VectorXd& q) { return chain.flange_pose(q); });
   }
-  TaskRunner runner() {
-    return TaskRunner(*mock.rig, robot, tool, make_pose_tracker(s, robot, tool),
-                      SafetyMonitor(s.safety, robot, s.paper.center_m[2], s.tool.travel_m),
-                      nullptr);
+  // The motion plan on the one control loop (run_plan), its record in `metrics`.
+  RunOutcome run(const MotionPlan& plan, const RunOptions& options) {
+    metrics = {};
+    const std::unique_ptr<CyclePlan> cycles = make_motion_plan_run(
+        robot, tool, make_pose_tracker(s, robot, tool), plan, nullptr, std::nullopt, metrics);
+    LoopStats stats;
+    return run_plan(*mock.rig, robot, tool.X_tool0_tip,
+                    SafetyMonitor(s.safety, robot, s.paper.center_m[2], s.tool.travel_m), *cycles,
+                    options, stats);
   }
+  RunMetrics metrics;
 };
 
 TEST(TaskRunner, DrawsTheSquareOnAPerfectServoWithoutTrackingError) {
   Fixture f;
   const MotionPlan plan = plan_draw_square(f.s, f.robot, f.tool, home());
-  TaskRunner runner = f.runner();
-  const RunOutcome out = runner.run(plan, {});
+  const RunOutcome out = f.run(plan, {});
   ASSERT_EQ(out.status, RunStatus::completed) << out.message;
-  const RunMetrics& m = runner.metrics();
+  const RunMetrics& m = f.metrics;
   EXPECT_GT(m.draw_samples, 1000);
   // Measured tip (the previous command) against the reference for now: only the integration
   // error of the differential IK remains.
@@ -56,8 +61,7 @@ TEST(TaskRunner, DrawsTheSquareOnAPerfectServoWithoutTrackingError) {
 TEST(TaskRunner, ForceOverTheLimitIsASafetyStop) {
   Fixture f;
   f.mock.tool_force->set_force({0, 0, 25.0});
-  TaskRunner runner = f.runner();
-  const RunOutcome out = runner.run(plan_draw_square(f.s, f.robot, f.tool, home()), {});
+  const RunOutcome out = f.run(plan_draw_square(f.s, f.robot, f.tool, home()), {});
   EXPECT_EQ(out.status, RunStatus::safety_stop);
   ASSERT_TRUE(out.violation);
   EXPECT_EQ(out.violation->check, "tool_force");
@@ -74,14 +78,13 @@ TEST(TaskRunner, StopRequestInterruptsAndTheLogKeepsEveryCycle) {
   options.progress = [&stop](double t, double) {
     if (t > 0.5) stop.store(true);
   };
-  TaskRunner runner = f.runner();
-  const RunOutcome out = runner.run(plan_draw_square(f.s, f.robot, f.tool, home()), options);
+  const RunOutcome out = f.run(plan_draw_square(f.s, f.robot, f.tool, home()), options);
   EXPECT_EQ(out.status, RunStatus::interrupted);
   EXPECT_NEAR(out.t_end_s, 0.512, 0.009);  // the cycle after 0.5 s, plus the stop's hold tick
   std::ifstream log(options.log_csv);
   int lines = 0;
   for (std::string line; std::getline(log, line);) ++lines;
-  EXPECT_EQ(lines, runner.metrics().cycles + 1);  // header + one row per cycle
+  EXPECT_EQ(lines, f.metrics.cycles + 1);  // header + one row per cycle
   EXPECT_EQ(f.mock.arm->state(), hal::LifecycleState::inactive);
   std::filesystem::remove(options.log_csv);
 }
@@ -90,8 +93,7 @@ TEST(TaskRunner, DurationCapStopsARunThatTakesTooLong) {
   Fixture f;
   RunOptions options;
   options.duration_cap_s = 1.0;
-  TaskRunner runner = f.runner();
-  const RunOutcome out = runner.run(plan_draw_square(f.s, f.robot, f.tool, home()), options);
+  const RunOutcome out = f.run(plan_draw_square(f.s, f.robot, f.tool, home()), options);
   EXPECT_EQ(out.status, RunStatus::safety_stop);
   EXPECT_NE(out.message.find("duration_s (1 s) reached"), std::string::npos) << out.message;
 }
