@@ -8,10 +8,35 @@
 #include <string>
 #include <vector>
 
+#include "controllers/force/force_controller_config.h"
+#include "controllers/pose_tracker_config.h"
+#include "render/render_config.h"
 #include "scenario/checks.h"
 #include "scenario/fingerprint_program.h"
+#include "sim/world_config.h"
+#include "tasks/drawing_task_config.h"
+#include "tasks/force_task_config.h"
 
 namespace testbed::scenario {
+
+// The sections that live beside the code that uses them, by their schema names.
+using controllers::ControllerConfig;
+using controllers::force::ForceControllerConfig;
+using controllers::force::ForceModelConfig;
+using controllers::force::ImpedanceConfig;
+using controllers::force::LqgConfig;
+using controllers::force::MpcConfig;
+using controllers::force::PidConfig;
+using render::RenderConfig;
+using sim::SensorModelConfig;
+using sim::SensorsConfig;
+using sim::WorldConfig;
+using sim::WorldSpringConfig;
+using tasks::ForceReferenceConfig;
+using tasks::ForceTaskConfig;
+using tasks::ImageConfig;
+using tasks::LinesConfig;
+using tasks::SquareConfig;
 
 struct PhysicsConfig {
   double timestep_s = 0.0;  // 0: the model's own <option timestep>
@@ -239,70 +264,6 @@ struct ToolConfig {
   }
 };
 
-// One force sensor's measurement chain (sensing/sensor_model.h), simulated by the sim backend on
-// top of the true force: bias, white noise, the Arduino's ADC, moving average, transport delay.
-struct SensorModelConfig {
-  double sample_rate_hz = 0.0;  // 0: once per control cycle; at most the physics rate
-  double gain = 1.0;  // true sensitivity / the one its calibration assumes (a miscalibration)
-  double bias_N = 0.0;
-  double noise_variance_N2 = 0.0;  // the thesis simulates 0.01 N^2
-  bool arduino_adc = false;        // the 10-bit ADC and calibration of thesis 3.5.2
-  int moving_average_window = 1;   // sensor samples; 1 = no filter
-  int delay_samples = 0;           // sensor samples of transport delay
-  template <class V>
-  void visit(V& v) {
-    v.field("sample_rate_hz", sample_rate_hz, checks::in_range(0.0, 1e6));
-    v.field("gain", gain, checks::in_range(0.1, 10.0));
-    v.field("bias_N", bias_N, checks::in_range(-1e3, 1e3));
-    v.field("noise_variance_N2", noise_variance_N2, checks::in_range(0.0, 100.0));
-    v.field("arduino_adc", arduino_adc);
-    v.field("moving_average_window", moving_average_window, checks::at_least(1));
-    v.field("delay_samples", delay_samples, checks::at_least(0));
-  }
-};
-
-// The force sensors of the IRB120 cell: the load cell under the sensor plate and a 3-axis
-// sensor between the flange and the probe (force in the tool frame).
-struct SensorsConfig {
-  SensorModelConfig plate;
-  SensorModelConfig wrist;
-  template <class V>
-  void visit(V& v) {
-    v.field("plate", plate);
-    v.field("wrist", wrist);
-  }
-};
-
-// A compliant joint of the simulated world; 0 keeps the model's value.
-struct WorldSpringConfig {
-  double stiffness_N_m = 0.0;
-  double damping_N_s_m = 0.0;
-  template <class V>
-  void visit(V& v) {
-    v.field("stiffness_N_m", stiffness_N_m, checks::in_range(0.0, 1e7));
-    v.field("damping_N_s_m", damping_N_s_m, checks::in_range(0.0, 1e4));
-  }
-};
-
-// What the simulated world is (sim only: an error with a real backend, whose world is real).
-// The physics uses these; the robot side is told tool: and never sees them.
-struct WorldConfig {
-  // The tool's spring in the model: the pen's (UR5 cell, model: 500 N/m, 1 N preload kept) or
-  // the rubber probe's (IRB120 cell, model: 2000 N/m, 5 N s/m).
-  WorldSpringConfig tool;
-  // IRB120 cell: the load cell's spring (model: 20000 N/m); changing it keeps the load cell
-  // tared (its spring still carries the plate's weight).
-  WorldSpringConfig plate;
-  // The force sensors' measurement chains, simulated on top of the true force.
-  SensorsConfig sensors;
-  template <class V>
-  void visit(V& v) {
-    v.field("tool", tool);
-    v.field("plate", plate);
-    v.field("sensors", sensors);
-  }
-};
-
 // The sheet being drawn on, in the robot base frame.
 struct PaperConfig {
   // Defaults: the A4 sheet of models/ur5_draw.xml, 0.45 m in front of the base, long side
@@ -315,156 +276,6 @@ struct PaperConfig {
     v.field("center_m", center_m, checks::size_is(3));
     v.field("size_m", size_m, checks::all_positive(2));
     v.field("yaw_rad", yaw_rad, checks::in_range(-7.0, 7.0));
-  }
-};
-
-struct SquareConfig {
-  std::vector<double> center_on_paper_m = {0.0, 0.0};  // paper frame, from the paper centre
-  double side_m = 0.05;
-  double draw_speed_m_s = 0.02;
-  double travel_speed_m_s = 0.05;
-  double lift_m = 0.01;          // pen-up height above the paper
-  double compression_m = 0.002;  // pen compression while drawing
-  template <class V>
-  void visit(V& v) {
-    v.field("center_on_paper_m", center_on_paper_m, checks::size_is(2));
-    v.field("side_m", side_m, checks::in_range(0.001, 0.2));
-    v.field("draw_speed_m_s", draw_speed_m_s, checks::in_range(1e-4, 0.5));
-    v.field("travel_speed_m_s", travel_speed_m_s, checks::in_range(1e-4, 0.5));
-    v.field("lift_m", lift_m, checks::in_range(0.001, 0.2));
-    v.field("compression_m", compression_m, checks::non_negative());
-  }
-};
-
-// Seed 1's task: two parallel lines from a taught start point and end point.
-struct LinesConfig {
-  // Taught points on the paper (paper frame, m): line 1 starts at the start point, line 2 ends
-  // at the end point.
-  std::vector<double> start_on_paper_m = {-0.06, -0.04};
-  std::vector<double> end_on_paper_m = {0.06, 0.04};
-  // Or as a teach pendant records them: joint configurations whose pen tip (projected onto the
-  // paper) is the point. When given they replace the points above.
-  std::vector<double> start_q_rad;
-  std::vector<double> end_q_rad;
-  // On hardware: freedrive teach mode, the user moves the arm and presses Enter (twice).
-  bool teach_in_freedrive = false;
-  double length_m = 0.05;
-  double spacing_m = 0.10;
-  double draw_speed_m_s = 0.02;
-  double travel_speed_m_s = 0.05;
-  double lift_m = 0.02;          // lift-off points this far above the line ends
-  double compression_m = 0.002;  // pen compression while drawing
-  template <class V>
-  void visit(V& v) {
-    v.field("start_on_paper_m", start_on_paper_m, checks::size_is(2));
-    v.field("end_on_paper_m", end_on_paper_m, checks::size_is(2));
-    v.field("start_q_rad", start_q_rad);
-    v.field("end_q_rad", end_q_rad);
-    v.field("teach_in_freedrive", teach_in_freedrive);
-    v.field("length_m", length_m, checks::in_range(0.001, 0.3));
-    v.field("spacing_m", spacing_m, checks::in_range(0.001, 0.3));
-    v.field("draw_speed_m_s", draw_speed_m_s, checks::in_range(1e-4, 0.5));
-    v.field("travel_speed_m_s", travel_speed_m_s, checks::in_range(1e-4, 0.5));
-    v.field("lift_m", lift_m, checks::in_range(0.001, 0.2));
-    v.field("compression_m", compression_m, checks::non_negative());
-  }
-};
-
-// Seed 1's extra task (section 6): draw a black-and-white image. Lengths are on the paper.
-struct ImageConfig {
-  std::string path;       // PNG, JPEG or BMP; absolute, or relative to the scenario file
-  double width_m = 0.15;  // the image's width on the paper; its height follows the aspect
-  std::vector<double> center_on_paper_m = {0.0, 0.0};  // paper frame, from the sheet's centre
-  int threshold = -1;               // grey level below which a pixel is ink; -1: Otsu's threshold
-  bool invert = false;              // light lines on a dark ground
-  double min_speck_area_mm2 = 0.5;  // ink blobs smaller than this are dirt, not lines
-  double max_megapixels = 40.0;     // a larger image (by its header) is refused before decoding
-  std::string thinning = "zhang_suen";  // zhang_suen | guo_hall
-  double spur_length_mm = 2.0;          // skeleton branches shorter than this into a free end go
-  double simplify_tolerance_mm = 0.05;  // Douglas-Peucker on the strokes
-  double join_cutoff_mm = 1.5;          // closer strokes may be joined pen-down, if the join is ink
-  double max_join_turn_deg = 45.0;      // a line goes on through a junction when it turns less
-  double corner_angle_deg = 20.0;       // the pen stops at corners sharper than this
-  double tour_time_limit_s = 5.0;       // safety net for the tour search (it converges first)
-  double draw_speed_m_s = 0.03;
-  double travel_speed_m_s = 0.10;
-  double max_acceleration_m_s2 = 1.0;  // of the tool, within the UR5's
-  double lift_m = 0.005;               // pen-up height above the paper
-  double compression_m = 0.002;        // pen compression while drawing
-  template <class V>
-  void visit(V& v) {
-    v.field("path", path);
-    v.field("width_m", width_m, checks::in_range(0.005, 0.5));
-    v.field("center_on_paper_m", center_on_paper_m, checks::size_is(2));
-    v.field("threshold", threshold, checks::int_in_range(-1, 255));
-    v.field("invert", invert);
-    v.field("min_speck_area_mm2", min_speck_area_mm2, checks::non_negative());
-    v.field("max_megapixels", max_megapixels, checks::in_range(0.01, 400.0));
-    v.field("thinning", thinning, checks::one_of({"zhang_suen", "guo_hall"}));
-    v.field("spur_length_mm", spur_length_mm, checks::non_negative());
-    v.field("simplify_tolerance_mm", simplify_tolerance_mm, checks::in_range(0.0, 5.0));
-    v.field("join_cutoff_mm", join_cutoff_mm, checks::non_negative());
-    v.field("max_join_turn_deg", max_join_turn_deg, checks::in_range(0.0, 90.0));
-    v.field("corner_angle_deg", corner_angle_deg, checks::in_range(0.0, 180.0));
-    v.field("tour_time_limit_s", tour_time_limit_s, checks::in_range(0.0, 600.0));
-    v.field("draw_speed_m_s", draw_speed_m_s, checks::in_range(1e-4, 0.5));
-    v.field("travel_speed_m_s", travel_speed_m_s, checks::in_range(1e-4, 0.5));
-    v.field("max_acceleration_m_s2", max_acceleration_m_s2, checks::in_range(0.01, 15.0));
-    v.field("lift_m", lift_m, checks::in_range(0.001, 0.2));
-    v.field("compression_m", compression_m, checks::non_negative());
-  }
-};
-
-// The force reference of a force-control experiment, from the start of force control.
-struct ForceReferenceConfig {
-  // step: low_N, then high_N from step_time_s on. square: low_N, then high_N and low_N for
-  // period_s / 2 each. random_steps: the thesis's identification signal, toggling between the
-  // two levels with holds uniform in [min_hold_s, max_hold_s] (seeded by the scenario seed).
-  std::string type = "step";  // step | square | random_steps
-  double low_N = 0.0;
-  double high_N = 5.0;
-  double step_time_s = 0.0;
-  double period_s = 10.0;  // square: 0.1 Hz (thesis figure 3.3)
-  double min_hold_s = 0.1;
-  double max_hold_s = 1.0;
-  template <class V>
-  void visit(V& v) {
-    v.field("type", type, checks::one_of({"step", "square", "random_steps"}));
-    v.field("low_N", low_N, checks::in_range(0.0, 1e3));
-    v.field("high_N", high_N, checks::in_range(0.0, 1e3));
-    v.field("step_time_s", step_time_s, checks::non_negative());
-    v.field("period_s", period_s, checks::in_range(1e-3, 1e5));
-    v.field("min_hold_s", min_hold_s, checks::in_range(1e-3, 1e5));
-    v.field("max_hold_s", max_hold_s, checks::in_range(1e-3, 1e5));
-  }
-};
-
-// Seed 2's task: approach the surface along the tool axis, then press with a commanded force.
-struct ForceTaskConfig {
-  std::string sensor = "plate";  // plate | wrist: the sensor that closes the loop
-  // The plant: the MuJoCo cell through the HAL, or the linear model force_controller.plant
-  // (as the thesis simulated).
-  std::string plant = "cell";        // cell | linear_model
-  double tare_s = 0.2;               // offset removal: mean reading, still, before the approach
-  double approach_speed_m_s = 0.01;  // "searching for the surface" along the tool axis
-  double approach_max_travel_m = 0.05;
-  double contact_threshold_N = 0.5;  // contact when the tared force passes this
-  double control_s = 3.0;            // force control, from contact
-  double retract_m = 0.02;           // then back along the tool axis
-  double retract_speed_m_s = 0.02;
-  ForceReferenceConfig reference;
-  template <class V>
-  void visit(V& v) {
-    v.field("sensor", sensor, checks::one_of({"plate", "wrist"}));
-    v.field("plant", plant, checks::one_of({"cell", "linear_model"}));
-    v.field("tare_s", tare_s, checks::in_range(0.0, 60.0));
-    v.field("approach_speed_m_s", approach_speed_m_s, checks::in_range(1e-4, 0.1));
-    v.field("approach_max_travel_m", approach_max_travel_m, checks::in_range(1e-4, 0.5));
-    v.field("contact_threshold_N", contact_threshold_N, checks::in_range(1e-3, 100.0));
-    v.field("control_s", control_s, checks::in_range(0.0, 86400.0));
-    v.field("retract_m", retract_m, checks::in_range(0.0, 0.5));
-    v.field("retract_speed_m_s", retract_speed_m_s, checks::in_range(1e-4, 0.5));
-    v.field("reference", reference);
   }
 };
 
@@ -495,160 +306,6 @@ struct TaskConfig {
   }
 };
 
-// The tool-pose controller (seed 1, section 4) and its gains.
-struct ControllerConfig {
-  std::string type =
-      "differential_ik";            // differential_ik | ik | resolved_rate | jacobian_transpose
-  double position_gain_1_s = 20.0;  // differential_ik, resolved_rate: K on the position error
-  double rotation_gain_1_s = 20.0;  // differential_ik, resolved_rate: K on the rotation error
-  double damping_m = 1e-3;          // differential_ik: damped least squares
-  // jacobian_transpose: K_p in qd = K J^T xi, rad / (s m^2) on the position error (the rotation
-  // error uses rotation_gain_1_s); and whether to add the path velocity feed-forward (the seed's
-  // controller has none).
-  double jacobian_transpose_gain = 100.0;
-  bool jacobian_transpose_feed_forward = false;
-  template <class V>
-  void visit(V& v) {
-    v.field("type", type,
-            checks::one_of({"differential_ik", "ik", "resolved_rate", "jacobian_transpose"}));
-    v.field("position_gain_1_s", position_gain_1_s, checks::in_range(0.0, 1000.0));
-    v.field("rotation_gain_1_s", rotation_gain_1_s, checks::in_range(0.0, 1000.0));
-    v.field("damping_m", damping_m, checks::in_range(0.0, 1.0));
-    v.field("jacobian_transpose_gain", jacobian_transpose_gain, checks::in_range(0.0, 1e5));
-    v.field("jacobian_transpose_feed_forward", jacobian_transpose_feed_forward);
-  }
-};
-
-// Force controllers (seed 2, chapter 3): gains in SI units of the loop force (N) -> velocity
-// along the tool axis (m/s).
-struct PidConfig {
-  // custom: the gains below. thesis_simulation: P 1, I 0.1, D 0.05, N 106; thesis_real_robot:
-  // P 0.4, I 0.15, D 1, N 1 (thesis 3.1.3, in the units of its identified model).
-  std::string preset = "custom";
-  double p = 0.004;                      // (m/s)/N
-  double i = 0.0;                        // (m/s)/(N s)
-  double d = 0.0;                        // m/N
-  double n_rad_s = 0.0;                  // derivative filter pole; 0: no D term
-  std::string anti_windup = "clamping";  // none | clamping | back_calculation
-  std::string filter = "forward_euler";  // forward_euler | backward_euler
-  template <class V>
-  void visit(V& v) {
-    v.field("preset", preset, checks::one_of({"custom", "thesis_simulation", "thesis_real_robot"}));
-    v.field("p", p, checks::in_range(0.0, 1e3));
-    v.field("i", i, checks::in_range(0.0, 1e3));
-    v.field("d", d, checks::in_range(0.0, 1e3));
-    v.field("n_rad_s", n_rad_s, checks::in_range(0.0, 1e7));
-    v.field("anti_windup", anti_windup, checks::one_of({"none", "clamping", "back_calculation"}));
-    v.field("filter", filter, checks::one_of({"forward_euler", "backward_euler"}));
-  }
-};
-
-struct ImpedanceConfig {
-  double omega_rad_s = 10.0;  // closed-loop poles at -omega (zeta 1); thesis: 5
-  double zeta = 1.0;
-  double forgetting_factor = 0.999;
-  double initial_stiffness_N_m = 5000.0;  // RLS start (an overestimate only slows the start)
-  double initial_damping_N_s_m = 10.0;
-  double min_contact_force_N = 0.2;  // RLS runs above this force
-  template <class V>
-  void visit(V& v) {
-    v.field("omega_rad_s", omega_rad_s, checks::in_range(1e-3, 1e4));
-    v.field("zeta", zeta, checks::in_range(0.1, 10.0));
-    v.field("forgetting_factor", forgetting_factor, checks::in_range(0.5, 1.0));
-    v.field("initial_stiffness_N_m", initial_stiffness_N_m, checks::in_range(1.0, 1e7));
-    v.field("initial_damping_N_s_m", initial_damping_N_s_m, checks::in_range(0.0, 1e5));
-    v.field("min_contact_force_N", min_contact_force_N, checks::non_negative());
-  }
-};
-
-// A linear model of the loop, velocity reference (m/s) -> force (N): what LQG and MPC are
-// designed on (each its own: they need different servo lags and delays to do their best), and
-// the plant of `task.force.plant: linear_model`.
-struct ForceModelConfig {
-  // contact_servo: first-order velocity servo on a spring-damper contact, with input delay.
-  // arx: A(q) y = B(q) u, a = [a1..an], b = [b1..bm] (b0 = 0), at the control rate.
-  std::string type = "contact_servo";  // contact_servo | arx
-  double stiffness_N_m = 1818.0;       // probe 2000 in series with plate 20000
-  double damping_N_s_m = 4.5;
-  double servo_time_constant_s = 0.0;
-  int delay_samples = 1;
-  std::vector<double> a;
-  std::vector<double> b;
-  template <class V>
-  void visit(V& v) {
-    v.field("type", type, checks::one_of({"contact_servo", "arx"}));
-    v.field("stiffness_N_m", stiffness_N_m, checks::in_range(1e-3, 1e8));
-    v.field("damping_N_s_m", damping_N_s_m, checks::in_range(0.0, 1e6));
-    v.field("servo_time_constant_s", servo_time_constant_s, checks::in_range(0.0, 10.0));
-    v.field("delay_samples", delay_samples, checks::at_least(0));
-    v.field("a", a);
-    v.field("b", b);
-  }
-};
-
-struct LqgConfig {
-  ForceModelConfig model;         // the design model
-  double output_weight = 1.0;     // 1/N^2
-  double integral_weight = 10.0;  // 1/(N s)^2
-  double input_weight = 1e4;      // (s/m)^2
-  double process_noise = 1e-6;    // (m/s)^2 through B
-  double measurement_noise_N2 = 0.01;
-  template <class V>
-  void visit(V& v) {
-    v.field("model", model);
-    v.field("output_weight", output_weight, checks::in_range(0.0, 1e9));
-    v.field("integral_weight", integral_weight, checks::in_range(0.0, 1e9));
-    v.field("input_weight", input_weight, checks::in_range(1e-12, 1e12));
-    v.field("process_noise", process_noise, checks::in_range(0.0, 1e3));
-    v.field("measurement_noise_N2", measurement_noise_N2, checks::in_range(1e-12, 1e3));
-  }
-};
-
-struct MpcConfig {
-  ForceModelConfig model;       // the prediction model
-  int prediction_horizon = 20;  // thesis: 20
-  int control_horizon = 10;     // thesis: 10
-  double output_weight = 1.0;
-  double input_weight = 1.0;
-  double input_rate_weight = 1e4;
-  double max_acceleration_m_s2 = 1.0;
-  double measurement_noise_N2 = 0.01;
-  template <class V>
-  void visit(V& v) {
-    v.field("model", model);
-    v.field("prediction_horizon", prediction_horizon, checks::at_least(1));
-    v.field("control_horizon", control_horizon, checks::at_least(1));
-    v.field("output_weight", output_weight, checks::in_range(0.0, 1e9));
-    v.field("input_weight", input_weight, checks::in_range(0.0, 1e12));
-    v.field("input_rate_weight", input_rate_weight, checks::in_range(0.0, 1e12));
-    v.field("max_acceleration_m_s2", max_acceleration_m_s2, checks::in_range(1e-6, 1e3));
-    v.field("measurement_noise_N2", measurement_noise_N2, checks::in_range(1e-12, 1e3));
-  }
-};
-
-struct ForceControllerConfig {
-  std::string type = "pid";        // pid | impedance_rls | lqg | mpc
-  double max_velocity_m_s = 0.05;  // output limit along the tool axis (both directions)
-  PidConfig pid;
-  ImpedanceConfig impedance;
-  LqgConfig lqg;
-  MpcConfig mpc;
-
-  ForceModelConfig plant;  // plant of task.force.plant: linear_model
-  template <class V>
-  void visit(V& v) {
-    v.field("type", type, checks::one_of({"pid", "impedance_rls", "lqg", "mpc"}));
-    // Up to 100: a linear_model plant's input is in its identification's units (the thesis's
-    // model is not in m/s); on the cell the joint speed limits bound the motion anyway.
-    v.field("max_velocity_m_s", max_velocity_m_s, checks::in_range(1e-5, 100.0));
-    v.field("pid", pid);
-    v.field("impedance", impedance);
-    v.field("lqg", lqg);
-    v.field("mpc", mpc);
-    v.field("plant", plant);
-  }
-};
-
 struct SafetyConfig {
   double max_tool_force_N = 20.0;        // contact force limit
   double max_tracking_error_m = 0.01;    // commanded vs measured tool position
@@ -671,36 +328,6 @@ struct SafetyConfig {
     v.field("contact_height_tolerance_m", contact_height_tolerance_m, checks::in_range(1e-5, 0.1));
     v.field("joint_window_min_rad", joint_window_min_rad);
     v.field("joint_window_max_rad", joint_window_max_rad);
-  }
-};
-
-struct RenderConfig {
-  bool enabled = true;
-  double fps = 30.0;
-  int width_px = 640;
-  int height_px = 480;
-  std::vector<std::string> cameras = {"overview", "tool_closeup"};
-  bool png_frames = true;
-  double png_fps = 5.0;  // PNG stills for reports; the MP4 has every frame
-  // Speed against looks (the defaults are the models' look): llvmpipe draws the shadow map at
-  // shadow_size_px squared per light every frame, and msaa_samples multiplies the pixels.
-  bool shadows = true;
-  bool reflections = true;
-  int shadow_size_px = 0;  // 0: the model's <quality shadowsize> (4096 in both cells)
-  int msaa_samples = 4;    // MuJoCo's default offscreen multisampling
-  template <class V>
-  void visit(V& v) {
-    v.field("enabled", enabled);
-    v.field("fps", fps, checks::in_range(1.0, 240.0));
-    v.field("width_px", width_px, checks::at_least(16));
-    v.field("height_px", height_px, checks::at_least(16));
-    v.field("cameras", cameras);
-    v.field("png_frames", png_frames);
-    v.field("png_fps", png_fps, checks::in_range(0.01, 240.0));
-    v.field("shadows", shadows);
-    v.field("reflections", reflections);
-    v.field("shadow_size_px", shadow_size_px, checks::int_in_range(0, 16384));
-    v.field("msaa_samples", msaa_samples, checks::int_in_range(0, 16));
   }
 };
 

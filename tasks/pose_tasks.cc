@@ -164,9 +164,6 @@ TaskResult run_motion(TaskRun& r, bool check_contact) {
   j["tracking"]["contact_height_error_max_mm"] = result.run.contact_height_error_max_m * 1e3;
   j["force"] = force_json(result.run);
   j["ink"] = ink_json(ink);
-  if (s.task.type == "draw_square" && ink.samples > 0) {
-    j["square"] = square_json(s.task.square.side_m, ink);
-  }
   if (r.plan.motion.lines) {
     try {
       j["lines"] =
@@ -187,6 +184,15 @@ TaskResult run_motion(TaskRun& r, bool check_contact) {
 TaskResult run_hold(TaskRun& r) { return run_motion(r, false); }
 TaskResult run_drawing(TaskRun& r) { return run_motion(r, true); }
 
+// draw_square: the drawing, and the square measured from its ink.
+TaskResult run_square(TaskRun& r) {
+  TaskResult result = run_motion(r, true);
+  const InkMetrics ink = measure_ink(r.ink);
+  if (ink.samples > 0)
+    result.sections["square"] = square_json(r.setup.scenario().task.square.side_m, ink);
+  return result;
+}
+
 void write_image_outputs(const TaskRun& r, double pen_width_m) {
   write_drawing_files(r.out_dir, *r.plan.motion.image, r.ink.paper_geometry(), pen_width_m);
 }
@@ -196,7 +202,7 @@ void write_image_outputs(const TaskRun& r, double pen_width_m) {
 const TaskRow kHoldTask{"hold",        no_check, plan_hold, no_rig_check,
                         describe_plan, nullptr,  run_hold,  no_outputs};
 const TaskRow kDrawSquareTask{"draw_square", no_check, plan_square, no_rig_check,
-                              describe_plan, nullptr,  run_drawing, no_outputs};
+                              describe_plan, nullptr,  run_square,  no_outputs};
 const TaskRow kParallelLinesTask{"parallel_lines", no_check,    plan_lines,  check_lines_rig,
                                  describe_plan,    teach_lines, run_drawing, no_outputs};
 const TaskRow kDrawImageTask{"draw_image",  no_check, plan_image,  no_rig_check,
