@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "tasks/sensor_model_params.h"
+#include "tasks/task_registry.h"
 
 namespace testbed::runner {
 
@@ -82,11 +83,10 @@ Cell make_cell(const scenario::LoadedScenario& loaded) {
     spec.joint_springs = {
         {"probe_rubber", s.world.tool.stiffness_N_m, s.world.tool.damping_N_s_m, false},
         {"plate_load_cell", s.world.plate.stiffness_N_m, s.world.plate.damping_N_s_m, true}};
-    // The bench's fingerprint sensors, for the test programs only (other tasks' rigs unchanged).
-    if (s.task.type == "fingerprint_program") {
-      for (const scenario::BenchSensorConfig& b : s.task.fingerprint.bench) {
-        spec.fingerprint.sensor_ids.push_back(b.name);
-      }
+    // The bench's fingerprint sensors, for the tasks that use them (other tasks' rigs unchanged).
+    const tasks::TaskRow* task = tasks::find_task(s.task.type);
+    if (task && task->fingerprint_sensors != tasks::no_fingerprint_sensors) {
+      spec.fingerprint.sensor_ids = task->fingerprint_sensors(s);
       spec.fingerprint.seed = static_cast<std::uint32_t>(s.seed) * 1000u + 13u;
     }
   } else {

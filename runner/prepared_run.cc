@@ -36,7 +36,7 @@ void check_against_model(const PreparedRun& run, const sim::World& world, bool r
     }
   }
   // In sim the paper of the scenario must be the paper of the model, or the pen draws on air.
-  if (s.cell == "ur5_draw" && s.task.type != "hold") {
+  if (s.cell == "ur5_draw" && run.task->draws_on_paper) {
     const Eigen::Vector3d p_base_paper = sim::site_position_in(world, "paper_center", "base");
     const Eigen::Vector3d p_scenario(s.paper.center_m[0], s.paper.center_m[1], s.paper.center_m[2]);
     if ((p_base_paper - p_scenario).norm() > 1e-3) {

@@ -141,6 +141,12 @@ void check_bench_against_model(const TaskSetup& setup) {
   }
 }
 
+std::vector<std::string> bench_sensors(const scenario::Scenario& s) {
+  std::vector<std::string> names;
+  for (const scenario::BenchSensorConfig& b : s.task.fingerprint.bench) names.push_back(b.name);
+  return names;
+}
+
 TaskPlan plan_program(const TaskSetup& setup) {
   try {
     check_bench_against_model(setup);
@@ -344,9 +350,9 @@ TaskResult run_program(TaskRun& run) {
 
 }  // namespace
 
-const TaskRow kFingerprintProgramTask{"fingerprint_program", check_fingerprint_task,
-                                      plan_program,          no_rig_check,
-                                      describe_program,      nullptr,
-                                      run_program,           no_outputs};
+const TaskRow kFingerprintProgramTask{
+    "fingerprint_program", false,        bench_sensors,    check_fingerprint_task,
+    plan_program,          no_rig_check, describe_program, nullptr,
+    run_program,           no_outputs};
 
 }  // namespace testbed::tasks

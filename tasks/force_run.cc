@@ -226,7 +226,8 @@ TaskResult run_force_task(TaskRun& run) {
 
 }  // namespace
 
-const TaskRow kForceControlTask{"force_control",     check_force_task, no_plan,        no_rig_check,
-                                describe_force_task, nullptr,          run_force_task, no_outputs};
+const TaskRow kForceControlTask{
+    "force_control",     false,   no_fingerprint_sensors, check_force_task, no_plan, no_rig_check,
+    describe_force_task, nullptr, run_force_task,         no_outputs};
 
 }  // namespace testbed::tasks

@@ -199,13 +199,19 @@ void write_image_outputs(const TaskRun& r, double pen_width_m) {
 
 }  // namespace
 
-const TaskRow kHoldTask{"hold",        no_check, plan_hold, no_rig_check,
-                        describe_plan, nullptr,  run_hold,  no_outputs};
-const TaskRow kDrawSquareTask{"draw_square", no_check, plan_square, no_rig_check,
-                              describe_plan, nullptr,  run_square,  no_outputs};
-const TaskRow kParallelLinesTask{"parallel_lines", no_check,    plan_lines,  check_lines_rig,
-                                 describe_plan,    teach_lines, run_drawing, no_outputs};
-const TaskRow kDrawImageTask{"draw_image",  no_check, plan_image,  no_rig_check,
-                             describe_plan, nullptr,  run_drawing, write_image_outputs};
+const TaskRow kHoldTask{"hold",    false,        no_fingerprint_sensors, no_check,
+                        plan_hold, no_rig_check, describe_plan,          nullptr,
+                        run_hold,  no_outputs};
+const TaskRow kDrawSquareTask{"draw_square", true,         no_fingerprint_sensors, no_check,
+                              plan_square,   no_rig_check, describe_plan,          nullptr,
+                              run_square,    no_outputs};
+const TaskRow kParallelLinesTask{"parallel_lines", true,        no_fingerprint_sensors,
+                                 no_check,         plan_lines,  check_lines_rig,
+                                 describe_plan,    teach_lines, run_drawing,
+                                 no_outputs};
+const TaskRow kDrawImageTask{"draw_image",       true,       no_fingerprint_sensors,
+                             no_check,           plan_image, no_rig_check,
+                             describe_plan,      nullptr,    run_drawing,
+                             write_image_outputs};
 
 }  // namespace testbed::tasks

@@ -101,6 +101,10 @@ struct BeforeRunFailure {
 
 struct TaskRow {
   const char* name;
+  // The task draws on the paper (its position is checked against the model's).
+  bool draws_on_paper;
+  // The bench fingerprint sensors the rig must have (names; empty: none).
+  std::vector<std::string> (*fingerprint_sensors)(const scenario::Scenario& s);
   // The settings against each other and the cell, before anything is built (physics_rate_hz:
   // the rate the sim would step at, asked only by the tasks that need it).
   void (*check)(const scenario::LoadedScenario& loaded,
@@ -123,6 +127,7 @@ inline void no_check(const scenario::LoadedScenario&, const std::function<double
 inline TaskPlan no_plan(const TaskSetup&) { return {}; }
 inline void no_rig_check(const TaskSetup&, hal::Rig&) {}
 inline void no_outputs(const TaskRun&, double) {}
+inline std::vector<std::string> no_fingerprint_sensors(const scenario::Scenario&) { return {}; }
 
 // The row of task.type, or null for a name the schema would have refused.
 const TaskRow* find_task(const std::string& type);

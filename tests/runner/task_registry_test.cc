@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "kinematics/robots.h"
 #include "scenario/json_schema.h"
@@ -76,6 +77,22 @@ TEST(TaskRegistry, TheBenchIsCheckedAgainstTheModelSitesItIsGiven) {
     EXPECT_EQ(e.key_path(), "task.fingerprint.bench[0].name");
     EXPECT_NE(std::string(e.what()).find("fp_" + first.name), std::string::npos) << e.what();
   }
+}
+
+TEST(TaskRegistry, RowsSayWhatTheCellMustHaveForThem) {
+  const scenario::LoadedScenario loaded =
+      scenario::load_scenario(scenario("fingerprint_program_1.yaml"), {});
+  std::vector<std::string> bench;
+  for (const auto& b : loaded.scenario.task.fingerprint.bench) bench.push_back(b.name);
+  ASSERT_FALSE(bench.empty());
+  EXPECT_EQ(find_task("fingerprint_program")->fingerprint_sensors(loaded.scenario), bench);
+  EXPECT_TRUE(find_task("hold")->fingerprint_sensors(loaded.scenario).empty());
+  // Only the drawings need the model's paper where the scenario says it is.
+  EXPECT_FALSE(find_task("hold")->draws_on_paper);
+  EXPECT_TRUE(find_task("draw_square")->draws_on_paper);
+  EXPECT_TRUE(find_task("parallel_lines")->draws_on_paper);
+  EXPECT_TRUE(find_task("draw_image")->draws_on_paper);
+  EXPECT_FALSE(find_task("force_control")->draws_on_paper);
 }
 
 }  // namespace
