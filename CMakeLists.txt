@@ -20,12 +20,15 @@ project(testbed VERSION 0.1.0 LANGUAGES C CXX)
 #   drawing       <- media_io (image -> pen strokes)
 #   report        <- sysid, media_io (plots, report.html; reads run folders)
 #   tasks         <- tool, controllers, hal, scenario, outputs, analysis, sensing, drawing
-#                    (joins controllers to the HAL)
+#                    (joins controllers to the HAL; the task registry: task.type -> check, plan,
+#                    run, metrics, outputs)
+#   runner        <- tasks, hal_backends, sim, render, report (the library API: run_scenario)
+#   study         <- runner, report, sysid (seed 2's force study: many runs in process)
 #   child_process (a child that dies with its parent; POSIX only)
 #   sweep         <- scenario, report, child_process (many runs of one scenario, as child processes)
 #   console       <- scenario, child_process (the operator's web page; runs are child processes)
-#   app           <- tasks, hal_backends, virtual/*, render, report, sweep, console (the testbed
-#                    executable)
+#   app           <- runner, study, virtual/*, sweep, console (the testbed executable: arguments,
+#                    printing)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -103,6 +106,8 @@ add_subdirectory(tool)
 add_subdirectory(drawing)
 add_subdirectory(report)
 add_subdirectory(tasks)
+add_subdirectory(runner)
+add_subdirectory(study)
 add_subdirectory(child_process)
 add_subdirectory(sweep)
 add_subdirectory(console)

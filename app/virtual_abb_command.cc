@@ -4,7 +4,7 @@
 
 #include <optional>
 
-#include "app/cell.h"
+#include "runner/cell.h"
 #include "app/run_command.h"
 #include "app/virtual_server_wiring.h"
 #include "virtual/abb/virtual_abb_controller.h"
@@ -43,7 +43,7 @@ int virtual_abb_command(const VirtualAbbRequest& request) {
     return kExitBadInput;
   }
   warn_unless_loopback(request.host);
-  const Cell cell = make_cell(*loaded);
+  const runner::Cell cell = runner::make_cell(*loaded);
   options.host = request.host;
   options.rws_port = static_cast<std::uint16_t>(request.rws_port);
   options.egm_port = static_cast<std::uint16_t>(request.egm_port);

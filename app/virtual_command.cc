@@ -4,8 +4,8 @@
 
 #include <optional>
 
-#include "app/cell.h"
-#include "app/render_observer.h"
+#include "runner/cell.h"
+#include "runner/render_observer.h"
 #include "app/run_command.h"
 #include "app/virtual_server_wiring.h"
 #include "tool/ink_recorder.h"
@@ -34,7 +34,7 @@ int virtual_ur_command(const VirtualUrRequest& request) {
   }
   warn_unless_loopback(request.host);
   const scenario::Scenario& s = loaded->scenario;
-  const Cell cell = make_cell(*loaded);
+  const runner::Cell cell = runner::make_cell(*loaded);
   options.host = request.host;
   options.rtde_port = static_cast<std::uint16_t>(request.rtde_port);
   options.dashboard_port = static_cast<std::uint16_t>(request.dashboard_port);
@@ -47,15 +47,15 @@ int virtual_ur_command(const VirtualUrRequest& request) {
   options.control_file = request.control_file;
 
   std::unique_ptr<vur::VirtualUrController> controller;
-  std::unique_ptr<RenderObserver> renderer;
+  std::unique_ptr<runner::RenderObserver> renderer;
   const bool started = start_served(kUrCell, [&] {
     controller = std::make_unique<vur::VirtualUrController>(
         options, vur::VirtualUrCell{cell.sim_spec, tool::ToolModel::from(s.tool), s.paper, true});
     if (request.render) {
       renderer =
-          std::make_unique<RenderObserver>(controller->world(), s.outputs.render, request.out_dir,
+          std::make_unique<runner::RenderObserver>(controller->world(), s.outputs.render, request.out_dir,
                                            controller->ink(), tool::kPenWidth_m);
-      RenderObserver* r = renderer.get();
+      runner::RenderObserver* r = renderer.get();
       controller->add_observer([r](const sim::World& w) { r->on_tick(w); });
     }
     controller->start();

@@ -10,12 +10,11 @@
 #include "controllers/joint_trajectory.h"
 #include "controllers/time_scaling.h"
 #include "tasks/force_log.h"
+#include "tasks/tool_axis_press.h"
 
 namespace testbed::tasks {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 Eigen::Matrix3d tool_rotation(const Eigen::Vector3d& r_rad) {
   return (Eigen::AngleAxisd(r_rad.x(), Eigen::Vector3d::UnitX()) *
@@ -24,58 +23,52 @@ Eigen::Matrix3d tool_rotation(const Eigen::Vector3d& r_rad) {
       .toRotationMatrix();
 }
 
-}  // namespace
-
-FingerprintTask::FingerprintTask(hal::Rig& rig, kinematics::RobotSpec robot, tool::ToolModel tool,
-                                 std::unique_ptr<controllers::PoseTracker> tracker,
-                                 SafetyMonitor safety,
-                                 std::unique_ptr<controllers::force::ForceController> controller,
-                                 FingerprintTaskSettings settings, FingerprintTruth truth)
-    : rig_(rig),
-      robot_(std::move(robot)),
-      tool_(std::move(tool)),
-      tracker_(std::move(tracker)),
-      safety_(std::move(safety)),
-      controller_(std::move(controller)),
-      settings_(std::move(settings)),
-      truth_(std::move(truth)) {}
-
-FingerprintTask::~FingerprintTask() = default;
-
-class FingerprintTask::Plan : public CyclePlan {
+class FingerprintPlan final : public CyclePlan {
  public:
-  Plan(FingerprintTask& owner, const RunOptions& options) : o_(owner), options_(options) {}
+  FingerprintPlan(kinematics::RobotSpec robot, tool::ToolModel tool,
+                  std::unique_ptr<controllers::PoseTracker> tracker,
+                  std::unique_ptr<controllers::force::ForceController> controller,
+                  FingerprintTaskSettings settings, FingerprintTruth truth, double duration_cap_s,
+                  FingerprintRunMetrics& metrics)
+      : robot_(std::move(robot)),
+        tool_(std::move(tool)),
+        tracker_(std::move(tracker)),
+        controller_(std::move(controller)),
+        settings_(std::move(settings)),
+        truth_(std::move(truth)),
+        duration_cap_s_(duration_cap_s),
+        metrics_(metrics) {}
 
   std::vector<std::string> log_columns() const override {
-    return force_log_columns(o_.robot_.joint_names);
+    return force_log_columns(robot_.joint_names);
   }
 
   std::optional<RunEnd> begin(hal::Rig& rig, const hal::ArmState& state, double t_s) override {
-    if (!rig.force_sensor(o_.settings_.loop_sensor)) {
+    if (!rig.force_sensor(settings_.loop_sensor)) {
       return RunEnd{RunStatus::hardware_fault,
-                    fmt::format("the rig has no force sensor '{}'", o_.settings_.loop_sensor),
+                    fmt::format("the rig has no force sensor '{}'", settings_.loop_sensor),
                     {}};
     }
     fingerprint_ = rig.fingerprint();
-    if (!fingerprint_ && o_.settings_.program.captures_expected > 0) {
+    if (!fingerprint_ && settings_.program.captures_expected > 0) {
       return RunEnd{RunStatus::hardware_fault, "the rig has no fingerprint sensor device", {}};
     }
     q_cmd_ = state.q_rad;
     qd_cmd_ = Eigen::VectorXd::Zero(q_cmd_.size());
-    o_.metrics_.t_program_start_s = t_s;
+    metrics_.t_program_start_s = t_s;
     start_phase(0, t_s);
     return std::nullopt;
   }
 
   CycleStep step(const CycleInput& in) override {
     CycleStep result;
-    const scenario::FingerprintTaskConfig& cfg = o_.settings_.config;
-    FingerprintRunMetrics& metrics = o_.metrics_;
+    const scenario::FingerprintTaskConfig& cfg = settings_.config;
+    FingerprintRunMetrics& metrics = metrics_;
     const double t = in.t_s, dt = in.dt_s;
     ++metrics.cycles;
-    const hal::ForceReading& reading = *in.sensor(o_.settings_.loop_sensor);
+    const hal::ForceReading& reading = *in.sensor(settings_.loop_sensor);
     raw_force_N_ = reading.force_N.z();
-    X_base_tip_ = in.arm->X_base_tool0 * o_.tool_.X_tool0_tip;
+    X_base_tip_ = in.arm->X_base_tool0 * tool_.X_tool0_tip;
     force_N_ = raw_force_N_ - tare_N_;
     if (compensating_) {
       // The sensor reads +F along z pressed, -m g hanging: the model's convention
@@ -86,9 +79,9 @@ class FingerprintTask::Plan : public CyclePlan {
     }
     joint_space_ = false;
     reference_N_ = kNaN;
-    u_m_s_ = 0.0;
+    press_.u_m_s = 0.0;
     const ProgramPhase* ph = current();
-    true_N_ = (ph && o_.truth_.contact_force_N) ? o_.truth_.contact_force_N(ph->sensor) : kNaN;
+    true_N_ = (ph && truth_.contact_force_N) ? truth_.contact_force_N(ph->sensor) : kNaN;
     const bool on_sensor =
         ph && (ph->kind == ProgramPhase::Kind::press || ph->kind == ProgramPhase::Kind::offset ||
                ph->kind == ProgramPhase::Kind::release ||
@@ -112,9 +105,8 @@ class FingerprintTask::Plan : public CyclePlan {
             qd_cmd_ = sp.qd_rad_s;
             joint_space_ = true;
           } else {
-            o_.tracker_->reset(ph->q_goal_rad);
-            X_base_axis_ = ph->X_base_tip_goal;
-            s_ref_m_ = 0.0;
+            tracker_->reset(ph->q_goal_rad);
+            press_.set_axis(ph->X_base_tip_goal);
             done = true;
           }
           break;
@@ -124,33 +116,28 @@ class FingerprintTask::Plan : public CyclePlan {
           // the probe's weight along its axis are the same at the same pose.
           if (!tared_ && (has_tare_ || compensating_)) tared_ = true;
           if (!tared_) {
-            if (t_phase >= cfg.tare_s / 2.0) {
-              tare_sum_N_ += raw_force_N_;
-              ++tare_count_;
-            }
-            if (t_phase >= cfg.tare_s - 1e-9) {
-              tare_N_ = tare_count_ ? tare_sum_N_ / static_cast<double>(tare_count_) : raw_force_N_;
+            if (const auto tare = press_.add_tare_reading(t_phase, cfg.tare_s, raw_force_N_, kNaN,
+                                                          raw_force_N_)) {
+              tare_N_ = tare->offset_N;
               tared_ = true;
               has_tare_ = true;
               force_N_ = raw_force_N_ - tare_N_;
             }
             break;
           }
-          contact_readings_ = force_N_ > cfg.contact_threshold_N ? contact_readings_ + 1 : 0;
-          if (contact_readings_ >= 2) {
+          if (press_.touched(force_N_, cfg.contact_threshold_N)) {
             // Re-base the axis at the contact: offsets turn the probe about its tip.
-            X_base_axis_ = X_base_axis_ * Eigen::Translation3d(0.0, 0.0, s_ref_m_);
-            s_ref_m_ = 0.0;
+            press_.set_axis(press_.axis() * Eigen::Translation3d(0.0, 0.0, press_.s_ref_m));
             x_prev_m_ = 0.0;
-            o_.controller_->reset();
+            controller_->reset();
             metrics.presses.back().t_contact_s = t;
             done = true;
-          } else if (s_ref_m_ > cfg.approach_height_m + cfg.approach_max_travel_m) {
+          } else if (press_.s_ref_m > cfg.approach_height_m + cfg.approach_max_travel_m) {
             return stop(result, "no_surface", t,
                         fmt::format("{}: no contact on {} after {:.1f} mm along the tool axis",
-                                    ph->step, sensor_name(*ph), s_ref_m_ * 1e3));
+                                    ph->step, sensor_name(*ph), press_.s_ref_m * 1e3));
           } else {
-            u_m_s_ = ph->speed_m_s;
+            press_.u_m_s = ph->speed_m_s;
           }
           break;
         case ProgramPhase::Kind::press: {
@@ -198,10 +185,10 @@ class FingerprintTask::Plan : public CyclePlan {
           const controllers::Scaling sc =
               controllers::quintic_scaling(t_phase + dt, ph->duration_s);
           const Eigen::Matrix3d R_base_window =
-              o_.settings_.program.bench[static_cast<size_t>(ph->sensor)].X_base_window.linear();
-          X_base_axis_.translation() =
+              settings_.program.bench[static_cast<size_t>(ph->sensor)].X_base_window.linear();
+          press_.mutable_axis().translation() =
               offset_start_.translation() + R_base_window * ph->p_window_offset_m * sc.s;
-          X_base_axis_.linear() =
+          press_.mutable_axis().linear() =
               offset_start_.linear() * tool_rotation(ph->rotation_tool_rad * sc.s);
           v_axis_ = R_base_window * ph->p_window_offset_m * sc.ds_dt;
           w_axis_ = offset_start_.linear() * ph->rotation_tool_rad * sc.ds_dt;
@@ -239,8 +226,8 @@ class FingerprintTask::Plan : public CyclePlan {
           }
           break;
         case ProgramPhase::Kind::release:
-          u_m_s_ = -ph->speed_m_s;
-          if (s_ref_m_ <= -cfg.approach_height_m + 1e-12) {
+          press_.u_m_s = -ph->speed_m_s;
+          if (press_.s_ref_m <= -cfg.approach_height_m + 1e-12) {
             metrics.presses.back().t_released_s = t;
             done = true;
           }
@@ -256,32 +243,25 @@ class FingerprintTask::Plan : public CyclePlan {
       if (current()->kind == ProgramPhase::Kind::joint_move) break;
     }
     if (aborting_) {
-      u_m_s_ = -cfg.release_speed_m_s;
-      if (s_ref_m_ <= -cfg.approach_height_m + 1e-12) {
+      press_.u_m_s = -cfg.release_speed_m_s;
+      if (press_.s_ref_m <= -cfg.approach_height_m + 1e-12) {
         result.end = std::move(abort_end_);
         return result;
       }
     }
 
     if (!joint_space_) {
-      s_ref_m_ += u_m_s_ * dt;
-      if (aborting_ || (current() && current()->kind == ProgramPhase::Kind::release)) {
-        s_ref_m_ = std::max(s_ref_m_, -cfg.approach_height_m);
+      const bool floored =
+          aborting_ || (current() && current()->kind == ProgramPhase::Kind::release);
+      const std::optional<double> floor_m =
+          floored ? std::optional<double>(-cfg.approach_height_m) : std::nullopt;
+      // A tracker failure ends the run at once, wherever the probe is (arm held).
+      if (auto end = press_.track(*tracker_, dt, t, floor_m, v_axis_, w_axis_)) {
+        result.end = std::move(end);
+        return result;
       }
-      const Eigen::Vector3d axis = X_base_axis_.linear().col(2);
-      controllers::ToolReference ref;
-      ref.X_base_tool = X_base_axis_ * Eigen::Translation3d(0.0, 0.0, s_ref_m_);
-      ref.V_base_tool.head<3>() = axis * u_m_s_ + v_axis_;
-      ref.V_base_tool.tail<3>() = w_axis_;
-      tracker_out_ = o_.tracker_->update(ref, dt);
-      if (tracker_out_.status != controllers::TrackerStatus::ok) {
-        return stop(result,
-                    tracker_out_.status == controllers::TrackerStatus::singular ? "singularity"
-                                                                                : "no_ik_solution",
-                    t, tracker_out_.message);
-      }
-      q_cmd_ = tracker_out_.q_cmd_rad;
-      qd_cmd_ = tracker_out_.qd_cmd_rad_s;
+      q_cmd_ = press_.tracker_output().q_cmd_rad;
+      qd_cmd_ = press_.tracker_output().qd_cmd_rad_s;
     }
     v_axis_.setZero();
     w_axis_.setZero();
@@ -304,35 +284,24 @@ class FingerprintTask::Plan : public CyclePlan {
     begin_abort(RunEnd{
         RunStatus::safety_stop,
         fmt::format("safety stop (tool_force) at t={:.3f} s: {}; retracted", v.t_s, v.message), v});
-    controllers::ToolReference ref;
-    ref.X_base_tool = X_base_axis_ * Eigen::Translation3d(0.0, 0.0, s_ref_m_);
-    tracker_out_ = o_.tracker_->update(ref, in.dt_s);
-    q_cmd_ = tracker_out_.q_cmd_rad;
-    qd_cmd_ = tracker_out_.qd_cmd_rad_s;
+    press_.hold(*tracker_, in.dt_s);
+    q_cmd_ = press_.tracker_output().q_cmd_rad;
+    qd_cmd_ = press_.tracker_output().qd_cmd_rad_s;
     step.command = {q_cmd_, qd_cmd_};
     return true;
   }
 
   void record(const CycleInput& in, const CycleStep&, std::vector<double>& row) override {
-    if (o_.metrics_.cycles % in.log_every_n_cycles != 0) return;
+    if (metrics_.cycles % in.log_every_n_cycles != 0) return;
     const ProgramPhase* ph = current();
-    const double x_meas_m =
-        (X_base_tip_.translation() - X_base_axis_.translation()).dot(X_base_axis_.linear().col(2));
     // force_log.h's layout; phase is ProgramPhase::Kind (0 move_to .. 4 release), no RLS or QP.
-    row = {in.t_s,
-           ph ? static_cast<double>(ph->kind) : -1.0,
-           reference_N_,
-           force_N_,
-           true_N_,
-           u_m_s_,
-           s_ref_m_,
-           x_meas_m,
-           kNaN,
-           kNaN,
-           kNaN,
-           0.0,
-           joint_space_ ? 1.0 : tracker_out_.speed_scale};
-    append_force_log_tail(in, kNaN, kNaN, q_cmd_, X_base_tip_.translation(), row);
+    PressLogValues v;
+    v.phase = ph ? static_cast<double>(ph->kind) : -1.0;
+    v.reference_N = reference_N_;
+    v.force_N = force_N_;
+    v.true_N = true_N_;
+    v.joint_space = joint_space_;
+    press_.log_row(in, v, press_.measured_m(X_base_tip_), q_cmd_, X_base_tip_.translation(), row);
   }
 
   std::optional<RunEnd> on_stop_request(const CycleInput& in) override {
@@ -349,27 +318,26 @@ class FingerprintTask::Plan : public CyclePlan {
   }
 
   std::optional<RunEnd> after_cycle(const CycleInput&) override { return std::nullopt; }
-  double expected_end_s() const override { return options_.duration_cap_s; }
+  double expected_end_s() const override { return duration_cap_s_; }
 
   void finish(const RunOutcome& outcome) override {
-    if (!o_.metrics_.phases.empty()) o_.metrics_.phases.back().t_end_s = outcome.t_end_s;
-    o_.metrics_.t_end_s = outcome.t_end_s;
+    finish_phases(metrics_.phases, metrics_.t_end_s, outcome);
   }
 
  private:
   const ProgramPhase* current() const {
-    const auto& phases = o_.settings_.program.phases;
+    const auto& phases = settings_.program.phases;
     return phase_index_ < phases.size() ? &phases[phase_index_] : nullptr;
   }
 
   const std::string& sensor_name(const ProgramPhase& ph) const {
-    return o_.settings_.program.bench[static_cast<size_t>(ph.sensor)].name;
+    return settings_.program.bench[static_cast<size_t>(ph.sensor)].name;
   }
 
   void start_phase(size_t index, double t_s) {
     phase_index_ = index;
     t_phase_start_ = t_s;
-    FingerprintRunMetrics& metrics = o_.metrics_;
+    FingerprintRunMetrics& metrics = metrics_;
     if (!metrics.phases.empty()) metrics.phases.back().t_end_s = t_s;
     const ProgramPhase* ph = current();
     if (!ph) return;
@@ -377,14 +345,13 @@ class FingerprintTask::Plan : public CyclePlan {
     switch (ph->kind) {
       case ProgramPhase::Kind::joint_move:
         has_tare_ = false;
-        move_.emplace(q_cmd_, ph->q_goal_rad, o_.robot_.max_joint_speed_rad_s,
-                      o_.settings_.config.move_speed_fraction);
+        move_.emplace(q_cmd_, ph->q_goal_rad, robot_.max_joint_speed_rad_s,
+                      settings_.config.move_speed_fraction);
         break;
       case ProgramPhase::Kind::approach:
         tared_ = false;
-        tare_sum_N_ = 0.0;
-        tare_count_ = 0;
-        contact_readings_ = 0;
+        press_.start_tare();
+        press_.start_contact_search();
         metrics.presses.push_back({sensor_name(*ph), ph->step, 0.0, t_s, kNaN, kNaN, kNaN});
         break;
       case ProgramPhase::Kind::press:
@@ -392,7 +359,7 @@ class FingerprintTask::Plan : public CyclePlan {
         if (!metrics.presses.empty()) metrics.presses.back().reference_N = ph->force_N;
         break;
       case ProgramPhase::Kind::offset:
-        offset_start_ = X_base_axis_;
+        offset_start_ = press_.axis();
         break;
       case ProgramPhase::Kind::release:
         break;
@@ -406,12 +373,12 @@ class FingerprintTask::Plan : public CyclePlan {
     c.samples = static_cast<int>(ft_samples_.size());
     try {
       c.compensation = sensing::GravityCompensation::estimate(ft_samples_, {}, 9.81, &c.report);
-      compensating_ = o_.settings_.config.gravity_compensation;
+      compensating_ = settings_.config.gravity_compensation;
     } catch (const std::invalid_argument& e) {
       c.error = e.what();
     }
-    o_.metrics_.gravity_compensated = compensating_;
-    o_.metrics_.calibration = std::move(c);
+    metrics_.gravity_compensated = compensating_;
+    metrics_.calibration = std::move(c);
     ft_samples_.clear();
   }
 
@@ -421,17 +388,16 @@ class FingerprintTask::Plan : public CyclePlan {
     controllers::force::ForceMeasurement m;
     m.force_N = force_N_;
     m.has_motion = true;
-    const double x_m =
-        (X_base_tip_.translation() - X_base_axis_.translation()).dot(X_base_axis_.linear().col(2));
+    const double x_m = press_.measured_m(X_base_tip_);
     m.position_m = x_m;
     m.velocity_m_s = (x_m - x_prev_m_) / in.dt_s;
     x_prev_m_ = x_m;
-    const controllers::force::ForceCommand cmd = o_.controller_->update(m, {reference_N}, in.dt_s);
-    u_m_s_ = cmd.velocity_m_s;
+    const controllers::force::ForceCommand cmd = controller_->update(m, {reference_N}, in.dt_s);
+    press_.u_m_s = cmd.velocity_m_s;
   }
 
   void take_capture(const ProgramPhase& ph, double t) {
-    FingerprintRunMetrics& metrics = o_.metrics_;
+    FingerprintRunMetrics& metrics = metrics_;
     FingerprintCaptureRecord c;
     c.index = static_cast<int>(metrics.captures.size());
     c.press = static_cast<int>(metrics.presses.size()) - 1;
@@ -452,14 +418,12 @@ class FingerprintTask::Plan : public CyclePlan {
     }
     metrics.captures.push_back(std::move(c));
     if (!metrics.presses.empty()) metrics.presses.back().t_capture_s = t;
-    if (o_.settings_.on_capture) o_.settings_.on_capture(metrics.captures.back());
+    if (settings_.on_capture) settings_.on_capture(metrics.captures.back());
   }
 
   // Ends the run: on a sensor, after lifting the probe; elsewhere at once (arm held).
   CycleStep& stop(CycleStep& result, const std::string& check, double t, std::string message) {
-    SafetyViolation v{check, t, message};
-    RunEnd end{RunStatus::safety_stop,
-               fmt::format("safety stop ({}) at t={:.3f} s: {}", check, t, message), v};
+    RunEnd end = safety_stop_end(check, t, message);
     const ProgramPhase* ph = current();
     if (ph && ph->kind != ProgramPhase::Kind::joint_move && check != "singularity" &&
         check != "no_ik_solution") {
@@ -475,32 +439,33 @@ class FingerprintTask::Plan : public CyclePlan {
     if (aborting_) return;
     aborting_ = true;
     abort_end_ = std::move(end);
-    // From the measured tool when the reference has run ahead of it.
-    const double x_m =
-        (X_base_tip_.translation() - X_base_axis_.translation()).dot(X_base_axis_.linear().col(2));
-    s_ref_m_ = std::min(s_ref_m_, x_m);
+    press_.back_off_from(press_.measured_m(X_base_tip_));
   }
 
-  FingerprintTask& o_;
-  const RunOptions& options_;
+  kinematics::RobotSpec robot_;
+  tool::ToolModel tool_;
+  std::unique_ptr<controllers::PoseTracker> tracker_;
+  std::unique_ptr<controllers::force::ForceController> controller_;
+  FingerprintTaskSettings settings_;
+  FingerprintTruth truth_;
+  double duration_cap_s_;
+  FingerprintRunMetrics& metrics_;
   hal::FingerprintSensor* fingerprint_ = nullptr;
   size_t phase_index_ = 0;
   double t_phase_start_ = 0.0;
   std::optional<controllers::JointTrajectory> move_;
   Eigen::VectorXd q_cmd_, qd_cmd_;
-  Eigen::Isometry3d X_base_axis_ = Eigen::Isometry3d::Identity();
+  ToolAxisPress press_;  // tare, contact, the reference along the tool axis, the tracker
   Eigen::Isometry3d offset_start_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d v_axis_ = Eigen::Vector3d::Zero(), w_axis_ = Eigen::Vector3d::Zero();
-  double s_ref_m_ = 0.0, u_m_s_ = 0.0, x_prev_m_ = 0.0;
+  double x_prev_m_ = 0.0;
   bool tared_ = false;
   bool compensating_ = false;  // the wrist calibrated and task.fingerprint.gravity_compensation
   std::vector<sensing::FtSample> ft_samples_;
   sensing::Wrench ft_sum_;
   long ft_count_ = 0;
   bool has_tare_ = false;  // a tare taken at this stop over a sensor
-  double tare_N_ = 0.0, tare_sum_N_ = 0.0;
-  long tare_count_ = 0;
-  int contact_readings_ = 0;
+  double tare_N_ = 0.0;
   std::deque<double> settle_window_;  // the press's last readings, for its capture
   double press_reference_N_ = 0.0;
   bool aborting_ = false;
@@ -509,16 +474,18 @@ class FingerprintTask::Plan : public CyclePlan {
   double raw_force_N_ = 0.0, force_N_ = 0.0, true_N_ = kNaN, reference_N_ = kNaN;
   Eigen::Isometry3d X_base_tip_ = Eigen::Isometry3d::Identity();
   bool joint_space_ = false;
-  controllers::TrackerOutput tracker_out_;
 };
 
-RunOutcome FingerprintTask::run(const RunOptions& options) {
-  metrics_ = {};
-  Plan plan(*this, options);
-  ControlLoop loop(rig_, robot_, tool_.X_tool0_tip, safety_);
-  RunOutcome outcome = loop.run(plan, options);
-  loop_stats_ = loop.stats();
-  return outcome;
+}  // namespace
+
+std::unique_ptr<CyclePlan> make_fingerprint_plan(
+    kinematics::RobotSpec robot, tool::ToolModel tool, std::unique_ptr<controllers::PoseTracker> tracker,
+    std::unique_ptr<controllers::force::ForceController> controller,
+    FingerprintTaskSettings settings, FingerprintTruth truth, double duration_cap_s,
+    FingerprintRunMetrics& metrics) {
+  return std::make_unique<FingerprintPlan>(std::move(robot), std::move(tool), std::move(tracker),
+                                           std::move(controller), std::move(settings),
+                                           std::move(truth), duration_cap_s, metrics);
 }
 
 }  // namespace testbed::tasks

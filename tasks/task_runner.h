@@ -11,9 +11,9 @@
 #include "hal/rig.h"
 #include "kinematics/robots.h"
 #include "tasks/control_loop.h"
+#include "tool/ink_recorder.h"
 #include "tasks/motion_plan.h"
 #include "tasks/safety_monitor.h"
-#include "tool/ink_recorder.h"
 #include "tool/tool_model.h"
 
 namespace testbed::tasks {
@@ -48,29 +48,12 @@ struct ContactCheck {
   double height_tolerance_m = 0.003;
 };
 
-class TaskRunner {
- public:
-  TaskRunner(hal::Rig& rig, kinematics::RobotSpec robot, tool::ToolModel tool,
-             std::unique_ptr<controllers::PoseTracker> tracker, SafetyMonitor safety,
-             tool::InkRecorder* ink, std::optional<ContactCheck> contact_check = std::nullopt);
-  ~TaskRunner();
-
-  RunOutcome run(const MotionPlan& plan, const RunOptions& options);
-  const RunMetrics& metrics() const { return metrics_; }
-  const LoopStats& loop_stats() const { return loop_stats_; }
-
- private:
-  class Plan;
-
-  hal::Rig& rig_;
-  kinematics::RobotSpec robot_;
-  tool::ToolModel tool_;
-  std::unique_ptr<controllers::PoseTracker> tracker_;
-  SafetyMonitor safety_;
-  tool::InkRecorder* ink_;
-  std::optional<ContactCheck> contact_check_;
-  RunMetrics metrics_;
-  LoopStats loop_stats_;
-};
+// The motion plan as a plan on the one control loop (run_plan); `plan` and `ink` (may be null)
+// outlive it, and its record fills `metrics`.
+std::unique_ptr<CyclePlan> make_motion_plan_run(kinematics::RobotSpec robot, tool::ToolModel tool,
+                                                std::unique_ptr<controllers::PoseTracker> tracker,
+                                                const MotionPlan& plan, tool::InkRecorder* ink,
+                                                std::optional<ContactCheck> contact_check,
+                                                RunMetrics& metrics);
 
 }  // namespace testbed::tasks

@@ -11,7 +11,7 @@
 #include <regex>
 #include <thread>
 
-#include "app/cell.h"
+#include "runner/cell.h"
 #include "net/tcp.h"
 #include "net/udp.h"
 #include "protocols/egm/egm_codec.h"
@@ -30,7 +30,7 @@ using std::chrono::milliseconds;
 hal::sim::SimCellSpec irb120_cell() {
   const scenario::LoadedScenario loaded =
       scenario::parse_scenario("name: t\ncell: irb120_fingerprint\n", "(test)");
-  return app::make_cell(loaded).sim_spec;
+  return runner::make_cell(loaded).sim_spec;
 }
 
 struct RawReply {

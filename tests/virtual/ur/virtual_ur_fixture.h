@@ -3,7 +3,7 @@
 // time, and a bounded connect on loopback.
 #include <chrono>
 
-#include "app/cell.h"
+#include "runner/cell.h"
 #include "net/tcp.h"
 #include "scenario/scenario.h"
 #include "virtual/ur/virtual_ur_controller.h"
@@ -13,7 +13,7 @@ namespace testbed::virtual_peer::ur::test {
 inline VirtualUrCell ur5_cell() {
   const scenario::LoadedScenario loaded =
       scenario::parse_scenario("name: t\ncell: ur5_draw\n", "(test)");
-  const app::Cell cell = app::make_cell(loaded);
+  const runner::Cell cell = runner::make_cell(loaded);
   return {cell.sim_spec, tool::ToolModel::from(loaded.scenario.tool), loaded.scenario.paper, true};
 }
 

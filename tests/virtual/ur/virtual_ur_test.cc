@@ -5,7 +5,7 @@
 
 #include <thread>
 
-#include "app/cell.h"
+#include "runner/cell.h"
 #include "hal/ur/rtde_client.h"
 #include "net/tcp.h"
 #include "protocols/dashboard/replies.h"

@@ -1,11 +1,14 @@
-#include "app/cell.h"
+#include "runner/cell.h"
 
 #include <fmt/format.h>
 #include <unistd.h>
 
 #include <cstdlib>
 
-namespace testbed::app {
+#include "tasks/sensor_model_params.h"
+#include "tasks/task_registry.h"
+
+namespace testbed::runner {
 
 namespace fs = std::filesystem;
 
@@ -43,18 +46,6 @@ fs::path resolve_model_path(const scenario::LoadedScenario& loaded) {
                                 fmt::format("model file '{}' not found", s.model));
 }
 
-sensing::SensorModelParams sensor_model_params(const scenario::SensorModelConfig& c) {
-  sensing::SensorModelParams p;
-  p.sample_rate_hz = c.sample_rate_hz;  // 0: the backend uses the control rate
-  p.gain = c.gain;
-  p.bias_n = c.bias_N;
-  p.noise_variance_n2 = c.noise_variance_N2;
-  if (c.arduino_adc) p.adc = sensing::AdcParams::arduino();
-  p.filter_window_samples = c.moving_average_window;
-  p.delay_samples = c.delay_samples;
-  return p;
-}
-
 Cell make_cell(const scenario::LoadedScenario& loaded) {
   const scenario::Scenario& s = loaded.scenario;
   Cell cell{s.cell == "irb120_fingerprint" ? kinematics::irb120_spec() : kinematics::ur5_spec(),
@@ -86,17 +77,16 @@ Cell make_cell(const scenario::LoadedScenario& loaded) {
     spec.plate_load_cell_joint = "plate_load_cell";
     spec.wrist_force_sensor = "wrist_force";
     spec.wrist_torque_sensor = "wrist_torque";
-    spec.plate_sensor = sensor_model_params(s.world.sensors.plate);
-    spec.wrist_sensor = sensor_model_params(s.world.sensors.wrist);
+    spec.plate_sensor = tasks::sensor_model_params(s.world.sensors.plate);
+    spec.wrist_sensor = tasks::sensor_model_params(s.world.sensors.wrist);
     spec.sensor_seed = static_cast<std::uint32_t>(s.seed) * 1000u + 7u;
     spec.joint_springs = {
         {"probe_rubber", s.world.tool.stiffness_N_m, s.world.tool.damping_N_s_m, false},
         {"plate_load_cell", s.world.plate.stiffness_N_m, s.world.plate.damping_N_s_m, true}};
-    // The bench's fingerprint sensors, for the test programs only (other tasks' rigs unchanged).
-    if (s.task.type == "fingerprint_program") {
-      for (const scenario::BenchSensorConfig& b : s.task.fingerprint.bench) {
-        spec.fingerprint.sensor_ids.push_back(b.name);
-      }
+    // The bench's fingerprint sensors, for the tasks that use them (other tasks' rigs unchanged).
+    const tasks::TaskRow* task = tasks::find_task(s.task.type);
+    if (task && task->fingerprint_sensors != tasks::no_fingerprint_sensors) {
+      spec.fingerprint.sensor_ids = task->fingerprint_sensors(s);
       spec.fingerprint.seed = static_cast<std::uint32_t>(s.seed) * 1000u + 13u;
     }
   } else {
@@ -107,4 +97,4 @@ Cell make_cell(const scenario::LoadedScenario& loaded) {
   return cell;
 }
 
-}  // namespace testbed::app
+}  // namespace testbed::runner

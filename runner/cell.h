@@ -8,9 +8,8 @@
 #include "hal/sim/sim_backend.h"
 #include "kinematics/robots.h"
 #include "scenario/loader.h"
-#include "sensing/sensor_model.h"
 
-namespace testbed::app {
+namespace testbed::runner {
 
 struct Cell {
   kinematics::RobotSpec robot;
@@ -28,11 +27,8 @@ std::filesystem::path resolve_model_path(const scenario::LoadedScenario& loaded)
 
 Cell make_cell(const scenario::LoadedScenario& loaded);
 
-// A scenario's sensor section as the sensor model's parameters (update rate left to the backend).
-sensing::SensorModelParams sensor_model_params(const scenario::SensorModelConfig& config);
-
 // The models folder: $TESTBED_MODELS_DIR, else ../models next to the executable, else the
 // source tree's models/ (compiled in).
 std::filesystem::path models_dir();
 
-}  // namespace testbed::app
+}  // namespace testbed::runner

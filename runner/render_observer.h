@@ -17,7 +17,7 @@
 #include "sim/world.h"
 #include "tool/ink_recorder.h"
 
-namespace testbed::app {
+namespace testbed::runner {
 
 class RenderObserver {
  public:
@@ -62,4 +62,4 @@ class RenderObserver {
   std::filesystem::path frames_dir_;
 };
 
-}  // namespace testbed::app
+}  // namespace testbed::runner
