@@ -1,6 +1,7 @@
 #include "analysis/statistics.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 namespace testbed::analysis {
@@ -9,6 +10,22 @@ double mean(std::span<const double> samples) {
   double sum = 0.0;
   for (const double x : samples) sum += x;
   return samples.empty() ? 0.0 : sum / static_cast<double>(samples.size());
+}
+
+Summary summary_of(std::span<const double> samples) {
+  Summary s;
+  s.n = static_cast<long>(samples.size());
+  if (samples.empty()) return s;
+  for (const double x : samples) {
+    s.mean += x;
+    s.mean_abs += std::abs(x);
+    s.max_abs = std::max(s.max_abs, std::abs(x));
+  }
+  s.mean /= static_cast<double>(samples.size());
+  s.mean_abs /= static_cast<double>(samples.size());
+  for (const double x : samples) s.stddev += (x - s.mean) * (x - s.mean);
+  s.stddev = std::sqrt(s.stddev / static_cast<double>(samples.size()));
+  return s;
 }
 
 double percentile(std::vector<double> samples, double p) {

@@ -4,9 +4,9 @@
 
 #include <optional>
 
-#include "runner/cell.h"
 #include "app/run_command.h"
 #include "app/virtual_server_wiring.h"
+#include "runner/cell.h"
 #include "virtual/abb/virtual_abb_controller.h"
 
 namespace testbed::app {

@@ -4,10 +4,10 @@
 
 #include <optional>
 
-#include "runner/cell.h"
-#include "runner/render_observer.h"
 #include "app/run_command.h"
 #include "app/virtual_server_wiring.h"
+#include "runner/cell.h"
+#include "runner/render_observer.h"
 #include "tool/ink_recorder.h"
 #include "tool/tool_model.h"
 #include "virtual/ur/virtual_ur_controller.h"
@@ -52,11 +52,10 @@ int virtual_ur_command(const VirtualUrRequest& request) {
     controller = std::make_unique<vur::VirtualUrController>(
         options, vur::VirtualUrCell{cell.sim_spec, tool::ToolModel::from(s.tool), s.paper, true});
     if (request.render) {
-      renderer =
-          std::make_unique<runner::RenderObserver>(controller->world(), s.outputs.render, request.out_dir,
-                                           controller->ink(), tool::kPenWidth_m);
-      runner::RenderObserver* r = renderer.get();
-      controller->add_observer([r](const sim::World& w) { r->on_tick(w); });
+      renderer = std::make_unique<runner::RenderObserver>(controller->world(), s.outputs.render,
+                                                          request.out_dir, controller->ink(),
+                                                          tool::kPenWidth_m);
+      controller->add_observer(renderer->as_tick_observer());
     }
     controller->start();
   });

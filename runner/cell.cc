@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 
+#include "scenario/seed_streams.h"
 #include "tasks/sensor_model_params.h"
 #include "tasks/task_registry.h"
 
@@ -79,7 +80,7 @@ Cell make_cell(const scenario::LoadedScenario& loaded) {
     spec.wrist_torque_sensor = "wrist_torque";
     spec.plate_sensor = tasks::sensor_model_params(s.world.sensors.plate);
     spec.wrist_sensor = tasks::sensor_model_params(s.world.sensors.wrist);
-    spec.sensor_seed = static_cast<std::uint32_t>(s.seed) * 1000u + 7u;
+    spec.sensor_seed = scenario::stream_seed(s.seed, scenario::SeedStream::sensor_noise);
     spec.joint_springs = {
         {"probe_rubber", s.world.tool.stiffness_N_m, s.world.tool.damping_N_s_m, false},
         {"plate_load_cell", s.world.plate.stiffness_N_m, s.world.plate.damping_N_s_m, true}};
@@ -87,7 +88,7 @@ Cell make_cell(const scenario::LoadedScenario& loaded) {
     const tasks::TaskRow* task = tasks::find_task(s.task.type);
     if (task && task->fingerprint_sensors != tasks::no_fingerprint_sensors) {
       spec.fingerprint.sensor_ids = task->fingerprint_sensors(s);
-      spec.fingerprint.seed = static_cast<std::uint32_t>(s.seed) * 1000u + 13u;
+      spec.fingerprint.seed = scenario::stream_seed(s.seed, scenario::SeedStream::fingerprint);
     }
   } else {
     // The pen keeps its preload (its springref scales with 1/k).

@@ -6,6 +6,7 @@
 // the same at any ink length), else it is redrawn as decor geoms every frame. Encoding (H.264,
 // PNG) runs on the frame writer's thread, so the loop only renders and reads back.
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,6 +28,10 @@ class RenderObserver {
   // A failed render or write (a full disk, a removed folder) is not fatal to the run: it is
   // kept (error()), rendering stops there, and every frame due after it is counted as skipped.
   void on_tick(const sim::World& world);
+  // on_tick as a world observer (a virtual controller's), for callers that name no sim type.
+  std::function<void(const sim::World&)> as_tick_observer() {
+    return [this](const sim::World& world) { on_tick(world); };
+  }
   // Writes out the queued frames and finalises the videos; throws the first failure.
   void close();
   const std::string& error() const { return error_; }

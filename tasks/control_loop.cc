@@ -8,6 +8,8 @@
 #include <chrono>
 #include <memory>
 
+#include "analysis/statistics.h"
+
 namespace testbed::tasks {
 
 const char* to_string(RunStatus s) {
@@ -40,12 +42,7 @@ ControlLoop::ControlLoop(hal::Rig& rig, kinematics::RobotSpec robot, Eigen::Isom
 
 namespace {
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  const auto k = static_cast<std::ptrdiff_t>(p * static_cast<double>(v.size() - 1) + 0.5);
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[static_cast<size_t>(k)];
-}
+using analysis::percentile;
 
 RunEnd fault(std::string message) { return {RunStatus::hardware_fault, std::move(message), {}}; }
 

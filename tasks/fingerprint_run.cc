@@ -9,6 +9,7 @@
 #include <map>
 #include <numeric>
 
+#include "analysis/statistics.h"
 #include "outputs/paper_image.h"
 #include "outputs/write_error.h"
 #include "scenario/scenario_error.h"
@@ -25,26 +26,8 @@ using scenario::ScenarioError;
 
 namespace {
 
-struct Stats {
-  double mean = 0.0, stddev = 0.0, max_abs = 0.0, mean_abs = 0.0;
-  long n = 0;
-};
-
-Stats stats_of(const std::vector<double>& v) {
-  Stats s;
-  s.n = static_cast<long>(v.size());
-  if (v.empty()) return s;
-  for (double x : v) {
-    s.mean += x;
-    s.mean_abs += std::abs(x);
-    s.max_abs = std::max(s.max_abs, std::abs(x));
-  }
-  s.mean /= static_cast<double>(v.size());
-  s.mean_abs /= static_cast<double>(v.size());
-  for (double x : v) s.stddev += (x - s.mean) * (x - s.mean);
-  s.stddev = std::sqrt(s.stddev / static_cast<double>(v.size()));
-  return s;
-}
+using Stats = analysis::Summary;
+constexpr auto stats_of = analysis::summary_of;
 
 nlohmann::json stats_json(const std::vector<double>& error_N, const std::vector<double>& ref_N) {
   std::vector<double> percent(error_N.size());

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "scenario/scenario_error.h"
+#include "scenario/seed_streams.h"
 #include "tasks/force_controller_factory.h"
 #include "tasks/force_metrics.h"
 #include "tasks/force_reference.h"
@@ -111,7 +112,8 @@ TaskResult run_force(TaskRun& run) {
     sensing::SensorModelParams p = sensor_model_params(sensor);
     p.update_rate_hz = s.control.rate_hz;
     if (p.sample_rate_hz <= 0.0) p.sample_rate_hz = s.control.rate_hz;
-    sensing::SensorModel chain(p, static_cast<std::uint32_t>(s.seed) * 1000u + 7u);
+    sensing::SensorModel chain(p,
+                               scenario::stream_seed(s.seed, scenario::SeedStream::sensor_noise));
     auto controller = make_force_controller(s.force_controller, dt);
     LinearPlantRunSettings settings{f.control_s, s.safety.max_tool_force_N,
                                     run.setup.robot.joint_names};

@@ -11,12 +11,12 @@
 #include <regex>
 #include <thread>
 
-#include "runner/cell.h"
 #include "net/tcp.h"
 #include "net/udp.h"
 #include "protocols/egm/egm_codec.h"
 #include "protocols/rws/digest.h"
 #include "protocols/rws/rws_codec.h"
+#include "runner/cell.h"
 #include "virtual/abb/rws_logic.h"
 #include "virtual/abb/virtual_abb_controller.h"
 

@@ -3,8 +3,8 @@
 // time, and a bounded connect on loopback.
 #include <chrono>
 
-#include "runner/cell.h"
 #include "net/tcp.h"
+#include "runner/cell.h"
 #include "scenario/scenario.h"
 #include "virtual/ur/virtual_ur_controller.h"
 

@@ -5,13 +5,13 @@
 
 #include <thread>
 
-#include "runner/cell.h"
 #include "hal/ur/rtde_client.h"
 #include "net/tcp.h"
 #include "protocols/dashboard/replies.h"
 #include "protocols/primary/package.h"
 #include "protocols/primary/version_message.h"
 #include "protocols/rtde/rtde_codec.h"
+#include "runner/cell.h"
 #include "tests/virtual/ur/virtual_ur_fixture.h"
 #include "virtual/ur/virtual_ur_controller.h"
 
