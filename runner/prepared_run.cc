@@ -154,7 +154,7 @@ PreparedRun prepare_run(const std::filesystem::path& scenario_file,
   context.sim_spec = run.cell.sim_spec;
   context.scenario_dir = run.loaded.file.parent_path();
   context.force_sensors = run.cell.force_sensors;
-  hal::backends::resolve_followers(run.loaded.scenario.devices);
+  hal::backends::resolve_followers(run.loaded.scenario.devices, context);
   context.fingerprint_sensor_ids = run.cell.sim_spec.fingerprint.sensor_ids;
   try {
     hal::backends::check_devices(s.devices, context);

@@ -49,10 +49,16 @@ std::string Backend::section_yaml() const {
       device.settings);
 }
 
-void resolve_followers(scenario::DevicesConfig& devices) {
+void resolve_followers(scenario::DevicesConfig& devices, const CellContext& cell) {
   const Backend& arm = backend_of(devices.arm);
-  if (arm.tool_force_follows_arm && backend_of(devices.tool_force).simulated_world) {
-    devices.tool_force.choose(arm.name);
+  if (!arm.sensor_follows_arm) return;
+  for (const std::string& device : cell.force_sensors) {
+    scenario::DeviceConfig& sensor = device == "tool_force" ? devices.tool_force
+                                     : device == "plate"    ? devices.plate
+                                                            : devices.wrist;
+    if (backend_of(sensor).simulated_world && arm.sensor_follows_arm(device, devices.arm, cell)) {
+      sensor.choose(arm.name);
+    }
   }
 }
 

@@ -83,9 +83,12 @@ struct Backend {
   std::string name;  // the section type's kName
   std::string summary;
   bool simulated_world = false;  // the device is the simulation (world: and physics: apply)
-  // With the arm on this backend, a tool force left on the simulated world (the default) is
-  // this backend's (a UR measures its own TCP force): resolve_followers().
-  bool tool_force_follows_arm = false;
+  // With the arm on this backend, whether a sensor device left on the simulated world (the
+  // default) is this backend's too (a UR measures its own TCP force; a recording has the
+  // sensors' columns): resolve_followers(). Empty: none follows.
+  std::function<bool(std::string_view device, const scenario::DeviceConfig& arm,
+                     const CellContext& cell)>
+      sensor_follows_arm;
   // What a sensor left on a simulated world could use instead with the arm on this backend
   // (a message's hint, " (serial: ...)"; empty: none).
   std::function<std::string(std::string_view device)> sensor_hint;
@@ -118,10 +121,11 @@ struct AssembledRig {
   std::shared_ptr<sim::SimBackend> sim;
 };
 
-// Devices whose backend follows another's (Backend::tool_force_follows_arm): with the arm on
-// `ur`, a tool force left on `sim` is the controller's TCP force. The app applies this to the
-// scenario before the checks, so the resolved scenario says which backend served each device.
-void resolve_followers(scenario::DevicesConfig& devices);
+// Devices whose backend follows the arm's (Backend::sensor_follows_arm): with the arm on `ur`, a
+// tool force left on `sim` is the controller's TCP force; with the arm on `replay`, each of the
+// cell's sensors whose column the recording has. The runner applies this to the scenario before
+// the checks, so the resolved scenario says which backend served each device.
+void resolve_followers(scenario::DevicesConfig& devices, const CellContext& cell);
 // Checks the devices' backends and their sections against the cell and each other (throws
 // BackendConfigError naming the key). Once per run, before assemble_rig().
 void check_devices(const scenario::DevicesConfig& devices, const CellContext& cell);

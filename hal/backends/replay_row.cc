@@ -21,6 +21,12 @@ Backend replay_row() {
       "watched without the robot): the arm's joints and flange pose, the sensors' forces; "
       "commands are ignored; the run ends with the recording. As fast as the loop runs, or in "
       "real time by the recording's timestamps.";
+  // The cell's sensors left on the sim replay their recorded columns with the arm.
+  b.sensor_follows_arm = [](std::string_view device, const scenario::DeviceConfig& arm,
+                            const CellContext& cell) {
+    return replay::recording_has_column_of(device, arm.section<ReplayBackendConfig>(),
+                                           replay_context(cell));
+  };
   b.check = [](const DeviceUse& use) {
     const ReplayBackendConfig* arm = use.devices.arm.backend == ReplayBackendConfig::kName
                                          ? &use.devices.arm.section<ReplayBackendConfig>()

@@ -1,8 +1,8 @@
 #include <fmt/format.h>
 
 #include "hal/backends/rows.h"
-#include "net/serial_port.h"
 #include "hal/serial/serial_force_sensor.h"
+#include "net/serial_port.h"
 
 namespace testbed::hal::backends {
 

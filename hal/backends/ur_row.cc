@@ -15,7 +15,8 @@ Backend ur_row() {
       "project's control program, the tool force from the controller's TCP force. UR5 cell.";
   // A UR controller measures the force on its own TCP: with the arm on `ur`, a tool force left
   // on the simulation is the controller's, so switching the arm is enough.
-  b.tool_force_follows_arm = true;
+  b.sensor_follows_arm = [](std::string_view device, const scenario::DeviceConfig&,
+                            const CellContext&) { return device == "tool_force"; };
   b.check = [](const DeviceUse& use) {
     if (use.device == "arm") {
       if (use.cell.cell != "ur5_draw") {

@@ -104,6 +104,17 @@ std::optional<ReplayProblem> check_replay_device(std::string_view device,
   return std::nullopt;
 }
 
+bool recording_has_column_of(std::string_view device, const ReplayBackendConfig& arm,
+                             const ReplayContext& cell) {
+  const std::string column = default_force_column(device);
+  if (column.empty() || arm.log.empty()) return false;
+  try {
+    return ReplayLog::read_header(resolve(arm.log, cell.scenario_dir)).column(column).has_value();
+  } catch (const ReplayLogError&) {
+    return false;
+  }
+}
+
 ReplayArmParts make_replay_arm(const ReplayBackendConfig& config, const ReplayContext& cell) {
   auto recording = std::make_shared<ReplayRecording>(resolve(config.log, cell.scenario_dir));
   ReplayArmParts parts;

@@ -41,6 +41,11 @@ std::optional<ReplayProblem> check_replay_device(std::string_view device,
                                                  const ReplayBackendConfig* arm,
                                                  const ReplayContext& cell);
 
+// Whether the arm's recording has the column `device` reads by default (its sensor can follow
+// the arm onto replay); false when the recording cannot be read (the arm's check says why).
+bool recording_has_column_of(std::string_view device, const ReplayBackendConfig& arm,
+                             const ReplayContext& cell);
+
 struct ReplayArmParts {
   std::shared_ptr<Clock> clock;
   std::shared_ptr<Arm> arm;

@@ -58,7 +58,7 @@ TEST(BackendRegistry, TheUrAndAbbArmsAreCheckedByTheirRows) {
   EXPECT_EQ(failing_key(d, ur5_cell()), "devices.arm.ur.host");
   std::get<ur::UrConfig>(d.arm.settings).host = "127.0.0.1";
   EXPECT_EQ(failing_key(d, ur5_cell()), "devices.tool_force.backend");  // a sim sensor
-  resolve_followers(d);
+  resolve_followers(d, ur5_cell());
   EXPECT_EQ(d.tool_force.backend, "ur");  // the controller's TCP force
   EXPECT_EQ(failing_key(d, ur5_cell()), "");
   EXPECT_EQ(failing_key(d, irb120_cell()), "devices.arm.backend");  // not a UR cell
@@ -70,7 +70,7 @@ TEST(BackendRegistry, TheUrAndAbbArmsAreCheckedByTheirRows) {
     (std::string(device) == "wrist" ? a.wrist : a.tool_force).choose("abb");
   }
   a.plate.choose("mock");
-  resolve_followers(a);  // no follower rule for abb: unchanged
+  resolve_followers(a, irb120_cell());  // no follower rule for abb: unchanged
   EXPECT_EQ(a.tool_force.backend, "abb");
   CellContext cell = irb120_cell();
   for (const auto& [period_s, ok] :

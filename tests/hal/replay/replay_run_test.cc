@@ -111,6 +111,25 @@ TEST_F(ReplayRun, TheDemoReplayedGivesTheRecordingsMetrics) {
   }
 }
 
+// The arm alone put on replay: the cell's sensors whose columns the recording has follow it
+// (the demo's tool force), as a UR's tool force follows a UR arm; the run is the recording's.
+TEST_F(ReplayRun, TheArmAloneOnReplayTakesTheRecordedSensorsWithIt) {
+  const fs::path out = work_dir() / "arm_only";
+  const RunResult r =
+      run_testbed("run " + scenario("demo.yaml") + " --no-render --out " + out.string() +
+                  " --set devices.arm.backend=replay --set devices.arm.replay.log=" +
+                  (recorded() / "log.csv").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rec = read_json(recorded() / "metrics.json");
+  const auto rep = read_json(out / "metrics.json");
+  EXPECT_EQ(rep["backends"]["tool_force"], "replay");
+  EXPECT_EQ(rep["ink"]["samples"], 2429);
+  EXPECT_EQ(rep["ink"]["force_mean_N"], rec["ink"]["force_mean_N"]);
+  std::ifstream resolved(out / "scenario.resolved.yaml");
+  const std::string text((std::istreambuf_iterator<char>(resolved)), {});
+  EXPECT_THAT(text, HasSubstr("  tool_force:\n    backend: \"replay\""));
+}
+
 TEST_F(ReplayRun, ARecordingCutShortEndsTheRunCleanlyAtItsLastRow) {
   // The first 1000 cycles (8 s of 24.6): the task is mid-square when the recording ends.
   const fs::path cut = work_dir() / "first_1000_rows.csv";
