@@ -12,6 +12,7 @@
 #include "sweep/collector.h"
 #include "sweep/local_runner.h"
 #include "sweep/run_record.h"
+#include "sweep/slurm_submit.h"
 #include "sweep/sweep_plan.h"
 #include "sweep/validation_progress.h"
 
@@ -240,23 +241,13 @@ int sweep_submit_command(const SweepRequest& request) {
     fmt::print(stderr, "error: {}: {}\n", script_file.string(), e.what());
     return kExitBadInput;
   }
-  // sbatch prints the job id alone with --parsable ("12345" or "12345;cluster").
-  const std::string cmd = fmt::format("sbatch --parsable '{}' 2>&1", script_file.string());
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string reply;
-  if (pipe) {
-    char buf[512];
-    while (size_t n = fread(buf, 1, sizeof buf, pipe)) reply.append(buf, n);
-  }
-  const int status = pipe ? pclose(pipe) : -1;
-  while (!reply.empty() && (reply.back() == '\n' || reply.back() == '\r')) reply.pop_back();
-  if (status != 0) {
-    fmt::print(stderr, "error: sbatch {} failed: {}\n", script_file.string(),
-               reply.empty() ? "is Slurm installed (sbatch on PATH)?" : reply);
+  const sweep::SubmitResult submit = sweep::submit_batch_script(script_file);
+  if (!submit.submitted) {
+    fmt::print(stderr, "error: sbatch {} failed: {}\n", script_file.string(), submit.error);
     return kExitHardwareFault;
   }
-  fmt::print("submitted job {} ({} array tasks); script {}\n", reply.substr(0, reply.find(';')),
-             in.indices.size(), script_file.string());
+  fmt::print("submitted job {} ({} array tasks); script {}\n", submit.job_id, in.indices.size(),
+             script_file.string());
   return kExitOk;
 }
 

@@ -34,6 +34,12 @@ struct TiedChildSpec {
   int parent_death_signal = SIGTERM;
 };
 
+// `program` as exec would find it: itself when it names a path (has a '/'), else the first
+// executable file of that name in PATH's folders (an empty entry: the working folder); empty
+// when there is none. Done in the parent because the child, between fork and exec, may only
+// make async-signal-safe calls, and execvp, which would search PATH there, is not one.
+std::string find_on_path(const std::string& program);
+
 // Forks and execs `spec`; the child's pid. Throws std::system_error when fork fails or the
 // child cannot exec (the child is reaped before the throw; the message names argv[0]).
 pid_t spawn_tied_child(const TiedChildSpec& spec);

@@ -30,7 +30,8 @@ target_link_libraries(testbed_hal_backends PUBLIC testbed_hal testbed_hal_sim te
 
 # Fingerprint sensors through a vendor's capture tool run as an external program.
 add_library(testbed_hal_command STATIC command/command_fingerprint_sensor.cc)
-target_link_libraries(testbed_hal_command PUBLIC testbed_hal PRIVATE fmt::fmt testbed_warnings)
+target_link_libraries(testbed_hal_command PUBLIC testbed_hal PRIVATE testbed_child_process fmt::fmt
+                                                                 testbed_warnings)
 target_link_libraries(testbed_hal_backends PUBLIC testbed_hal_command)
 
 # The network backends; their transports (net/) and codecs (protocols/) are layers of their own

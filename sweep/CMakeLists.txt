@@ -3,7 +3,7 @@
 # are child processes of the testbed binary, so nothing here links the robot code.
 add_library(testbed_sweep STATIC sweep_file.cc sweep_plan.cc run_record.cc run_lock.cc
                                  local_runner.cc sweep_progress.cc validation_progress.cc
-                                 slurm_script.cc collector.cc)
+                                 slurm_script.cc slurm_submit.cc collector.cc)
 target_include_directories(testbed_sweep PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_sweep PUBLIC testbed_scenario yaml-cpp
                                     PRIVATE testbed_report testbed_child_process testbed_analysis

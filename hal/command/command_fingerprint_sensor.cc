@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,9 +9,10 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <system_error>
 #include <thread>
 
-extern char** environ;
+#include "child_process/tied_child.h"
 
 namespace testbed::hal::command {
 
@@ -83,20 +83,27 @@ Result CommandFingerprintSensor::capture(const std::string& sensor_id, Fingerpri
   std::vector<std::string> argv{config_.program};
   argv.insert(argv.end(), config_.args.begin(), config_.args.end());
   argv.insert(argv.end(), {"--sensor", sensor_id, "--out", out});
-  std::vector<char*> cargv;
-  for (std::string& a : argv) cargv.push_back(a.data());
-  cargv.push_back(nullptr);
   const std::string command = fmt::format("{}", fmt::join(argv, " "));
+  // A tied child in its own group: it dies with the run (a capture tool has nothing to save),
+  // and a tool that hangs is killed with whatever it started.
+  child_process::TiedChildSpec spec;
+  spec.argv = argv;
+  spec.argv[0] = child_process::find_on_path(config_.program);
+  spec.parent_death_signal = SIGKILL;
   pid_t pid = 0;
-  if (posix_spawnp(&pid, config_.program.c_str(), nullptr, nullptr, cargv.data(), environ) != 0) {
-    return Result::error(ErrorKind::fault, fmt::format("{}: cannot run '{}'", name(), command));
+  try {
+    if (spec.argv[0].empty()) throw std::system_error(ENOENT, std::generic_category());
+    pid = child_process::spawn_tied_child(spec);
+  } catch (const std::system_error& e) {
+    return Result::error(ErrorKind::fault, fmt::format("{}: cannot run '{}': {}", name(), command,
+                                                       e.code().message()));
   }
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(config_.timeout_s);
   int status = 0;
   while (waitpid(pid, &status, WNOHANG) == 0) {
     if (std::chrono::steady_clock::now() > deadline) {
-      kill(pid, SIGKILL);
+      child_process::signal_child_group(pid, SIGKILL);
       waitpid(pid, &status, 0);
       return Result::error(ErrorKind::fault, fmt::format("{}: '{}' did not finish within {} s",
                                                          name(), command, config_.timeout_s));

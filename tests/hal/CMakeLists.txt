@@ -10,3 +10,6 @@ set_source_files_properties(realtime_test.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSI
 testbed_add_test(NAME hal_backends_test SOURCES backend_registry_test.cc
                  LIBS testbed_hal_backends testbed_kinematics)
 add_subdirectory(replay)
+# The capture tool of the `command` fingerprint sensor: a tied child, killed with its group.
+testbed_add_test(NAME hal_command_test SOURCES command/command_fingerprint_sensor_test.cc
+                 LIBS testbed_hal_command)

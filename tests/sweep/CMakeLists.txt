@@ -2,6 +2,7 @@
 testbed_add_test(NAME sweep_test SOURCES sweep_file_test.cc sweep_plan_test.cc slurm_script_test.cc
                  local_sweep_test.cc fuzz_regression_test.cc run_record_test.cc
                  sweep_children_test.cc validation_progress_test.cc sweep_commands_test.cc
+                 slurm_submit_test.cc
                  LIBS testbed_sweep nlohmann_json::nlohmann_json)
 target_compile_definitions(sweep_test PRIVATE TESTBED_BINARY="$<TARGET_FILE:testbed>")
 add_dependencies(sweep_test testbed)
