@@ -62,6 +62,9 @@ Cell make_cell(const scenario::LoadedScenario& loaded) {
     cell.tool_tip_site = "probe_tip";
     cell.tool_body = "probe_tip";
     cell.force_sensors = {"tool_force", "plate", "wrist"};
+    cell.surface_joint = "plate_load_cell";
+    cell.wrist_sensor_site = "wrist_ft";
+    cell.wrist_load_body = "probe_holder";
   } else {
     cell.tool_joint = "pen_slide";
     cell.tool_tip_site = "pen_tip";

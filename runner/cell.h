@@ -19,6 +19,9 @@ struct Cell {
   // The tool in the model: its spring joint, the site at its tip at rest, its moving body.
   std::string tool_joint, tool_tip_site, tool_body;
   std::vector<std::string> force_sensors;  // the cell's sensor devices (devices: names)
+  // The IRB120 cell's truth probes (empty elsewhere): the work surface's spring (the plate's
+  // load cell, in series with the tool's), and the wrist sensor's site with the body it carries.
+  std::string surface_joint, wrist_sensor_site, wrist_load_body;
 };
 
 // Finds the model file: the scenario's `model:` (relative to the scenario file, then the

@@ -89,7 +89,7 @@ void clear_run_outputs(const fs::path& dir, const std::vector<std::string>& came
 }
 
 // The simulator's truth for the task's logs and metrics (nothing on hardware).
-tasks::TaskTruth truth_of(const std::shared_ptr<hal::sim::SimBackend>& sim) {
+tasks::TaskTruth truth_of(const std::shared_ptr<hal::sim::SimBackend>& sim, const Cell& cell) {
   tasks::TaskTruth truth;
   if (!sim) return truth;
   const hal::sim::SimBackend* backend = sim.get();
@@ -103,14 +103,13 @@ tasks::TaskTruth truth_of(const std::shared_ptr<hal::sim::SimBackend>& sim) {
   }
   // The IRB120 cell's: the probe's rubber on the plate's load cell, and the probe's holder and
   // tip on the wrist sensor (asked only by its tasks).
-  truth.contact = [backend] {
-    const sim::ContactTruth c =
-        sim::series_contact(backend->world(), "probe_rubber", "plate_load_cell");
+  if (cell.surface_joint.empty()) return truth;
+  truth.contact = [backend, tool = cell.tool_joint, surface = cell.surface_joint] {
+    const sim::ContactTruth c = sim::series_contact(backend->world(), tool, surface);
     return tasks::ContactTruth{c.stiffness_N_m, c.damping_N_s_m};
   };
-  truth.wrist_load = [backend] {
-    const sim::LoadOnSensor load =
-        sim::load_on_sensor(backend->world(), "probe_holder", "wrist_ft");
+  truth.wrist_load = [backend, body = cell.wrist_load_body, site = cell.wrist_sensor_site] {
+    const sim::LoadOnSensor load = sim::load_on_sensor(backend->world(), body, site);
     return tasks::WristLoadTruth{load.mass_kg, load.p_site_com_m};
   };
   return truth;
@@ -229,7 +228,8 @@ RunResult run_scenario(const RunRequest& request, const RunObserver& observer) {
   // A failed write of the ink log stops the motion as the loop's own log does.
   options.output_failure = [&ink] { return ink.failure(); };
 
-  tasks::TaskRun task_run{run.rig(), setup, run.plan, options, out_dir, ink, truth_of(run.sim)};
+  tasks::TaskRun task_run{
+      run.rig(), setup, run.plan, options, out_dir, ink, truth_of(run.sim, run.cell)};
   tasks::TaskResult task = run.task->run(task_run);
   task_ended();  // the task is over: a Ctrl-C while the outputs are written ends the process
   tasks::RunOutcome& outcome = task.outcome;
