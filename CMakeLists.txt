@@ -4,28 +4,34 @@ project(testbed VERSION 0.1.0 LANGUAGES C CXX)
 # The build graph is the architecture: each folder is one target and links only downward
 # (A <- B: B links A).
 #   kinematics    <- controllers (+ controllers/force: testbed_force_control)
-#   analysis, sensing, sysid (pure computation: metrics, sensor models, identification)
-#   sim           <- render, hal_sim                (MuJoCo; nothing else sees it)
+#   analysis, sensing, sysid (pure computation: statistics and metrics, sensor models,
+#                 identification)
+#   sim           <- render, hal_sim                (MuJoCo; nothing else links it)
 #   media_io      (image and video files, thinning: OpenCV's codecs in a plugin loaded on use)
 #   net           (TCP, UDP, serial ports, ptys with bounded waits; no protocol, no robot code)
 #   protocols/*   (one codec a protocol, pure bytes <-> structs; no sockets)
-#   hal           <- hal_mock, hal_sim, hal_command; net, protocols <- hal_ur, hal_abb, hal_serial
-#   hal_*         <- hal_backends <- scenario (backends by name: the registry)
-#   scenario      (YAML schema; no robot code: a device section is its backend's header-only
-#                  struct, included, not linked)
+#   child_process (a child that dies with its parent; POSIX only)
+#   hal           <- hal_mock, hal_sim, hal_replay, hal_command (+ child_process);
+#                    net, protocols <- hal_ur, hal_abb, hal_serial
+#   hal_*, scenario <- hal_backends (backends by name: the registry, one row per backend)
+#   scenario      (YAML schema and loader; links none of ours). The settings structs of the
+#                 sections live header-only beside their code (hal/<backend>/*_config.h,
+#                 tasks/*_config.h, controllers/*_config.h, sim/world_config.h,
+#                 render/render_config.h), include only scenario/checks.h, and are included by
+#                 scenario.h, not linked: a layer that includes the scenario sees them
 #   outputs       (CSV logs, paper image; no robot code) <- media_io
 #   tool          <- scenario, outputs (the tool model and the ink recorder)
 #   virtual/*     <- net, protocols, hal_sim, tool, outputs (the cell served as a UR, an IRC5, a
-#                    serial sensor; never tasks/ or a backend other than sim)
-#   drawing       <- media_io (image -> pen strokes)
-#   report        <- sysid, media_io (plots, report.html; reads run folders)
-#   tasks         <- tool, controllers, hal, scenario, outputs, analysis, sensing, drawing
+#                    serial sensor; never links tasks/ or a backend other than sim)
+#   drawing       <- media_io, analysis (image -> pen strokes)
+#   report        <- sysid, media_io, outputs (plots, report.html; reads run folders)
+#   tasks         <- tool, controllers, hal, scenario, outputs, analysis, sensing, sysid, drawing
 #                    (joins controllers to the HAL; the task registry: task.type -> check, plan,
 #                    run, metrics, outputs)
 #   runner        <- tasks, hal_backends, sim, render, report (the library API: run_scenario)
-#   study         <- runner, report, sysid (seed 2's force study: many runs in process)
-#   child_process (a child that dies with its parent; POSIX only)
-#   sweep         <- scenario, report, child_process (many runs of one scenario, as child processes)
+#   study         <- runner, report, sensing, sysid (seed 2's force study: runs in process)
+#   sweep         <- scenario, report, analysis, child_process (many runs of one scenario, as
+#                    child processes)
 #   console       <- scenario, child_process (the operator's web page; runs are child processes)
 #   app           <- runner, study, virtual/*, sweep, console (the testbed executable: arguments,
 #                    printing)

@@ -48,6 +48,18 @@ struct DevicesConfig {
   DeviceConfig plate;        // IRB120 cell: the load cell under the sensor plate
   DeviceConfig wrist;        // IRB120 cell: the sensor between flange and probe
   DeviceConfig fingerprint;  // IRB120 cell: the fingerprint sensors under test (sim | command)
+  // The device named `name` (one of the five above; throws std::out_of_range otherwise).
+  DeviceConfig& device(std::string_view name) {
+    if (name == "arm") return arm;
+    if (name == "tool_force") return tool_force;
+    if (name == "plate") return plate;
+    if (name == "wrist") return wrist;
+    if (name == "fingerprint") return fingerprint;
+    throw std::out_of_range("no device '" + std::string(name) + "'");
+  }
+  const DeviceConfig& device(std::string_view name) const {
+    return const_cast<DevicesConfig*>(this)->device(name);
+  }
   template <class V>
   void visit(V& v) {
     v.field("arm", arm);

@@ -114,7 +114,13 @@ Hooks hooks_of(const ForceStudyObserver& o) {
   if (!h.say) h.say = [](const std::string&) {};
   if (!h.error) h.error = [](const std::string&) {};
   if (!h.wrote) h.wrote = [](const fs::path&) {};
-  if (!h.run) h.run = [](const RunRequest& r) { return run_scenario(r).exit_code; };
+  if (!h.run) {
+    h.run = [error = h.error](const RunRequest& r) {
+      const RunResult result = run_scenario(r);
+      if (!result.error.empty()) error(result.error);
+      return result.exit_code;
+    };
+  }
   return h;
 }
 

@@ -32,7 +32,8 @@ class MotionPlanRun final : public CyclePlan {
  public:
   MotionPlanRun(kinematics::RobotSpec robot, tool::ToolModel tool,
                 std::unique_ptr<controllers::PoseTracker> tracker, const MotionPlan& plan,
-                tool::InkRecorder* ink, std::optional<ContactCheck> contact_check, RunMetrics& metrics)
+                tool::InkRecorder* ink, std::optional<ContactCheck> contact_check,
+                RunMetrics& metrics)
       : robot_(std::move(robot)),
         tool_(std::move(tool)),
         tracker_(std::move(tracker)),

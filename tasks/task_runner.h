@@ -11,9 +11,9 @@
 #include "hal/rig.h"
 #include "kinematics/robots.h"
 #include "tasks/control_loop.h"
-#include "tool/ink_recorder.h"
 #include "tasks/motion_plan.h"
 #include "tasks/safety_monitor.h"
+#include "tool/ink_recorder.h"
 #include "tool/tool_model.h"
 
 namespace testbed::tasks {

@@ -53,9 +53,7 @@ void resolve_followers(scenario::DevicesConfig& devices, const CellContext& cell
   const Backend& arm = backend_of(devices.arm);
   if (!arm.sensor_follows_arm) return;
   for (const std::string& device : cell.force_sensors) {
-    scenario::DeviceConfig& sensor = device == "tool_force" ? devices.tool_force
-                                     : device == "plate"    ? devices.plate
-                                                            : devices.wrist;
+    scenario::DeviceConfig& sensor = devices.device(device);
     if (backend_of(sensor).simulated_world && arm.sensor_follows_arm(device, devices.arm, cell)) {
       sensor.choose(arm.name);
     }

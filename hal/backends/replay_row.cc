@@ -1,5 +1,8 @@
+#include <fmt/format.h>
+
 #include "hal/backends/rows.h"
 #include "hal/replay/replay_backend.h"
+#include "hal/replay/replay_columns.h"
 
 namespace testbed::hal::backends {
 
@@ -21,6 +24,15 @@ Backend replay_row() {
       "watched without the robot): the arm's joints and flange pose, the sensors' forces; "
       "commands are ignored; the run ends with the recording. As fast as the loop runs, or in "
       "real time by the recording's timestamps.";
+  // A sensor left on the sim followed the arm unless the recording lacks its column.
+  b.sensor_hint = [](std::string_view device) -> std::string {
+    if (device == "fingerprint") return " (command: the vendor's capture tool)";
+    const std::string column = replay::default_force_column(device);
+    return fmt::format(
+        " (the recording has no {} column to replay: replay with column: naming "
+        "another, or mock)",
+        column.empty() ? std::string(device) + " force" : column);
+  };
   // The cell's sensors left on the sim replay their recorded columns with the arm.
   b.sensor_follows_arm = [](std::string_view device, const scenario::DeviceConfig& arm,
                             const CellContext& cell) {

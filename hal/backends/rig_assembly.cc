@@ -9,15 +9,6 @@ namespace testbed::hal::backends {
 
 namespace {
 
-const scenario::DeviceConfig& device_config(const scenario::DevicesConfig& d,
-                                            std::string_view name) {
-  if (name == "tool_force") return d.tool_force;
-  if (name == "plate") return d.plate;
-  if (name == "wrist") return d.wrist;
-  if (name == "fingerprint") return d.fingerprint;
-  return d.arm;
-}
-
 // Whether a device's backend has a factory for it.
 bool serves(const Backend& backend, std::string_view device) {
   if (device == "arm") return backend.provides_arm();
@@ -27,7 +18,7 @@ bool serves(const Backend& backend, std::string_view device) {
 
 void check_device(const std::string& name, const scenario::DevicesConfig& devices,
                   const CellContext& cell) {
-  const scenario::DeviceConfig& c = device_config(devices, name);
+  const scenario::DeviceConfig& c = devices.device(name);
   const Backend& backend = backend_of(c);
   if (!serves(backend, name)) {
     throw BackendConfigError(fmt::format("devices.{}.backend", name),
@@ -45,7 +36,7 @@ void check_devices(const scenario::DevicesConfig& devices, const CellContext& ce
   // builds nothing for it).
   for (const char* optional : {"plate", "wrist"}) {
     const bool in_cell = std::find(names.begin(), names.end(), optional) != names.end();
-    if (!in_cell && !backend_of(device_config(devices, optional)).simulated_world) {
+    if (!in_cell && !backend_of(devices.device(optional)).simulated_world) {
       throw BackendConfigError(fmt::format("devices.{}.backend", optional),
                                fmt::format("the {} cell has no {} sensor", cell.cell, optional));
     }
@@ -71,7 +62,7 @@ AssembledRig assemble_rig(const scenario::DevicesConfig& devices, const CellCont
     return shared;
   };
   const auto make_sensor = [&](const std::string& name) {
-    const scenario::DeviceConfig& c = device_config(devices, name);
+    const scenario::DeviceConfig& c = devices.device(name);
     return backend_of(c).make_force_sensor(DeviceUse{name, c, devices, cell}, use_arm(c));
   };
   std::shared_ptr<ForceSensor> tool_force;
@@ -89,7 +80,7 @@ AssembledRig assemble_rig(const scenario::DevicesConfig& devices, const CellCont
     }
     if (auto s = make_sensor(name)) {
       out.rig->add_force_sensor(name, s);
-      out.rig->set_backend_name(name, device_config(devices, name).backend);
+      out.rig->set_backend_name(name, devices.device(name).backend);
     }
   }
   if (!cell.fingerprint_sensor_ids.empty()) {

@@ -3,5 +3,5 @@
 # replay_config.h is header only: the scenario schema includes it for the section's keys.
 add_library(testbed_hal_replay STATIC replay_log.cc replay_columns.cc replay_devices.cc
                                       replay_backend.cc)
-target_link_libraries(testbed_hal_replay PUBLIC testbed_hal testbed_scenario
+target_link_libraries(testbed_hal_replay PUBLIC testbed_hal
                                          PRIVATE fmt::fmt testbed_warnings)

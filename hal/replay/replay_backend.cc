@@ -12,6 +12,9 @@ namespace testbed::hal::replay {
 
 namespace {
 
+// The longest pause a real-time replay sleeps through (a loop's missed cycles are far shorter).
+constexpr double kMaxRealTimeGapS = 1.0;
+
 std::filesystem::path resolve(const std::string& log, const std::filesystem::path& scenario_dir) {
   const std::filesystem::path given(log);
   return given.is_absolute() ? given : scenario_dir / given;
@@ -41,6 +44,19 @@ std::optional<ReplayProblem> check_arm(const ReplayBackendConfig& c, const Repla
   try {
     const ReplayLog log = ReplayLog::read(resolve(c.log, cell.scenario_dir));
     bind_arm_columns(log, cell.arm_info.joint_names, static_cast<bool>(cell.flange_pose));
+    // In real time the clock sleeps through each gap, and nothing (not Ctrl-C) ends a sleep:
+    // a recording that paused (a run stopped and started again into one file?) is refused.
+    for (std::size_t row = 1; c.real_time && row < log.rows(); ++row) {
+      const double gap_s = log.t_s(row) - log.t_s(row - 1);
+      if (gap_s > kMaxRealTimeGapS) {
+        return ReplayProblem{
+            "devices.arm.replay.real_time",
+            log.where(row, fmt::format("a {:.4g} s gap after the row before: played in real time "
+                                       "the run would wait that long; replay it with real_time: "
+                                       "false, or cut the recording there",
+                                       gap_s))};
+      }
+    }
     if (log.rows() > 1) {
       const double spacing_s =
           (log.t_s(log.rows() - 1) - log.t_s(0)) / static_cast<double>(log.rows() - 1);

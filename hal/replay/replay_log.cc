@@ -81,7 +81,7 @@ void ReplayLog::parse_header(std::string_view line) {
     }
     for (char c : name) {
       if (!name_char(c)) {
-        throw fail(fmt::format("column name '{}' is not a log column's (letters, digits, _)",
+        throw fail(fmt::format("column name '{}' is not a log column's (letters, digits, _ . -)",
                                shown(name)));
       }
     }
@@ -114,6 +114,13 @@ ReplayLog ReplayLog::parse(std::string_view text, std::string source) {
       // A final newline ends the file; an empty line inside it is a damaged file.
       if (pos >= text.size()) break;
       throw fail(line_no, "empty line");
+    }
+    // Every row `testbed run` writes ends with its line end: a last row without one was cut off
+    // while written (a run still going, or one that crashed), and its last number may be short.
+    if (pos >= text.size() && text.back() != '\n') {
+      throw fail(line_no,
+                 "the last row has no line end: cut off while it was written (a run "
+                 "still going, or one that crashed)? remove the line");
     }
     std::size_t fields = 0;
     for (std::size_t start = 0;;) {

@@ -197,6 +197,28 @@ TEST(ReplayBackend, RealTimeSkipsTheRowsALateLoopMissed) {
             std::lround((r.parts.clock->time_s() - 0.01) / 0.01) - 1);
 }
 
+// In real time the clock sleeps through a gap, deaf to Ctrl-C: a recording that paused for more
+// than a second is refused there (and plays as fast as possible, where nothing sleeps).
+TEST(ReplayChecks, ARealTimeReplayRefusesARecordingThatPaused) {
+  std::string text = "t_s,q_a_rad,q_b_rad\n";
+  for (int i = 1; i <= 100; ++i) text += std::to_string(0.01 * i) + ",0,0\n";
+  text += "100,0,0\n";  // row 101 (line 102): 99 s after the one before
+  for (int i = 1; i <= 100; ++i) text += std::to_string(100 + 0.01 * i) + ",0,0\n";
+  ReplayBackendConfig arm;
+  arm.log = write_log("paused.csv", text).string();
+  arm.real_time = true;
+  const auto problem = check_replay_device("arm", arm, nullptr, two_joint_cell());
+  ASSERT_TRUE(problem);
+  EXPECT_EQ(problem->key, "devices.arm.replay.real_time");
+  EXPECT_THAT(problem->message, HasSubstr("paused.csv:102: a 99 s gap after the row before"));
+  arm.real_time = false;
+  const auto fast = check_replay_device("arm", arm, nullptr, two_joint_cell());
+  // As fast as possible the gap costs nothing; the average spacing (1 s a row here) is still
+  // checked against the control period.
+  ASSERT_TRUE(fast);
+  EXPECT_EQ(fast->key, "control.rate_hz");
+}
+
 TEST(ReplayChecks, EachProblemNamesItsKey) {
   const ReplayContext cell = two_joint_cell();
   const auto log = write_log("pose.csv", kPoseLog);

@@ -2,6 +2,7 @@
 // every damaged file is an error naming the file and the line at fault.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -39,10 +40,21 @@ TEST(ReplayLog, ReadsTheNumbersAsPrinted) {
   EXPECT_EQ(log.column("missing"), std::nullopt);
 }
 
-TEST(ReplayLog, WindowsLineEndsAndAMissingFinalNewlineAreRead) {
-  const ReplayLog log = ReplayLog::parse("t_s,x\r\n1,2\r\n2,3", "log.csv");
+TEST(ReplayLog, WindowsLineEndsAreRead) {
+  const ReplayLog log = ReplayLog::parse("t_s,x\r\n1,2\r\n2,3\r\n", "log.csv");
   ASSERT_EQ(log.rows(), 2u);
   EXPECT_EQ(log.at(1, 1), 3.0);
+}
+
+// A log read while its run still writes it (or after a crash) may end inside a number: 3.14159
+// cut to 3.1 parses, so a last row without its line end is refused, not read short.
+TEST(ReplayLog, ALastRowWithoutItsLineEndIsACutOffRow) {
+  EXPECT_THROW(ReplayLog::parse("t_s,x\n1,2\n2,3.1", "log.csv"), ReplayLogError);
+  try {
+    ReplayLog::parse("t_s,x\n1,2\n2,3.1", "run/log.csv");
+  } catch (const ReplayLogError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("run/log.csv:3: the last row has no line end"));
+  }
 }
 
 TEST(ReplayLog, EveryDamageNamesTheFileAndLine) {
@@ -121,6 +133,38 @@ TEST(ReplayColumns, TheArmNeedsEveryJointAndAllOrNoneOfAGroup) {
             "f: no flange pose (tool0_x_m ...) and no kinematics to compute it");
   EXPECT_EQ(error("t_s,q_a_rad,q_b_rad\n1,0,nan\n", true),
             "f:2: column q_b_rad is nan: the replay needs a number there");
+}
+
+// The limits that keep a hostile or damaged file from costing unbounded memory or time.
+TEST(ReplayLog, ItsLimitsAreErrorsNamingTheFile) {
+  std::string header = "t_s";
+  for (std::size_t i = 1; i <= ReplayLog::kMaxColumns; ++i) header += ",c" + std::to_string(i);
+  EXPECT_EQ(error_of(header + "\n"),
+            "run/log.csv:1: more than " + std::to_string(ReplayLog::kMaxColumns) + " columns");
+  EXPECT_EQ(error_of("t_s," + std::string(257, 'x') + "\n1,2\n"),
+            "run/log.csv:1: column 2 has too long a name");
+  EXPECT_EQ(error_of("t_s," + std::string(256, 'x') + "\n1,2\n"), "no error");
+
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("testbed_replay_limits_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  // A header with no line end, longer than any header can be: read_header stops reading.
+  const std::filesystem::path endless = dir / "endless.csv";
+  std::ofstream(endless) << std::string(ReplayLog::kMaxColumns * 300, 'a');
+  try {
+    ReplayLog::read_header(endless);
+    ADD_FAILURE() << "an endless header was read";
+  } catch (const ReplayLogError& e) {
+    EXPECT_EQ(std::string(e.what()), endless.string() + ":1: the header is longer than any log's");
+  }
+  // A folder given as the log.
+  try {
+    ReplayLog::read(dir);
+    ADD_FAILURE() << "a folder was read as a log";
+  } catch (const ReplayLogError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(dir.string() + ": cannot read"));
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
