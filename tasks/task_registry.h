@@ -19,9 +19,9 @@
 #include "scenario/loader.h"
 #include "tasks/control_loop.h"
 #include "tasks/fingerprint_program.h"
-#include "tool/ink_recorder.h"
 #include "tasks/motion_plan.h"
 #include "tasks/task_runner.h"
+#include "tool/ink_recorder.h"
 #include "tool/tool_model.h"
 
 namespace testbed::tasks {
