@@ -14,23 +14,17 @@
 #include <thread>
 #include <vector>
 
-#include "hal/net/serial_port.h"
-#include "hal/protocols/arduino/force_line.h"
-#include "hal/protocols/optoforce/daq.h"
+#include "analysis/statistics.h"
+#include "net/serial_port.h"
+#include "protocols/arduino/force_line.h"
+#include "protocols/optoforce/daq.h"
 #include "virtual/sensor/virtual_sensor.h"
 
 namespace {
 
 using namespace testbed;
 using Clock = std::chrono::steady_clock;
-using hal::net::Milliseconds;
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  const auto k = static_cast<std::ptrdiff_t>(p * static_cast<double>(v.size() - 1) + 0.5);
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[static_cast<std::size_t>(k)];
-}
+using net::Milliseconds;
 
 struct Device {
   explicit Device(const char* protocol)
@@ -53,8 +47,8 @@ struct Device {
 
 void bench_arduino(double seconds) {
   Device device("arduino");
-  hal::net::SerialPort port = hal::net::SerialPort::open(device.sensor.port(), 115200);
-  hal::protocols::arduino::LineSplitter lines;
+  net::SerialPort port = net::SerialPort::open(device.sensor.port(), 115200);
+  protocols::arduino::LineSplitter lines;
   std::vector<double> latency_s;
   long timeouts = 0;
   const auto end = Clock::now() + std::chrono::duration<double>(seconds);
@@ -66,7 +60,7 @@ void bench_arduino(double seconds) {
     bool done = false;
     for (int k = 0; k < 100 && !done; ++k) {
       std::size_t got = 0;
-      if (port.read_some(buf, sizeof buf, got, Milliseconds(100)) != hal::net::IoStatus::ok) break;
+      if (port.read_some(buf, sizeof buf, got, Milliseconds(100)) != net::IoStatus::ok) break;
       for (std::size_t i = 0; i < got; ++i) done = lines.push(buf[i]).has_value() || done;
     }
     if (done) {
@@ -80,15 +74,15 @@ void bench_arduino(double seconds) {
       "request-to-line latency p50 %.1f us, p99 %.1f us, max %.1f us; %ld timeouts, "
       "%lld bad lines\n",
       latency_s.size(), seconds, static_cast<double>(latency_s.size()) / seconds,
-      percentile(latency_s, 0.5) * 1e6, percentile(latency_s, 0.99) * 1e6,
+      analysis::percentile(latency_s, 0.5) * 1e6, analysis::percentile(latency_s, 0.99) * 1e6,
       latency_s.empty() ? 0.0 : *std::max_element(latency_s.begin(), latency_s.end()) * 1e6,
       timeouts, static_cast<long long>(lines.stats().bad));
 }
 
 void bench_optoforce(double seconds) {
-  namespace optoforce = hal::protocols::optoforce;
+  namespace optoforce = protocols::optoforce;
   Device device("optoforce");
-  hal::net::SerialPort port = hal::net::SerialPort::open(device.sensor.port(), 1000000);
+  net::SerialPort port = net::SerialPort::open(device.sensor.port(), 1000000);
   const optoforce::Bytes config =
       optoforce::encode_config({optoforce::Speed::hz1000, optoforce::Filter::none, false});
   port.write_all(config.data(), config.size(), Milliseconds(100));
@@ -101,7 +95,7 @@ void bench_optoforce(double seconds) {
   long count = 0;
   while (Clock::now() < end) {
     std::size_t got = 0;
-    if (port.read_some(buf, sizeof buf, got, Milliseconds(100)) != hal::net::IoStatus::ok) continue;
+    if (port.read_some(buf, sizeof buf, got, Milliseconds(100)) != net::IoStatus::ok) continue;
     const auto now = Clock::now();
     for (std::size_t i = 0; i < got; ++i) {
       if (!frames.push(buf[i])) continue;
@@ -113,8 +107,8 @@ void bench_optoforce(double seconds) {
   std::printf(
       "optoforce (pty, 1000 Hz setting): %ld frames in %.1f s = %.1f frames/s; "
       "inter-frame p50 %.3f ms, p99 %.3f ms, max %.3f ms; %lld bad frames\n",
-      count, elapsed, static_cast<double>(count) / elapsed, percentile(interval_s, 0.5) * 1e3,
-      percentile(interval_s, 0.99) * 1e3,
+      count, elapsed, static_cast<double>(count) / elapsed,
+      analysis::percentile(interval_s, 0.5) * 1e3, analysis::percentile(interval_s, 0.99) * 1e3,
       interval_s.empty() ? 0.0 : *std::max_element(interval_s.begin(), interval_s.end()) * 1e3,
       static_cast<long long>(frames.stats().bad));
 }

@@ -1,7 +1,7 @@
 # testbed_hal: the hardware abstraction layer's interfaces (lifecycle, arm, force sensor,
 # clock, rig). Backends are separate targets below it: they depend on the interface, never
 # the other way round.
-add_library(testbed_hal STATIC device.cc arm.cc rig.cc realtime_clock.cc)
+add_library(testbed_hal STATIC device.cc arm.cc rig.cc realtime_clock.cc link_fault.cc)
 target_include_directories(testbed_hal PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_hal PUBLIC Eigen3::Eigen Threads::Threads PRIVATE fmt::fmt testbed_warnings)
 
@@ -16,28 +16,29 @@ add_library(testbed_hal_sim STATIC sim/sim_backend.cc sim/sim_devices.cc sim/sim
                                     sim/sim_fingerprint_sensor.cc)
 target_link_libraries(testbed_hal_sim PUBLIC testbed_hal testbed_sim testbed_sensing PRIVATE fmt::fmt testbed_warnings)
 
-# The backend registry: scenario device names -> backends, one rig from devices of several.
-add_library(testbed_hal_backends STATIC backends/backend_registry.cc)
+# The backend registry: one row per backend (checks a device's section, builds the device),
+# one rig from devices of several. Each backend's section type is header-only in its folder
+# (hal/<backend>/<backend>_config.h), so testbed_scenario includes them without linking a backend.
+add_library(testbed_hal_backends STATIC backends/backend_registry.cc backends/rig_assembly.cc
+                                        backends/sim_row.cc backends/mock_rows.cc
+                                        backends/ur_row.cc backends/abb_row.cc
+                                        backends/command_row.cc backends/serial_row.cc
+                                        backends/replay_row.cc)
 target_link_libraries(testbed_hal_backends PUBLIC testbed_hal testbed_hal_sim testbed_hal_mock testbed_hal_ur
                                                   testbed_hal_abb
                                                   testbed_scenario PRIVATE fmt::fmt testbed_warnings)
 
 # Fingerprint sensors through a vendor's capture tool run as an external program.
 add_library(testbed_hal_command STATIC command/command_fingerprint_sensor.cc)
-target_link_libraries(testbed_hal_command PUBLIC testbed_hal PRIVATE fmt::fmt testbed_warnings)
+target_link_libraries(testbed_hal_command PUBLIC testbed_hal PRIVATE testbed_child_process fmt::fmt
+                                                                 testbed_warnings)
 target_link_libraries(testbed_hal_backends PUBLIC testbed_hal_command)
 
-# Network transport and the protocol codecs (pure bytes <-> structs), below the network
-# backends and the virtual peers.
-add_subdirectory(net)
-add_subdirectory(protocols/rtde)
-add_subdirectory(protocols/urscript)
-add_subdirectory(protocols/dashboard)
-add_subdirectory(protocols/primary)
-add_subdirectory(protocols/arduino)
-add_subdirectory(protocols/optoforce)
-add_subdirectory(protocols/egm)
-add_subdirectory(protocols/rws)
+# The network backends; their transports (net/) and codecs (protocols/) are layers of their own
+# below hal/ and virtual/.
 add_subdirectory(ur)
 add_subdirectory(serial)
 add_subdirectory(abb)
+# A recorded run's log.csv played back as the devices' states (no hardware, no physics).
+add_subdirectory(replay)
+target_link_libraries(testbed_hal_backends PUBLIC testbed_hal_replay)

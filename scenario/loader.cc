@@ -138,7 +138,7 @@ void validate(const LoadedScenario& loaded) {
   if (s.tool.tip_offset_m[2] <= 0.0) {
     fail("tool.tip_offset_m", "the tip must be in front of the flange (z > 0 in tool0)");
   }
-  if (s.physics.timestep_s > 0.0 && s.physics.timestep_s > 1.0 / s.control.rate_hz) {
+  if (s.physics.timestep_s > 0.0 && s.physics.timestep_s > s.control.period_s()) {
     fail("control.rate_hz", fmt::format("{} Hz is faster than the physics rate ({} Hz)",
                                         s.control.rate_hz, 1.0 / s.physics.timestep_s));
   }

@@ -8,6 +8,8 @@
 #include <chrono>
 #include <memory>
 
+#include "analysis/statistics.h"
+
 namespace testbed::tasks {
 
 const char* to_string(RunStatus s) {
@@ -40,12 +42,7 @@ ControlLoop::ControlLoop(hal::Rig& rig, kinematics::RobotSpec robot, Eigen::Isom
 
 namespace {
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  const auto k = static_cast<std::ptrdiff_t>(p * static_cast<double>(v.size() - 1) + 0.5);
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[static_cast<size_t>(k)];
-}
+using analysis::percentile;
 
 RunEnd fault(std::string message) { return {RunStatus::hardware_fault, std::move(message), {}}; }
 
@@ -167,7 +164,13 @@ RunOutcome ControlLoop::run(CyclePlan& plan, const RunOptions& options) {
   std::vector<double> row;
 
   for (;;) {
-    if (hal::Result r = rig_.clock().wait_for_tick(); !r) return finish(fault(r.message));
+    if (hal::Result r = rig_.clock().wait_for_tick(); !r) {
+      // A replayed recording's end is the run's end, not a fault.
+      if (r.kind == hal::ErrorKind::end_of_recording) {
+        return finish({RunStatus::completed, r.message, {}});
+      }
+      return finish(fault(r.message));
+    }
     const auto compute_start = WallClock::now();
     CycleInput in;
     in.cycle = ++stats_.cycles;
@@ -246,6 +249,15 @@ RunOutcome ControlLoop::run(CyclePlan& plan, const RunOptions& options) {
     }
     if (auto end = plan.after_cycle(in)) return finish(std::move(*end));
   }
+}
+
+RunOutcome run_plan(hal::Rig& rig, const kinematics::RobotSpec& robot,
+                    const Eigen::Isometry3d& X_tool0_tip, const SafetyMonitor& safety,
+                    CyclePlan& plan, const RunOptions& options, LoopStats& stats) {
+  ControlLoop loop(rig, robot, X_tool0_tip, safety);
+  RunOutcome outcome = loop.run(plan, options);
+  stats = loop.stats();
+  return outcome;
 }
 
 }  // namespace testbed::tasks

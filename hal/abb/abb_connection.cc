@@ -5,7 +5,8 @@
 #include <array>
 #include <cmath>
 
-#include "hal/protocols/egm/testbed_rapid.h"
+#include "hal/abb/egm_sample_period.h"
+#include "protocols/egm/testbed_rapid.h"
 
 namespace testbed::hal::abb {
 
@@ -53,27 +54,14 @@ AbbConnection::AbbConnection(std::string device_name, AbbOptions options,
 
 AbbConnection::~AbbConnection() { close(); }
 
-std::string AbbConnection::fault() const {
-  std::lock_guard<std::mutex> lock(fault_mutex_);
-  return fault_;
-}
-
-void AbbConnection::set_fault(std::string message) {
-  std::lock_guard<std::mutex> lock(fault_mutex_);
-  if (fault_.empty()) fault_ = std::move(message);
-}
-
 Result AbbConnection::open() {
   if (open_) return Result::ok();
   try {
-    const double ms_per_sample = 1000.0 / options_.control_rate_hz;
-    const long sample_ms = std::lround(ms_per_sample);
-    if (std::abs(ms_per_sample - static_cast<double>(sample_ms)) > 1e-6 ||
-        sample_ms % egm::kMotionCycleMs != 0 || sample_ms <= 0) {
+    if (!egm_sample_ms(options_.control_period_s)) {
       throw AbbError(fmt::format(
           "control.rate_hz {} Hz is not an EGM sample rate (1000 / rate ms must be a multiple "
           "of {} ms: 250, 125, 83.33, 62.5, 50 Hz ...)",
-          options_.control_rate_hz, egm::kMotionCycleMs));
+          1.0 / options_.control_period_s, egm::kMotionCycleMs));
     }
     try {
       robot_address_ = net::resolve_udp(options_.host, options_.egm_port);
@@ -94,7 +82,7 @@ Result AbbConnection::open() {
     start_rapid();
   } catch (const AbbError& e) {
     close();
-    return Result::error(ErrorKind::connection, fmt::format("{} (abb): {}", name_, e.what()));
+    return link_error(name_, "abb", e.what());
   }
   open_ = true;
   return Result::ok();
@@ -142,7 +130,8 @@ void AbbConnection::check_ready() {
     rws_->call(rws::set_rapid_variable(options_.rapid_task, options_.rapid_module, variable, value),
                204);
   };
-  set(egm::kSampleRateVariable, fmt::format("{}", std::lround(1000.0 / options_.control_rate_hz)));
+  set(egm::kSampleRateVariable,
+      fmt::format("{}", egm_sample_ms(options_.control_period_s).value_or(0)));
   set(egm::kCommTimeoutVariable, fmt::format("{}", options_.comm_timeout_s));
 }
 
@@ -239,7 +228,7 @@ void AbbConnection::on_robot(const egm::RobotMessage& m, const net::UdpEndpoint&
     for (int i = 0; i < 6; ++i) s.force[i] = (*m.force)[i];
   }
   if (open_) {
-    if (const std::string f = describe(s); !f.empty()) set_fault(f);
+    if (const std::string f = describe(s); !f.empty()) fault_.set(f);
   }
   {
     std::lock_guard<std::mutex> lock(send_mutex_);
@@ -270,7 +259,7 @@ void AbbConnection::receive_loop() {
         socket_.receive(buffer.data(), buffer.size(), got, from, milliseconds(50), &truncated);
     if (status == net::IoStatus::timeout) {
       if (open_ && state_.age_s() > options_.egm_watchdog_s) {
-        set_fault(
+        fault_.set(
             fmt::format("no EgmRobot from the robot for {:.0f} ms (devices.arm.abb."
                         "egm_watchdog_s {} s): the controller went quiet",
                         state_.age_s() * 1e3, options_.egm_watchdog_s));
@@ -296,7 +285,7 @@ void AbbConnection::receive_loop() {
     } catch (const egm::EgmError& e) {
       ++refused_;
       if (++bad_in_row >= kBadDatagramsInARow) {
-        set_fault(fmt::format(
+        fault_.set(fmt::format(
             "the EGM peer at {} sends datagrams that are not EgmRobot messages ({} in a row, "
             "the last: {}): is another program sending to UDP port {}?",
             from.to_string(), bad_in_row, e.what(), options_.egm_port));

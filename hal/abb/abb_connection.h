@@ -26,27 +26,21 @@
 #include <string>
 #include <thread>
 
+#include "hal/abb/abb_config.h"
 #include "hal/abb/rws_client.h"
 #include "hal/latest_value.h"
-#include "hal/net/udp.h"
-#include "hal/protocols/egm/egm_codec.h"
+#include "hal/link_fault.h"
 #include "hal/realtime_clock.h"
 #include "hal/result.h"
+#include "net/udp.h"
+#include "protocols/egm/egm_codec.h"
 
 namespace testbed::hal::abb {
 
-struct AbbOptions {
-  std::string host;  // the controller (RWS, and where EgmRobot comes from)
-  std::uint16_t rws_port = 80;
-  std::uint16_t egm_port = 6510;  // this PC's UDP port (the UdpUc device's remote port)
-  std::string user = "Default User";
-  std::string password = "robotics";
-  std::string rapid_task = "T_ROB1";
-  std::string rapid_module = "TestbedEGM";
-  double control_rate_hz = 250.0;  // EGM's sample rate: 1000 / rate ms, a multiple of 4
-  double connect_timeout_s = 5.0;
-  double egm_watchdog_s = 0.5;  // no EgmRobot this long while running: a fault
-  double comm_timeout_s = 1.0;  // the robot's own: no EgmSensor this long, it stops
+// The connection's options: the scenario's section (devices.arm.abb), the loop's period (EGM's
+// sample period, hal/abb/egm_sample_period.h) and the arm's kinematics.
+struct AbbOptions : AbbConfig {
+  double control_period_s = 0.004;
   // Flange pose from the joints, when the robot sends no Cartesian feedback.
   std::function<Eigen::Isometry3d(const Eigen::VectorXd&)> flange_pose;
 };
@@ -80,7 +74,12 @@ class AbbConnection {
 
   std::uint64_t latest(AbbState& out) const { return state_.load(out); }
   double seconds_since_update() const { return state_.age_s(); }
-  std::string fault() const;
+  // A fault seen by the receive thread (no EgmRobot, motors off, RAPID stopped ...), empty when
+  // none.
+  std::string fault() const { return fault_.message(); }
+  // That fault as `device`'s error (Result::ok while none): how the arm and the force sensor
+  // report it.
+  Result fault_as(const std::string& device) const { return fault_.device_error(device, "abb"); }
 
   // The joint targets for the robot: sent at once to the robot's last address (the loop calls
   // it right after the EgmRobot it answers). False when the datagram could not be sent.
@@ -97,7 +96,6 @@ class AbbConnection {
   void receive_loop();
   void on_robot(const protocols::egm::RobotMessage& m, const net::UdpEndpoint& from);
   bool send_locked(const protocols::egm::Joints& q, const protocols::egm::Joints& qd);
-  void set_fault(std::string message);
   std::string describe(const AbbState& s);
 
   std::string name_;
@@ -119,8 +117,7 @@ class AbbConnection {
   std::atomic<bool> open_{false}, receiving_{false}, loop_answers_{false};
   std::atomic<bool> running_seen_{false}, mci_running_seen_{false}, rapid_started_{false};
   std::atomic<long> refused_{0}, foreign_{0}, answered_{0}, stale_{0};
-  mutable std::mutex fault_mutex_;
-  std::string fault_;
+  LinkFault fault_;
   std::thread receiver_;
 };
 

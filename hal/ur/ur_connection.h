@@ -1,7 +1,7 @@
 #pragma once
 // One UR controller as the `ur` backend sees it: the dashboard (readiness, power, brakes), RTDE
 // (state in at the loop's rate, the control program's registers out) and the script port (the
-// control program, hal/protocols/urscript). Shared by the arm and the tool force sensor of a
+// control program, protocols/urscript). Shared by the arm and the tool force sensor of a
 // rig; its receive thread stores each state and notifies the loop's clock.
 //
 // Readiness before anything moves, in the order a person at the pendant would check: the
@@ -18,24 +18,21 @@
 #include <thread>
 
 #include "hal/latest_value.h"
-#include "hal/protocols/rtde/rtde_codec.h"
-#include "hal/protocols/urscript/control_program.h"
+#include "hal/link_fault.h"
 #include "hal/realtime_clock.h"
 #include "hal/result.h"
 #include "hal/ur/dashboard_client.h"
 #include "hal/ur/rtde_client.h"
+#include "hal/ur/ur_config.h"
+#include "protocols/rtde/rtde_codec.h"
+#include "protocols/urscript/control_program.h"
 
 namespace testbed::hal::ur {
 
-struct UrOptions {
-  std::string host;
-  std::uint16_t rtde_port = 30004, dashboard_port = 29999, script_port = 30002;
-  double control_rate_hz = 125.0;   // the output recipe's rate: the loop's
-  double servoj_lookahead_s = 0.1;  // 0.03-0.2
-  double servoj_gain = 300.0;       // 100-2000
-  double robot_watchdog_s = 0.1;    // the control program stops the arm after this silence
-  double connect_timeout_s = 2.0;
-  bool power_on = false;  // power on and release the brakes from the dashboard if needed
+// The connection's options: the scenario's section (devices.arm.ur), and the loop's period
+// (the output recipe's rate and servoj's time are derived from it, in ur_connection.cc).
+struct UrOptions : UrConfig {
+  double control_period_s = 0.008;
 };
 
 // The controller's state as the output recipe brings it (joints rad, TCP pose as UR's pose
@@ -65,19 +62,23 @@ class UrConnection {
   std::uint64_t latest(UrState& out) const { return state_.load(out); }
   double seconds_since_update() const { return state_.age_s(); }
   // A fault seen by the receive thread (link lost, protective stop ...), empty when none.
-  std::string fault() const;
+  std::string fault() const { return fault_.message(); }
+  // That fault as `device`'s error (Result::ok while none): how the arm and the tool force
+  // sensor report it.
+  Result fault_as(const std::string& device) const { return fault_.device_error(device, "ur"); }
   // One command for the control program this cycle (args as its registers, q or qd first).
   bool send_command(protocols::urscript::Command command, const Eigen::VectorXd& joints,
                     double arg6 = 0.0);
   const protocols::rtde::ControllerVersion& version() const { return version_; }
   bool e_series() const { return version_.major >= 5; }
   const UrOptions& options() const { return options_; }
+  // RTDE's output frequency: the loop's rate.
+  double rate_hz() const { return 1.0 / options_.control_period_s; }
 
  private:
   void check_ready();  // throws UrError
   void start_program();
   void receive_loop();
-  void set_fault(std::string message);
   std::string describe_state_fault(const UrState& s) const;
 
   std::string name_;
@@ -90,8 +91,7 @@ class UrConnection {
   LatestValue<UrState> state_;
   std::atomic<std::int32_t> counter_{0};
   std::atomic<bool> open_{false}, receiving_{false}, program_seen_{false};
-  mutable std::mutex fault_mutex_;
-  std::string fault_;
+  LinkFault fault_;
   std::thread receiver_;
 };
 
