@@ -479,7 +479,8 @@ class FingerprintPlan final : public CyclePlan {
 }  // namespace
 
 std::unique_ptr<CyclePlan> make_fingerprint_plan(
-    kinematics::RobotSpec robot, tool::ToolModel tool, std::unique_ptr<controllers::PoseTracker> tracker,
+    kinematics::RobotSpec robot, tool::ToolModel tool,
+    std::unique_ptr<controllers::PoseTracker> tracker,
     std::unique_ptr<controllers::force::ForceController> controller,
     FingerprintTaskSettings settings, FingerprintTruth truth, double duration_cap_s,
     FingerprintRunMetrics& metrics) {

@@ -114,7 +114,8 @@ struct FingerprintTaskSettings {
 // The programs as a plan on the one control loop (run_plan); its record fills `metrics`, which
 // outlives the plan. expected_end_s: the duration cap.
 std::unique_ptr<CyclePlan> make_fingerprint_plan(
-    kinematics::RobotSpec robot, tool::ToolModel tool, std::unique_ptr<controllers::PoseTracker> tracker,
+    kinematics::RobotSpec robot, tool::ToolModel tool,
+    std::unique_ptr<controllers::PoseTracker> tracker,
     std::unique_ptr<controllers::force::ForceController> controller,
     FingerprintTaskSettings settings, FingerprintTruth truth, double duration_cap_s,
     FingerprintRunMetrics& metrics);

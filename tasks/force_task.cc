@@ -381,7 +381,8 @@ class ForcePlan final : public CyclePlan {
 }  // namespace
 
 std::unique_ptr<CyclePlan> make_force_plan(
-    kinematics::RobotSpec robot, tool::ToolModel tool, std::unique_ptr<controllers::PoseTracker> tracker,
+    kinematics::RobotSpec robot, tool::ToolModel tool,
+    std::unique_ptr<controllers::PoseTracker> tracker,
     std::unique_ptr<controllers::force::ForceController> controller,
     ForceReferenceProfile reference, ForceTaskSettings settings, ForceGroundTruth truth,
     double duration_cap_s, ForceRunMetrics& metrics) {

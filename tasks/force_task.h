@@ -91,7 +91,8 @@ struct ForceTaskSettings {
 // The force task as a plan on the one control loop (run_plan); its record fills `metrics`,
 // which outlives the plan. expected_end_s: the duration cap (the run ends on its own terms).
 std::unique_ptr<CyclePlan> make_force_plan(
-    kinematics::RobotSpec robot, tool::ToolModel tool, std::unique_ptr<controllers::PoseTracker> tracker,
+    kinematics::RobotSpec robot, tool::ToolModel tool,
+    std::unique_ptr<controllers::PoseTracker> tracker,
     std::unique_ptr<controllers::force::ForceController> controller,
     ForceReferenceProfile reference, ForceTaskSettings settings, ForceGroundTruth truth,
     double duration_cap_s, ForceRunMetrics& metrics);

@@ -19,9 +19,9 @@
 
 #include "hal/force_sensor.h"
 #include "hal/latest_value.h"
+#include "hal/serial/serial_config.h"
 #include "net/serial_port.h"
 #include "protocols/optoforce/daq.h"
-#include "hal/serial/serial_config.h"
 
 namespace testbed::hal::serial {
 
