@@ -65,7 +65,11 @@ TEST(TaskRegistry, TheBenchIsCheckedAgainstTheModelSitesItIsGiven) {
   };
   // 2 mm off the window the scenario gives (1 mm is allowed).
   try {
-    plan_with([&](const std::string&) { return p_window + Eigen::Vector3d(0.002, 0, 0); });
+    // The lambda returns the vector, not Eigen's expression of it (which would refer to a
+    // temporary that ends with the lambda).
+    plan_with([&](const std::string&) -> std::optional<Eigen::Vector3d> {
+      return Eigen::Vector3d(p_window + Eigen::Vector3d(0.002, 0, 0));
+    });
     FAIL() << "a bench 2 mm off the model passed";
   } catch (const scenario::ScenarioError& e) {
     EXPECT_EQ(e.key_path(), "task.fingerprint.bench[0].window_center_m");
