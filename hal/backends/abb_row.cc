@@ -18,7 +18,6 @@ Backend abb_row() {
   // EGM's measuredForce exists only with the Force Control option: no silent follower, the
   // user chooses.
   b.sensor_hint = [](std::string_view device) -> std::string {
-    if (device == "fingerprint") return " (command: the vendor's capture tool)";
     return device == "plate" ? " (serial: a load cell on this PC's serial port; or mock)"
                              : " (abb: the robot's force sensor through EGM's measuredForce, "
                                "which needs the Force Control option on the IRC5 and which "

@@ -26,7 +26,6 @@ Backend replay_row() {
       "real time by the recording's timestamps.";
   // A sensor left on the sim followed the arm unless the recording lacks its column.
   b.sensor_hint = [](std::string_view device) -> std::string {
-    if (device == "fingerprint") return " (command: the vendor's capture tool)";
     const std::string column = replay::default_force_column(device);
     return fmt::format(
         " (the recording has no {} column to replay: replay with column: naming "

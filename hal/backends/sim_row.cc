@@ -17,11 +17,16 @@ Backend sim_row() {
   b.check = [](const DeviceUse& use) {
     const Backend& arm = backend_of(use.devices.arm);
     if (use.device == "arm" || arm.simulated_world) return;
+    // Whatever the arm, only a capture tool serves fingerprint sensors off the simulation.
+    const std::string hint = use.device == "fingerprint"
+                                 ? std::string(" (command: the vendor's capture tool)")
+                             : arm.sensor_hint ? arm.sensor_hint(use.device)
+                                               : std::string();
     throw BackendConfigError(
         use.key("backend"),
         fmt::format("a simulated {} needs the simulated arm (devices.arm.backend is '{}'): give "
                     "this device a backend of its own{}",
-                    use.device, arm.name, arm.sensor_hint ? arm.sensor_hint(use.device) : ""));
+                    use.device, arm.name, hint));
   };
   b.make_arm = [](const DeviceUse& use) {
     BuiltArm built;

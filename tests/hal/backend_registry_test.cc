@@ -1,6 +1,7 @@
 // The backend registry: one row per section type; the rows' own checks (the UR and ABB arms'
 // cells and hosts, EGM's period, sensors that are the arm's controller's) name the key at fault;
 // the follower rule; and the rig built by looping over the rows, each device from its section.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "hal/abb/egm_sample_period.h"
@@ -127,6 +128,27 @@ TEST(BackendRegistry, TheRigIsBuiltFromEachDevicesSection) {
   ASSERT_TRUE(plate->read(r));
   EXPECT_DOUBLE_EQ(r.force_N.z(), 2.5);
   built.rig->stop();
+}
+
+// Off the simulation only a capture tool serves fingerprint sensors, whichever arm: the hint
+// says so for an arm with sensor hints of its own (abb) and one without (mock).
+TEST(BackendRegistry, ASimFingerprintWithoutTheSimArmIsToldOfTheCaptureTool) {
+  CellContext cell = irb120_cell();
+  cell.fingerprint_sensor_ids = {"jig"};
+  for (const char* arm : {"mock", "abb"}) {
+    SCOPED_TRACE(arm);
+    scenario::DevicesConfig d;
+    d.arm.choose(arm);
+    if (std::string(arm) == "abb") std::get<abb::AbbConfig>(d.arm.settings).host = "127.0.0.1";
+    for (scenario::DeviceConfig* s : {&d.tool_force, &d.plate, &d.wrist}) s->choose("mock");
+    try {
+      check_devices(d, cell);
+      ADD_FAILURE() << "a sim fingerprint passed with the arm on " << arm;
+    } catch (const BackendConfigError& e) {
+      EXPECT_EQ(e.key(), "devices.fingerprint.backend");
+      EXPECT_THAT(e.what(), ::testing::EndsWith("(command: the vendor's capture tool)"));
+    }
+  }
 }
 
 }  // namespace
